@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(dsdsa VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DSDSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DSDSA_BENCH "Build the benchmarks" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+
+# Warnings on everywhere, errors in project code.
+set(DSDSA_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+if(DSDSA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+configure_file(libcore/version.hpp.in ${CMAKE_BINARY_DIR}/generated/dsdsa/version.hpp @ONLY)
+
+# libcore: every .cpp below libcore/ (folders as in DESIGN.md).
+file(GLOB_RECURSE DSDSA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/libcore/*.cpp)
+add_library(dsdsa_core STATIC ${DSDSA_CORE_SOURCES})
+target_include_directories(dsdsa_core PUBLIC ${CMAKE_SOURCE_DIR}/libcore ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(dsdsa_core PRIVATE ${DSDSA_WARNINGS})
+target_link_libraries(dsdsa_core PUBLIC Eigen3::Eigen Boost::headers NLopt::nlopt tomlplusplus::tomlplusplus)
+
+# Tools: tools/<name>.cpp -> executable <name>.
+file(GLOB DSDSA_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.cpp)
+foreach(src ${DSDSA_TOOL_SOURCES})
+  get_filename_component(tool ${src} NAME_WE)
+  add_executable(${tool} ${src})
+  target_compile_options(${tool} PRIVATE ${DSDSA_WARNINGS})
+  target_link_libraries(${tool} PRIVATE dsdsa_core CLI11::CLI11)
+endforeach()
+
+enable_testing()
+add_subdirectory(tests)
+
+if(DSDSA_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+file(GLOB DSDSA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${DSDSA_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE dsdsa_core benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(${name} PRIVATE DSDSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()
