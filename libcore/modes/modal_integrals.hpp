@@ -13,6 +13,9 @@ struct CantileverIntegrals {
   Eigen::MatrixXd xi_d1_phi;  ///< int xi phi_i' phi_j (deployment terms)
 };
 CantileverIntegrals cantileverIntegrals(int n);
+/// The same with an explicit Gauss-Legendre order (>= 1) instead of
+/// quadratureOrderFor(n); for convergence checks.
+CantileverIntegrals cantileverIntegrals(int n, int order);
 
 /// The same integrals for free-free shapes 0..n-1 (index as in freeFree()).
 struct FreeFreeIntegrals {
@@ -22,5 +25,7 @@ struct FreeFreeIntegrals {
   Eigen::MatrixXd d2_d2;    ///< int psi_k'' psi_l''
 };
 FreeFreeIntegrals freeFreeIntegrals(int n);
+/// The same with an explicit Gauss-Legendre order (>= 1).
+FreeFreeIntegrals freeFreeIntegrals(int n, int order);
 
 }  // namespace dsdsa::modes
