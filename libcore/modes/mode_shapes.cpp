@@ -11,11 +11,11 @@
 //   cantilever: c = 2 (sin k - cos k - e^{-k}) / (1 - e^{-2k} + 2 e^{-k} sin k),
 //   free-free:  c = 2 (cos m - sin m - e^{-m}) / (1 - e^{-2m} - 2 e^{-m} sin m).
 // Every term is then O(1) on [0, 1] and nothing overflows.
+#include "modes/mode_shapes.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include "modes/mode_shapes.hpp"
 
 namespace dsdsa::modes {
 namespace {
@@ -30,20 +30,22 @@ struct Beam {
 Beam cantileverBeam(int j) {
   const double k = cantileverRoot(j);
   const double ek = std::exp(-k);
-  const double c = 2.0 * (std::sin(k) - std::cos(k) - ek) / (1.0 - ek * ek + 2.0 * ek * std::sin(k));
+  const double c =
+      2.0 * (std::sin(k) - std::cos(k) - ek) / (1.0 - ek * ek + 2.0 * ek * std::sin(k));
   return {k, c, 1.0 - c * ek, -1.0};
 }
 
 Beam freeFreeBeam(int j) {
   const double m = freeFreeRoot(j);
   const double em = std::exp(-m);
-  const double c = 2.0 * (std::cos(m) - std::sin(m) - em) / (1.0 - em * em - 2.0 * em * std::sin(m));
+  const double c =
+      2.0 * (std::cos(m) - std::sin(m) - em) / (1.0 - em * em - 2.0 * em * std::sin(m));
   return {m, c, 1.0 - c * em, +1.0};
 }
 
 ShapeValue evaluate(const Beam& b, double x) {
   const double u = b.k * x;
-  const double ep = 0.5 * b.c * std::exp(u - b.k);                     // (1 - r) e^{kx} / 2
+  const double ep = 0.5 * b.c * std::exp(u - b.k);                      // (1 - r) e^{kx} / 2
   const double em = 0.5 * (2.0 - b.c * std::exp(-b.k)) * std::exp(-u);  // (1 + r) e^{-kx} / 2
   const double cu = std::cos(u);
   const double su = std::sin(u);
@@ -63,14 +65,14 @@ ShapeValue evaluate(const Beam& b, double x) {
 double cantileverRatio(int j) { return cantileverBeam(j).r; }
 
 ShapeValue cantilever(int j, double xi) {
-  if (j < 1) throw std::invalid_argument("cantilever: mode number must be >= 1, got " +
-                                         std::to_string(j));
+  if (j < 1)
+    throw std::invalid_argument("cantilever: mode number must be >= 1, got " + std::to_string(j));
   return evaluate(cantileverBeam(j), xi);
 }
 
 ShapeValue freeFree(int k, double eta) {
-  if (k < 0) throw std::invalid_argument("freeFree: shape index must be >= 0, got " +
-                                         std::to_string(k));
+  if (k < 0)
+    throw std::invalid_argument("freeFree: shape index must be >= 0, got " + std::to_string(k));
   if (k == 0) return {1.0, 0.0, 0.0, 0.0};  // rigid translation
   if (k == 1) {                             // rigid rotation, int (sqrt3 (2 eta - 1))^2 = 1
     const double r3 = std::sqrt(3.0);

@@ -2,13 +2,13 @@
 // Nodes: Newton on the Legendre recurrence from the asymptotic (Tricomi) initial guess
 // t_i ~ cos(pi (i - 1/4) / (n + 1/2)); weights 2 / ((1 - t^2) P_n'(t)^2). Only half the
 // nodes are computed and mirrored, so the rule is exactly symmetric about 1/2.
+#include "modes/quadrature.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-
-#include "modes/quadrature.hpp"
 
 namespace dsdsa::modes {
 namespace {
@@ -29,8 +29,8 @@ void legendre(int n, double t, double& p, double& dp) {
 }  // namespace
 
 QuadratureRule gaussLegendre(int n) {
-  if (n < 1) throw std::invalid_argument("gaussLegendre: order must be >= 1, got " +
-                                         std::to_string(n));
+  if (n < 1)
+    throw std::invalid_argument("gaussLegendre: order must be >= 1, got " + std::to_string(n));
   QuadratureRule rule;
   rule.nodes.assign(n, 0.0);
   rule.weights.assign(n, 0.0);

@@ -71,8 +71,9 @@ const std::array<double, kCached>& table() {
 }
 
 void checkIndex(int j, const char* what) {
-  if (j < 1) throw std::invalid_argument(std::string(what) + ": mode number must be >= 1, got " +
-                                         std::to_string(j));
+  if (j < 1)
+    throw std::invalid_argument(std::string(what) + ": mode number must be >= 1, got " +
+                                std::to_string(j));
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 // Assumed-mode shapes of MODEL.md section 2 (thesis eq. 3.9): boundary conditions, tip
 // value, derivatives, plate products. Integrals are in modal_integrals_test.cpp.
+#include "modes/mode_shapes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
-
-#include "modes/mode_shapes.hpp"
 
 namespace {
 
@@ -97,7 +97,8 @@ void checkDerivatives(ShapeValue (*shape)(int, double), int index, double k) {
 TEST(ModesShapes, DerivativesMatchFiniteDifferences) {
   for (int j = 1; j <= kModes; ++j) checkDerivatives(cantilever, j, cantileverRoot(j));
   checkDerivatives(freeFree, 1, 1.0);
-  for (int idx = 2; idx <= kModes + 1; ++idx) checkDerivatives(freeFree, idx, freeFreeRoot(idx - 1));
+  for (int idx = 2; idx <= kModes + 1; ++idx)
+    checkDerivatives(freeFree, idx, freeFreeRoot(idx - 1));
 }
 
 TEST(ModesPlate, ProductOfBeamShapes) {

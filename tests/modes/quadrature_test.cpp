@@ -1,16 +1,16 @@
 // Gauss-Legendre rules on [0, 1] used for the modal integrals (MODEL.md section 2).
+#include "modes/quadrature.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
-#include "modes/quadrature.hpp"
-
 namespace {
 
 using dsdsa::modes::gaussLegendre;
-using dsdsa::modes::QuadratureRule;
 using dsdsa::modes::quadratureOrderFor;
+using dsdsa::modes::QuadratureRule;
 
 // Sum of n positive weights: round-off of order eps per weight, n eps = 4e-14 at worst for
 // n = 200; measured below 4e-16, so 1e-14.
