@@ -1,0 +1,178 @@
+#include "io/table.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "dsdsa_error.hpp"
+
+namespace dsdsa::io {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \r");
+  if (first == std::string_view::npos) return {};
+  return s.substr(first, s.find_last_not_of(" \r") - first + 1);
+}
+
+std::vector<std::string_view> splitTabs(std::string_view line) {
+  std::vector<std::string_view> cells;
+  for (std::size_t start = 0;;) {
+    const auto tab = line.find('\t', start);
+    cells.push_back(trim(line.substr(start, tab - start)));
+    if (tab == std::string_view::npos) return cells;
+    start = tab + 1;
+  }
+}
+
+/// The cell as a number: NaN for an empty cell, nullopt if it is not a number.
+std::optional<double> parseCell(std::string_view cell) {
+  if (cell.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (cell.front() == '+') cell.remove_prefix(1);  // from_chars refuses a leading '+'
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), value);
+  if (ec == std::errc::result_out_of_range) return std::nullopt;
+  if (ec != std::errc() || end != cell.data() + cell.size()) return std::nullopt;
+  return value;
+}
+
+[[noreturn]] void fail(const std::string& source, int line, const std::string& what) {
+  throw InputError(source + ":" + std::to_string(line) + ": " + what);
+}
+
+void checkNoNewline(const std::string& s) {
+  if (s.find_first_of("\n\r") != std::string::npos)
+    throw std::invalid_argument("table line contains a newline: " + s);
+}
+
+}  // namespace
+
+int Table::column(std::string_view name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<double> Table::values(std::string_view name) const {
+  const int c = column(name);
+  if (c < 0) fail(source, header_line, "no column '" + std::string(name) + "'");
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (const auto& r : rows) v.push_back(r[static_cast<std::size_t>(c)]);
+  return v;
+}
+
+Table readTable(std::istream& in, const std::string& source_name) {
+  Table t;
+  t.source = source_name;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string_view text = trim(line);
+    if (text.empty()) continue;
+    if (text.front() == '#') {
+      std::string_view m = text.substr(1);
+      if (!m.empty() && m.front() == ' ') m.remove_prefix(1);
+      t.meta.emplace_back(m);
+      continue;
+    }
+    const auto cells = splitTabs(text);
+    if (t.header_line == 0) {
+      bool all_numeric = true;
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i].empty()) fail(source_name, n, "empty name of column " + std::to_string(i + 1));
+        const std::string name(cells[i]);
+        for (const auto& c : t.columns)
+          if (c == name) fail(source_name, n, "duplicate column '" + name + "'");
+        t.columns.push_back(name);
+        all_numeric = all_numeric && parseCell(cells[i]).has_value();
+      }
+      if (all_numeric) fail(source_name, n, "missing header: first non-'#' line is numeric");
+      t.header_line = n;
+      continue;
+    }
+    if (cells.size() != t.columns.size())
+      fail(source_name, n,
+           std::to_string(cells.size()) + " cells, header (line " + std::to_string(t.header_line) +
+               ") has " + std::to_string(t.columns.size()) + " columns");
+    std::vector<double> row;
+    row.reserve(cells.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      const auto value = parseCell(cells[i]);
+      if (!value)
+        fail(source_name, n,
+             "column '" + t.columns[i] + "': '" + std::string(cells[i]) + "' is not a number");
+      row.push_back(*value);
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (in.bad()) fail(source_name, n, "read error");
+  const int end_line = std::max(n, 1);
+  if (t.header_line == 0) fail(source_name, end_line, "missing header line (no non-'#' line)");
+  if (t.rows.empty()) fail(source_name, end_line, "table has a header but no rows");
+  return t;
+}
+
+Table readTableFile(const std::string& path) {
+  if (path == "-") return readTable(std::cin, "<stdin>");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
+  std::ifstream file(path);
+  if (!file) throw InputError(path + ": cannot open for reading");
+  return readTable(file, path);
+}
+
+std::string formatCell(double value) {
+  if (std::isnan(value)) return {};
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 12);
+  if (ec != std::errc()) throw std::logic_error("formatCell: buffer too small");
+  return std::string(buf, end);
+}
+
+TableWriter::TableWriter(std::ostream& out, std::vector<std::string> meta,
+                         std::vector<std::string> columns)
+    : out_(out), n_columns_(columns.size()) {
+  if (columns.empty()) throw std::invalid_argument("TableWriter: no columns");
+  for (const auto& m : meta) comment(m);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const auto& c = columns[i];
+    if (c.empty() || c.find_first_of("\t\n\r#") != std::string::npos)
+      throw std::invalid_argument("TableWriter: bad column name '" + c + "'");
+    out_ << (i ? "\t" : "") << c;
+  }
+  out_ << '\n';
+}
+
+void TableWriter::row(const std::vector<double>& values) {
+  if (values.size() != n_columns_)
+    throw std::invalid_argument("TableWriter::row: " + std::to_string(values.size()) +
+                                " values for " + std::to_string(n_columns_) + " columns");
+  for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "\t" : "") << formatCell(values[i]);
+  out_ << '\n';
+}
+
+void TableWriter::labelledRow(const std::string& label, const std::vector<double>& values) {
+  if (values.size() + 1 != n_columns_)
+    throw std::invalid_argument("TableWriter::labelledRow: " + std::to_string(values.size()) +
+                                " values + label for " + std::to_string(n_columns_) + " columns");
+  if (label.empty() || label.find_first_of("\t\n\r#") != std::string::npos)
+    throw std::invalid_argument("TableWriter::labelledRow: bad label '" + label + "'");
+  out_ << label;
+  for (double v : values) out_ << '\t' << formatCell(v);
+  out_ << '\n';
+}
+
+void TableWriter::comment(const std::string& line) {
+  checkNoNewline(line);
+  out_ << (line.empty() ? "#" : "# " + line) << '\n';
+}
+
+}  // namespace dsdsa::io

@@ -1,0 +1,52 @@
+#pragma once
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dsdsa::io {
+
+/// A dsdsa text table: '#' metadata lines, one tab-separated header line of column
+/// names (units in the names), numeric rows; an empty cell is "no value" (NaN).
+struct Table {
+  std::vector<std::string> meta;  ///< '#' lines in file order, without the leading "# "
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;  ///< NaN for empty cells
+  std::string source;                     ///< name used in error messages
+  int header_line = 0;                    ///< 1-based line of the header in `source`
+
+  /// Index of the column, -1 if absent.
+  int column(std::string_view name) const;
+  /// All values of the column; throws InputError "source:header_line: ..." if absent.
+  std::vector<double> values(std::string_view name) const;
+};
+
+/// Reads a table. Blank lines are ignored (so a NaN row of a one-column table is lost); '#' lines may come anywhere. Throws
+/// InputError "source_name:LINE: what" for a missing header, a duplicate or empty
+/// column name, a row with the wrong number of cells, a non-numeric cell and a table
+/// without rows.
+Table readTable(std::istream& in, const std::string& source_name);
+
+/// Reads the file at `path`, or standard input (named "<stdin>") if `path` is "-".
+/// Throws InputError if the file cannot be opened.
+Table readTableFile(const std::string& path);
+
+/// A number as tables write it: 12 significant digits, empty for NaN.
+std::string formatCell(double value);
+
+/// Writes a table: the constructor writes the meta lines and the header.
+/// Misuse (a row of the wrong size, a newline in a line) throws std::invalid_argument.
+class TableWriter {
+ public:
+  TableWriter(std::ostream& out, std::vector<std::string> meta, std::vector<std::string> columns);
+  void row(const std::vector<double>& values);  ///< NaN -> empty cell
+  /// A row whose first cell is text (e.g. a column name in a summary table).
+  void labelledRow(const std::string& label, const std::vector<double>& values);
+  void comment(const std::string& line);        ///< a '#' line, e.g. "stopped: ..."
+
+ private:
+  std::ostream& out_;
+  std::size_t n_columns_;
+};
+
+}  // namespace dsdsa::io
