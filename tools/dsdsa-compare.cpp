@@ -46,7 +46,8 @@ std::string pngTerminal() {
   std::string text;
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
-  if (pclose(p) != 0) throw std::runtime_error("gnuplot not found or failed ('gnuplot -e \"set terminal\"')");
+  if (pclose(p) != 0)
+    throw std::runtime_error("gnuplot not found or failed ('gnuplot -e \"set terminal\"')");
   if (text.find("pngcairo") != std::string::npos) return "pngcairo";
   if (text.find(" png ") != std::string::npos) return "png";
   throw std::runtime_error("gnuplot has neither a pngcairo nor a png terminal");
@@ -87,9 +88,10 @@ void plot(const dsdsa::io::Comparison& c, const dsdsa::io::Table& a, const dsdsa
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Compare two dsdsa tables column by column: B is interpolated linearly onto A's\n"
-               "theta_deg samples over the common theta_deg range. Prints one row per column:\n"
-               "column, max_abs_diff, rms_diff, theta_at_max_deg, max_abs_A, rel_err."};
+  CLI::App app{
+      "Compare two dsdsa tables column by column: B is interpolated linearly onto A's\n"
+      "theta_deg samples over the common theta_deg range. Prints one row per column:\n"
+      "column, max_abs_diff, rms_diff, theta_at_max_deg, max_abs_A, rel_err."};
   std::string path_a, path_b, columns, plot_path;
   double tol = 0.0;
   bool quiet = false;
@@ -121,7 +123,8 @@ int main(int argc, char** argv) {
     const auto cmp = dsdsa::io::compareTables(a, b, names);
     if (!plot_path.empty()) {
       const auto dir = fs::absolute(plot_path).parent_path();
-      if (!fs::is_directory(dir)) throw InputError("--plot " + plot_path + ": no directory " + dir.string());
+      if (!fs::is_directory(dir))
+        throw InputError("--plot " + plot_path + ": no directory " + dir.string());
     }
     const std::optional<double> tolerance = tol_opt->count() ? std::optional(tol) : std::nullopt;
     if (!quiet) {
@@ -139,8 +142,9 @@ int main(int argc, char** argv) {
         for (const auto& name : failing) {
           const auto& d = *std::find_if(cmp.columns.begin(), cmp.columns.end(),
                                         [&](const auto& x) { return x.column == name; });
-          std::cerr << ' ' << name << (d.samples ? " (" + dsdsa::io::formatCell(d.max_abs_diff) + ")"
-                                                 : std::string(" (nothing compared)"));
+          std::cerr << ' ' << name
+                    << (d.samples ? " (" + dsdsa::io::formatCell(d.max_abs_diff) + ")"
+                                  : std::string(" (nothing compared)"));
         }
         std::cerr << '\n';
         return 1;

@@ -53,7 +53,8 @@ void dataBlock(std::ostream& out, const std::string& name, const Table& t,
   out << '$' << name << " << EOD\n";
   for (const auto& row : t.rows) {
     out << formatCell(row[static_cast<std::size_t>(theta)]);
-    for (const auto& c : columns) out << '\t' << formatCell(row[static_cast<std::size_t>(t.column(c))]);
+    for (const auto& c : columns)
+      out << '\t' << formatCell(row[static_cast<std::size_t>(t.column(c))]);
     out << '\n';
   }
   out << "EOD\n";
@@ -152,12 +153,14 @@ void writeComparison(std::ostream& out, const Comparison& c, const Table& a, con
                  samples.str(), "tolerance: " + (tol ? formatCell(*tol) : std::string("none"))},
                 {"column", "max_abs_diff", "rms_diff", "theta_at_max_deg", "max_abs_A", "rel_err"});
   for (const auto& d : c.columns)
-    w.labelledRow(d.column, {d.max_abs_diff, d.rms_diff, d.theta_at_max_deg, d.max_abs_a, d.rel_err});
+    w.labelledRow(d.column,
+                  {d.max_abs_diff, d.rms_diff, d.theta_at_max_deg, d.max_abs_a, d.rel_err});
   for (const auto& d : c.columns)
     if (d.samples == 0) w.comment("nothing compared in " + d.column + " (NaN on either side)");
   if (tol) {
     std::string failing;
-    for (const auto& name : failingColumns(c, *tol)) failing += (failing.empty() ? "" : ", ") + name;
+    for (const auto& name : failingColumns(c, *tol))
+      failing += (failing.empty() ? "" : ", ") + name;
     w.comment(failing.empty() ? "within tolerance" : "exceeds tolerance: " + failing);
   }
 }
@@ -175,7 +178,8 @@ std::string gnuplotScript(const Comparison& c, const Table& a, const Table& b,
     << "set datafile separator \"\\t\"\n";
   dataBlock(s, "A", a, names);
   dataBlock(s, "B", b, names);
-  s << "set multiplot layout " << n << ",1 title " << quoted("A: " + a.source + " (lines)   B: " + b.source + " (points)") << "\n"
+  s << "set multiplot layout " << n << ",1 title "
+    << quoted("A: " + a.source + " (lines)   B: " + b.source + " (points)") << "\n"
     << "set grid\nset xlabel 'theta_deg'\n";
   for (std::size_t i = 0; i < n; ++i)
     s << "set ylabel " << quoted(names[i]) << "\n"

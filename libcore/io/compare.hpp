@@ -49,9 +49,9 @@ std::vector<std::string> failingColumns(const Comparison& c, double tol);
 void writeComparison(std::ostream& out, const Comparison& c, const Table& a, const Table& b,
                      std::optional<double> tol);
 
-/// A gnuplot script drawing one panel per column with compared values against theta_deg: A as lines,
-/// B as points, rendered by `terminal` (e.g. "pngcairo") into `output_path`.
-/// Throws std::runtime_error if no column has compared values.
+/// A gnuplot script drawing one panel per column with compared values against theta_deg: A as
+/// lines, B as points, rendered by `terminal` (e.g. "pngcairo") into `output_path`. Throws
+/// std::runtime_error if no column has compared values.
 std::string gnuplotScript(const Comparison& c, const Table& a, const Table& b,
                           const std::string& terminal, const std::string& output_path);
 

@@ -132,7 +132,8 @@ Table readTableFile(const std::string& path) {
 std::string formatCell(double value) {
   if (std::isnan(value)) return {};
   char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 12);
+  const auto [end, ec] =
+      std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 12);
   if (ec != std::errc()) throw std::logic_error("formatCell: buffer too small");
   return std::string(buf, end);
 }

@@ -21,9 +21,9 @@ struct Table {
   std::vector<double> values(std::string_view name) const;
 };
 
-/// Reads a table. Blank lines are ignored (so a NaN row of a one-column table is lost); '#' lines may come anywhere. Throws
-/// InputError "source_name:LINE: what" for a missing header, a duplicate or empty
-/// column name, a row with the wrong number of cells, a non-numeric cell and a table
+/// Reads a table. Blank lines are ignored (so a NaN row of a one-column table is lost); '#' lines
+/// may come anywhere. Throws InputError "source_name:LINE: what" for a missing header, a duplicate
+/// or empty column name, a row with the wrong number of cells, a non-numeric cell and a table
 /// without rows.
 Table readTable(std::istream& in, const std::string& source_name);
 
@@ -42,7 +42,7 @@ class TableWriter {
   void row(const std::vector<double>& values);  ///< NaN -> empty cell
   /// A row whose first cell is text (e.g. a column name in a summary table).
   void labelledRow(const std::string& label, const std::vector<double>& values);
-  void comment(const std::string& line);        ///< a '#' line, e.g. "stopped: ..."
+  void comment(const std::string& line);  ///< a '#' line, e.g. "stopped: ..."
 
  private:
   std::ostream& out_;

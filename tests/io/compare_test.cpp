@@ -178,7 +178,8 @@ TEST(Compare, WritesSummaryTable) {
 
 TEST(Compare, GnuplotScriptHasOnePanelPerColumn) {
   const Table a = tableA(), b = tableB();
-  const std::string s = gnuplotScript(compareTables(a, b, {"x", "y"}), a, b, "pngcairo", "it's.png");
+  const std::string s =
+      gnuplotScript(compareTables(a, b, {"x", "y"}), a, b, "pngcairo", "it's.png");
   EXPECT_NE(s.find("set terminal pngcairo"), std::string::npos);
   EXPECT_NE(s.find("set output 'it''s.png'"), std::string::npos);
   EXPECT_NE(s.find("set multiplot layout 2,1"), std::string::npos);

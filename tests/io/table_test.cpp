@@ -52,7 +52,8 @@ TEST(Table, RoundTripWriterToReader) {
       if (std::isnan(rows[r][c])) {
         EXPECT_TRUE(std::isnan(t.rows[r][c])) << r << "," << c;
       } else {
-        EXPECT_NEAR(t.rows[r][c], rows[r][c], kRoundTripRel * std::abs(rows[r][c])) << r << "," << c;
+        EXPECT_NEAR(t.rows[r][c], rows[r][c], kRoundTripRel * std::abs(rows[r][c]))
+            << r << "," << c;
       }
     }
 }

@@ -27,7 +27,8 @@ class CompareTool : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
-           ("dsdsa-compare-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("dsdsa-compare-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // A at theta 0, 2, ..., 20; B at the odd theta 1..19 (so A's 0 and 20 lie outside B).
