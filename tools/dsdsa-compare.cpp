@@ -19,8 +19,6 @@
 #include "dsdsa_error.hpp"
 #include "io/compare.hpp"
 
-extern char** environ;
-
 namespace {
 
 namespace fs = std::filesystem;
@@ -85,9 +83,7 @@ void plot(const dsdsa::io::Comparison& c, const dsdsa::io::Table& a, const dsdsa
   fs::rename(tmp_png, out_png);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   CLI::App app{
       "Compare two dsdsa tables column by column: B is interpolated linearly onto A's\n"
       "theta_deg samples over the common theta_deg range. Prints one row per column:\n"
@@ -139,10 +135,9 @@ int main(int argc, char** argv) {
       const auto failing = dsdsa::io::failingColumns(cmp, *tolerance);
       if (!failing.empty()) {
         std::cerr << "dsdsa-compare: max_abs_diff exceeds --tol " << tol << " in:";
-        for (const auto& name : failing) {
-          const auto& d = *std::find_if(cmp.columns.begin(), cmp.columns.end(),
-                                        [&](const auto& x) { return x.column == name; });
-          std::cerr << ' ' << name
+        for (const auto& d : cmp.columns) {
+          if (std::ranges::find(failing, d.column) == failing.end()) continue;
+          std::cerr << ' ' << d.column
                     << (d.samples ? " (" + dsdsa::io::formatCell(d.max_abs_diff) + ")"
                                   : std::string(" (nothing compared)"));
         }
@@ -155,6 +150,17 @@ int main(int argc, char** argv) {
     std::cerr << "dsdsa-compare: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
+    std::cerr << "dsdsa-compare: " << e.what() << '\n';
+    return 4;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. while setting up the command line
     std::cerr << "dsdsa-compare: " << e.what() << '\n';
     return 4;
   }

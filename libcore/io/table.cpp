@@ -138,8 +138,8 @@ std::string formatCell(double value) {
   return std::string(buf, end);
 }
 
-TableWriter::TableWriter(std::ostream& out, std::vector<std::string> meta,
-                         std::vector<std::string> columns)
+TableWriter::TableWriter(std::ostream& out, const std::vector<std::string>& meta,
+                         const std::vector<std::string>& columns)
     : out_(out), n_columns_(columns.size()) {
   if (columns.empty()) throw std::invalid_argument("TableWriter: no columns");
   for (const auto& m : meta) comment(m);

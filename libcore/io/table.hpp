@@ -38,7 +38,8 @@ std::string formatCell(double value);
 /// Misuse (a row of the wrong size, a newline in a line) throws std::invalid_argument.
 class TableWriter {
  public:
-  TableWriter(std::ostream& out, std::vector<std::string> meta, std::vector<std::string> columns);
+  TableWriter(std::ostream& out, const std::vector<std::string>& meta,
+              const std::vector<std::string>& columns);
   void row(const std::vector<double>& values);  ///< NaN -> empty cell
   /// A row whose first cell is text (e.g. a column name in a summary table).
   void labelledRow(const std::string& label, const std::vector<double>& values);
