@@ -20,7 +20,8 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 
 # Warnings on everywhere, errors in project code.
-set(DSDSA_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+# -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
+set(DSDSA_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-restrict)
 if(DSDSA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

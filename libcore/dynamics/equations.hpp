@@ -1,0 +1,45 @@
+#pragma once
+// The equations of motion M(q, theta) q'' = f(q, q', theta) from Lagrange's equations
+// d/dtheta (dL/dq') - dL/dq = Q by automatic differentiation of the Lagrangian of
+// energy.hpp (MODEL.md section 3). Primes are d/dtheta.
+#include <Eigen/Dense>
+
+#include "model/spacecraft.hpp"
+
+namespace dsdsa::dynamics {
+
+struct State {
+  double theta = 0.0;  ///< true anomaly [rad], not wrapped
+  Eigen::VectorXd q;   ///< [yaw roll pitch | free alphas | modal u] (rad, m)
+  Eigen::VectorXd qd;  ///< dq/dtheta
+};
+
+struct Equations {
+  Eigen::MatrixXd M;         ///< d2L/dq'2, symmetric positive definite
+  Eigen::VectorXd f;         ///< dL/dq - d/dtheta(dL/dq')|_{q''=0} + Q
+  Eigen::VectorXd momentum;  ///< generalized momenta dL/dq'
+  double lagrangian = 0.0;   ///< normalised L [kg m^2]
+};
+
+/// M, f, the momenta and L at a state. `side` picks the one-sided limit of prescribed
+/// rates at a break point. Throws EvaluationError at the Bryant singularity.
+Equations equationsOfMotion(const model::Spacecraft& sc, const State& s,
+                            model::Side side = model::Side::After);
+
+/// q'' = M^-1 f.
+Eigen::VectorXd accelerations(const model::Spacecraft& sc, const State& s,
+                              model::Side side = model::Side::After);
+
+/// The Lagrangian in double precision (the second route for tests).
+double lagrangianValue(const model::Spacecraft& sc, const State& s,
+                       model::Side side = model::Side::After);
+
+/// Jacobi integral H = q' . dL/dq' - L = T2 - T0 + V (normalised; constant in a circular
+/// orbit with nothing prescribed and Q = 0).
+double jacobiIntegral(const model::Spacecraft& sc, const State& s);
+
+/// Rates just after a break point at which a prescribed rate jumps: the generalized
+/// momenta of the free coordinates are continuous (MODEL.md section 1).
+Eigen::VectorXd ratesAfterJump(const model::Spacecraft& sc, const State& before);
+
+}  // namespace dsdsa::dynamics

@@ -1,0 +1,146 @@
+#include "dynamics/integrate.hpp"
+
+#include <algorithm>
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <sstream>
+
+#include "dsdsa_error.hpp"
+#include "dynamics/orbit_time.hpp"
+
+namespace dsdsa::dynamics {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using Vec = std::vector<double>;
+
+/// Thrown by the observer to end a run that diverged.
+struct Diverged {
+  std::string reason;
+};
+
+State toState(const Vec& x, double theta, int n) {
+  State s;
+  s.theta = theta;
+  s.q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+  s.qd = Eigen::Map<const Eigen::VectorXd>(x.data() + n, n);
+  return s;
+}
+
+Vec toVec(const State& s) {
+  Vec x(s.q.data(), s.q.data() + s.q.size());
+  x.insert(x.end(), s.qd.data(), s.qd.data() + s.qd.size());
+  return x;
+}
+
+std::string where(double theta) {
+  std::ostringstream os;
+  os << "at theta = " << theta * 180.0 / M_PI << " deg";
+  return os.str();
+}
+
+}  // namespace
+
+std::vector<double> breakPointAnomalies(const model::Spacecraft& sc) {
+  const model::Orbit& o = sc.orbit();
+  const double n = sc.meanMotion();
+  const double t0 = timeSincePerigee(o.eccentricity, n, o.initial_true_anomaly_rad);
+  std::vector<double> th;
+  for (double t : sc.breakPoints()) {
+    const double b = trueAnomalyAt(o.eccentricity, n, t0 + t);
+    if (b > o.initial_true_anomaly_rad) th.push_back(b);
+  }
+  return th;
+}
+
+IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
+                            const std::vector<double>& sample_thetas, const IntegratorOptions& opt,
+                            const std::function<void(const State&)>& on_sample) {
+  const int n = sc.dof();
+  IntegrationResult res;
+  auto rhs = [&](const Vec& x, Vec& dxdt, double theta) {
+    const State s = toState(x, theta, n);
+    const Eigen::VectorXd qdd = accelerations(sc, s);
+    ++res.rhs_evaluations;
+    dxdt.resize(2 * n);
+    for (int i = 0; i < n; ++i) {
+      dxdt[i] = s.qd[i];
+      dxdt[n + i] = qdd[i];
+    }
+  };
+  auto observe = [&](const Vec& x, double theta) {
+    State s = toState(x, theta, n);
+    res.samples.push_back(s);
+    if (on_sample) on_sample(s);
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(s.q[k]))
+        throw Diverged{"non-finite libration angle " + where(theta)};
+    if (opt.angle_limit_rad > 0)
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(s.q[k]) > opt.angle_limit_rad) {
+          static const char* names[3] = {"yaw", "roll", "pitch"};
+          std::ostringstream os;
+          os << names[k] << " = " << s.q[k] * 180.0 / M_PI << " deg exceeds the angle limit "
+             << opt.angle_limit_rad * 180.0 / M_PI << " deg " << where(theta);
+          throw Diverged{os.str()};
+        }
+  };
+
+  // Segments between break points; at each one the momenta carry the rates over.
+  std::vector<double> samples;
+  for (double th : sample_thetas)
+    if (th >= initial.theta) samples.push_back(th);
+  if (samples.empty()) return res;
+  std::vector<double> bounds{initial.theta};
+  for (double b : breakPointAnomalies(sc))
+    if (b > initial.theta && b < samples.back()) bounds.push_back(b);
+  bounds.push_back(samples.back());
+
+  Vec x = toVec(initial);
+  size_t next = 0;  // next sample to emit
+  try {
+    for (size_t j = 0; j + 1 < bounds.size(); ++j) {
+      const double a = bounds[j], b = bounds[j + 1];
+      std::vector<double> times{a};
+      std::vector<char> emit{static_cast<char>(next < samples.size() && samples[next] == a)};
+      if (emit[0]) ++next;
+      for (; next < samples.size() && samples[next] <= b; ++next) {
+        if (samples[next] == a) continue;
+        times.push_back(samples[next]);
+        emit.push_back(1);
+      }
+      if (times.back() < b) {
+        times.push_back(b);
+        emit.push_back(0);
+      }
+      size_t idx = 0;
+      auto seg_observer = [&](const Vec& xs, double th) {
+        if (emit[idx++]) observe(xs, th);
+      };
+      const double dt0 = std::max(1e-9, std::min(1e-3, (b - a) / 10.0));
+      if (opt.method == Method::Dopri5) {
+        auto stepper = odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
+        odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
+      } else {
+        auto stepper = odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
+        odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
+      }
+      if (j + 2 < bounds.size()) {  // crossing a break point
+        const Eigen::VectorXd qd_after = ratesAfterJump(sc, toState(x, b, n));
+        for (int i = 0; i < n; ++i) x[n + i] = qd_after[i];
+      }
+    }
+  } catch (const Diverged& d) {
+    res.stopped = true;
+    res.stop_reason = d.reason;
+  } catch (const EvaluationError& e) {
+    res.stopped = true;
+    res.stop_reason = std::string(e.what()) + " (last sample at theta = " +
+                      std::to_string(res.samples.empty() ? initial.theta * 180.0 / M_PI
+                                                         : res.samples.back().theta * 180.0 / M_PI) +
+                      " deg)";
+  }
+  return res;
+}
+
+}  // namespace dsdsa::dynamics

@@ -1,0 +1,41 @@
+#pragma once
+// Numerical integration of M q'' = f over the true anomaly, behind one seam:
+// Boost.Odeint adaptive Runge-Kutta (dense output for dopri5), samples at exactly the
+// requested true anomalies, and break points where a prescribed rate jumps handled by
+// carrying the generalized momenta over (MODEL.md section 1).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dynamics/equations.hpp"
+
+namespace dsdsa::dynamics {
+
+enum class Method { Dopri5, Rkf78 };
+
+struct IntegratorOptions {
+  double rtol = 1e-10;
+  double atol = 1e-12;
+  Method method = Method::Dopri5;
+  /// Stop when any libration angle exceeds this [rad] in magnitude (0: no limit).
+  double angle_limit_rad = 0.0;
+};
+
+struct IntegrationResult {
+  std::vector<State> samples;  ///< at the requested true anomalies, up to a stop
+  bool stopped = false;        ///< true when the run diverged or could not go on
+  std::string stop_reason;     ///< where and why
+  long rhs_evaluations = 0;
+};
+
+/// Integrates from `initial` through the increasing true anomalies `sample_thetas`
+/// (the first may equal initial.theta). `on_sample` (optional) sees each sample as it
+/// is produced (progress).
+IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
+                            const std::vector<double>& sample_thetas, const IntegratorOptions& opt,
+                            const std::function<void(const State&)>& on_sample = {});
+
+/// True anomalies [rad] of the spacecraft's break points (prescribed-rate jumps).
+std::vector<double> breakPointAnomalies(const model::Spacecraft& sc);
+
+}  // namespace dsdsa::dynamics

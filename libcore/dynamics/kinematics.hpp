@@ -1,0 +1,176 @@
+#pragma once
+// Kinematics of the whole spacecraft, written once over a templated scalar
+// (MODEL.md sections 1 and 3; thesis Chapter 2). Everything is in central-body-frame
+// components; velocities are inertial velocities relative to the body origin o0,
+// divided by theta_dot (so they are rates with respect to the true anomaly).
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "dsdsa_error.hpp"
+#include "dynamics/orbit_time.hpp"
+#include "dynamics/vec3.hpp"
+#include "model/appendage_tables.hpp"
+#include "model/spacecraft.hpp"
+
+namespace dsdsa::dynamics {
+
+/// |cos(roll)| below this: the Bryant angles are singular (MODEL.md section 1).
+inline constexpr double kBryantSingularCos = 1e-6;
+
+template <class S>
+struct MassPoint {
+  S mass;      ///< [kg]
+  V3<S> pos;   ///< position from o0 [m], body frame
+  V3<S> vel;   ///< inertial velocity relative to o0 / theta_dot [m/rad], body frame
+};
+
+/// The spacecraft at one (q, q', theta): what the energies are made of.
+template <class S>
+struct SystemSample {
+  M3<S> A;                 ///< orbital -> body components (A = A_s A_B, eq. 2.1)
+  V3<S> omega;             ///< inertial angular velocity of the body / theta_dot, body frame
+  std::vector<MassPoint<S>> points;  ///< appendage material: stowed and deployed
+  S strain_energy{0.0};    ///< [J]
+  S nu{1.0};               ///< theta_dot / n
+  S time_s{0.0};           ///< time since the start of the run [s]
+};
+
+/// Value and theta-rate of one appendage's slew angles and deployed length.
+template <class S>
+struct AppendageMotion {
+  S alpha[3], alpha_rate[3];
+  S length, length_rate;
+};
+
+template <class S>
+M3<S> toScalar(const Eigen::Matrix3d& C) {
+  M3<S> R;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R(r, c) = S(C(r, c));
+  return R;
+}
+
+template <class S>
+V3<S> toScalar(const Eigen::Vector3d& v) {
+  return {S(v[0]), S(v[1]), S(v[2])};
+}
+
+/// Time since the start of the run [s] at true anomaly theta.
+template <class S>
+S runTime(const model::Spacecraft& sc, const S& theta) {
+  const model::Orbit& o = sc.orbit();
+  const double n = sc.meanMotion();
+  return timeSincePerigee(o.eccentricity, n, theta) -
+         timeSincePerigee(o.eccentricity, n, o.initial_true_anomaly_rad);
+}
+
+/// Slew angles and deployed length of appendage i: free (from q), prescribed (profile
+/// at time t, rates converted with dt/dtheta) or held.
+template <class S>
+AppendageMotion<S> appendageMotion(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                                   const std::vector<S>& qd, const S& t, const S& dt_dtheta,
+                                   model::Side side) {
+  const model::Appendage& a = sc.appendages()[i];
+  const model::AppendageCoordinates& c = sc.layout().appendages[i];
+  AppendageMotion<S> m;
+  for (int k = 0; k < 3; ++k) {
+    const model::SlewAxis& ax = a.slew[k];
+    if (ax.mode == model::AxisMode::Free) {
+      m.alpha[k] = q[c.slew_index[k]];
+      m.alpha_rate[k] = qd[c.slew_index[k]];
+    } else if (ax.mode == model::AxisMode::Prescribed) {
+      m.alpha[k] = ax.profile.value(t, side);
+      m.alpha_rate[k] = ax.profile.rate(t, side) * dt_dtheta;
+    } else {
+      m.alpha[k] = S(ax.profile.value0);
+      m.alpha_rate[k] = S(0.0);
+    }
+  }
+  m.length = a.length.value(t, side);
+  m.length_rate = a.length.rate(t, side) * dt_dtheta;
+  return m;
+}
+
+/// Throws EvaluationError at the Bryant-angle singularity (roll = +-90 deg) or on a
+/// non-finite coordinate, so that no NaN leaves the equations.
+void checkRegular(double roll_rad, const double* q, const double* qd, int n);
+
+/// The kinematics of every material point at (q, q', theta) (MODEL.md section 3).
+template <class S>
+SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& q,
+                             const std::vector<S>& qd, const S& theta,
+                             model::Side side = model::Side::After) {
+  using std::cos;
+  const model::Orbit& o = sc.orbit();
+  SystemSample<S> out;
+  out.nu = orbitalRateRatio(o.eccentricity, theta);
+  out.time_s = runTime(sc, theta);
+  const S dt_dtheta = 1.0 / (sc.meanMotion() * out.nu);
+
+  // Central body: A = A_s A_B(yaw, roll, pitch); omega = omega_rel + orbital rate along Z.
+  const M3<S> As = toScalar<S>(sc.body().reference_orientation);
+  out.A = As * bryantMatrix(q[0], q[1], q[2]);
+  out.omega = As * bryantRate(q[1], q[2], qd[0], qd[1], qd[2]) + out.A.col(2);
+
+  for (size_t i = 0; i < sc.appendages().size(); ++i) {
+    const model::Appendage& a = sc.appendages()[i];
+    const model::AppendageTables& tab = sc.tables(i);
+    const model::AppendageCoordinates& coords = sc.layout().appendages[i];
+    const AppendageMotion<S> mo = appendageMotion(sc, i, q, qd, out.time_s, dt_dtheta, side);
+
+    // Slewed appendage frame: r_B = C r_i, C = C_i0 S(alpha)^T; its angular velocity
+    // relative to the body, in appendage components.
+    const M3<S> C = toScalar<S>(a.nominal_orientation) *
+                    transpose(bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2]));
+    const V3<S> w_rel = bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1],
+                                   mo.alpha_rate[2]);
+    const V3<S> hinge = toScalar<S>(a.hinge_body_m);
+
+    auto addPoint = [&](const S& mass, const V3<S>& r, const V3<S>& r_rate) {
+      const V3<S> pos = hinge + C * r;
+      const V3<S> vel = cross(out.omega, pos) + C * (cross(w_rel, r) + r_rate);
+      out.points.push_back({mass, pos, vel});
+    };
+
+    const S linear_density = S(a.mass_kg / a.length_m);
+    const S deployed_mass = linear_density * mo.length;
+    const S stowed_mass = a.mass_kg - deployed_mass;
+    for (size_t s = 0; s < tab.stowed_frac.size(); ++s)
+      addPoint(stowed_mass * tab.stowed_frac[s], V3<S>{S(0.0), S(tab.stowed_y_m[s]), S(0.0)},
+               V3<S>{S(0.0), S(0.0), S(0.0)});
+
+    // Deployed material: extruded at the root, each particle keeps its distance from the
+    // tip, so at xi its rate includes the stretch of the mode shape, (l'/l)(1 - xi).
+    const int nm = coords.modal_count;
+    const int off = coords.modal_offset;
+    const S stretch = mo.length_rate / mo.length;
+    for (size_t p = 0; p < tab.xi.size(); ++p) {
+      const double xi = tab.xi[p];
+      S defl[2] = {S(0.0), S(0.0)}, defl_rate[2] = {S(0.0), S(0.0)};
+      for (int m = 0; m < nm; ++m) {
+        const int ax = tab.mode_axis[m];
+        const double f = tab.shape(p, m), f_xi = tab.shape_xi(p, m);
+        defl[ax] += f * q[off + m];
+        defl_rate[ax] += f * qd[off + m] + (f_xi * (1.0 - xi)) * (stretch * q[off + m]);
+      }
+      const V3<S> r{defl[0], tab.y_m[p] + defl[1], mo.length * xi};
+      const V3<S> r_rate{defl_rate[0], defl_rate[1], mo.length_rate};
+      addPoint(deployed_mass * tab.mass_frac[p], r, r_rate);
+    }
+
+    // Strain energy V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u (MODEL.md section 2).
+    const S inv_l = 1.0 / mo.length;
+    const S c3 = inv_l * inv_l * inv_l;
+    for (int m = 0; m < nm; ++m)
+      for (int k = 0; k < nm; ++k) {
+        const double k3 = tab.K_l3(m, k), k1 = tab.K_l1(m, k), km1 = tab.K_lm1(m, k);
+        if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
+        const S stiff = k3 * c3 + k1 * inv_l + km1 * mo.length;
+        out.strain_energy += 0.5 * stiff * (q[off + m] * q[off + k]);
+      }
+  }
+  return out;
+}
+
+}  // namespace dsdsa::dynamics

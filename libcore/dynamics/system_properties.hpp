@@ -1,0 +1,21 @@
+#pragma once
+// Mass properties and momenta of the deformed spacecraft at a state.
+#include <Eigen/Dense>
+
+#include "dynamics/equations.hpp"
+
+namespace dsdsa::dynamics {
+
+/// System centre of mass from the body origin o0, body frame [m].
+Eigen::Vector3d centerOfMass_body(const model::Spacecraft& sc, const State& s);
+/// Inertia tensor of the whole deformed system about its centre of mass, body frame [kg m^2].
+Eigen::Matrix3d systemInertia_body(const model::Spacecraft& sc, const State& s);
+/// Angular momentum about the system centre of mass in inertial components (X toward
+/// perigee, Z the orbit normal) [kg m^2 / s].
+Eigen::Vector3d angularMomentum_inertial(const model::Spacecraft& sc, const State& s);
+/// Tip deflection of appendage i (at the tip, mid-width), appendage frame [m].
+Eigen::Vector3d tipDeflection_appendage(const model::Spacecraft& sc, const State& s, size_t i);
+/// Orbital -> body rotation matrix A = A_s A_B (eq. 2.1).
+Eigen::Matrix3d orbitalToBody(const model::Spacecraft& sc, const Eigen::VectorXd& q);
+
+}  // namespace dsdsa::dynamics

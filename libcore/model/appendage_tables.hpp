@@ -1,0 +1,35 @@
+#pragma once
+// Precomputed, immutable tables of one appendage: the material points of the
+// quadrature over the deployed part (in nondimensional coordinates, so they hold for
+// any deployed length), the mode shapes at those points, the stowed-mass points and
+// the strain-energy matrices. Derived once from the description (MODEL.md section 2).
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "model/spacecraft.hpp"
+
+namespace dsdsa::model {
+
+struct AppendageTables {
+  // Deployed material, one entry per quadrature point. Position in the appendage frame:
+  // r = [sum_m shape(p, m) u_m along x_i or y_i, y_m[p], l xi[p]].
+  std::vector<double> xi;         ///< z_i / l
+  std::vector<double> y_m;        ///< y_i [m] (0 for a beam)
+  std::vector<double> mass_frac;  ///< fraction of the deployed mass; sums to 1
+  Eigen::MatrixXd shape;          ///< points x modes: mode shape value
+  Eigen::MatrixXd shape_xi;       ///< points x modes: d shape / d xi
+  std::vector<int> mode_axis;     ///< per mode: 0 deflects along x_i, 1 along y_i
+  std::vector<std::string> mode_names;  ///< "x1", "y2", plate (j, k > 0): "x1w2"
+  // Stowed mass at the hinge (a point for a beam, spread along the edge for a plate).
+  std::vector<double> stowed_y_m;
+  std::vector<double> stowed_frac;  ///< sums to 1
+  // Strain energy V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u, u in metres.
+  Eigen::MatrixXd K_l3, K_l1, K_lm1;
+  /// Tip value of each mode shape at (xi = 1, y = 0), for tip deflections.
+  Eigen::VectorXd tip_shape;
+};
+
+AppendageTables buildAppendageTables(const Appendage& a);
+
+}  // namespace dsdsa::model

@@ -1,0 +1,64 @@
+#include "model/profile.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace dsdsa::model {
+
+double scalarValue(double x) { return x; }
+
+int Profile::phase(double t, Side side) const {
+  const double end = start_s + duration_s;
+  if (kind == ProfileKind::Rotation) {
+    if (t < start_s || (t == start_s && side == Side::Before)) return -1;
+    return 0;
+  }
+  if (t < start_s || (t == start_s && side == Side::Before)) return -1;
+  if (t > end || (t == end && side == Side::After)) return 1;
+  return 0;
+}
+
+void Profile::validate(const std::string& what) const {
+  auto fail = [&](const std::string& msg) { throw InputError(what + ": " + msg); };
+  if (!std::isfinite(value0) || !std::isfinite(value1) || !std::isfinite(start_s) ||
+      !std::isfinite(duration_s) || !std::isfinite(rate_per_s))
+    fail("every profile value must be finite");
+  if (start_s < 0) {
+    std::ostringstream os;
+    os << "maneuver start " << start_s / 60.0 << " min is before the run starts (allowed: >= 0)";
+    fail(os.str());
+  }
+  if ((kind == ProfileKind::Sinusoidal || kind == ProfileKind::ConstantRate) && !(duration_s > 0)) {
+    std::ostringstream os;
+    os << "maneuver duration " << duration_s / 60.0
+       << " min: the profile ends before it starts (allowed: > 0)";
+    fail(os.str());
+  }
+}
+
+std::vector<double> Profile::breakPoints() const {
+  switch (kind) {
+    case ProfileKind::Constant:
+      return {};
+    case ProfileKind::Rotation:
+      return {start_s};
+    case ProfileKind::Sinusoidal:
+    case ProfileKind::ConstantRate:
+      return {start_s, start_s + duration_s};
+  }
+  return {};
+}
+
+double Profile::maxValue(double t_end_s) const {
+  const double end = std::max(t_end_s, 0.0);
+  if (kind == ProfileKind::Rotation) return std::max(value0, value(end));
+  return std::max(value0, value1);
+}
+
+double Profile::minValue(double t_end_s) const {
+  const double end = std::max(t_end_s, 0.0);
+  if (kind == ProfileKind::Rotation) return std::min(value0, value(end));
+  return std::min(value0, value1);
+}
+
+}  // namespace dsdsa::model

@@ -1,0 +1,111 @@
+#pragma once
+// Maneuver profiles of a scalar quantity in time (MODEL.md section 4).
+// SI inside: time in seconds from the start of the run, value in radians or metres.
+// Evaluated over any scalar type (double, dual numbers, AD jets) so that the
+// equations of motion can differentiate through them.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "dsdsa_error.hpp"
+
+namespace dsdsa::model {
+
+/// At a break point (a jump in the rate), which one-sided limit to take.
+enum class Side { Before, After };
+
+enum class ProfileKind {
+  Constant,      ///< value0 for all time (held, or a failed maneuver)
+  Sinusoidal,    ///< value0 + (value1 - value0)(tau - sin(2 pi tau)/(2 pi)), tau in [0, 1]
+  ConstantRate,  ///< straight line from value0 to value1 over [start, start + duration]
+  Rotation,      ///< value0 + rate (t - start) for t >= start, no end (sun tracking)
+};
+
+/// A profile of one prescribed quantity. Immutable plain data.
+struct Profile {
+  ProfileKind kind = ProfileKind::Constant;
+  double value0 = 0.0;      ///< value before the maneuver [rad or m]
+  double value1 = 0.0;      ///< value after the maneuver (Sinusoidal, ConstantRate)
+  double start_s = 0.0;     ///< maneuver start [s]
+  double duration_s = 0.0;  ///< maneuver duration [s] (Sinusoidal, ConstantRate)
+  double rate_per_s = 0.0;  ///< rate [rad/s or m/s] (Rotation)
+
+  static Profile constant(double v) { return Profile{ProfileKind::Constant, v, v, 0, 0, 0}; }
+  static Profile sinusoidal(double v0, double v1, double start_s, double duration_s) {
+    return Profile{ProfileKind::Sinusoidal, v0, v1, start_s, duration_s, 0};
+  }
+  static Profile constantRate(double v0, double v1, double start_s, double duration_s) {
+    return Profile{ProfileKind::ConstantRate, v0, v1, start_s, duration_s, 0};
+  }
+  static Profile rotation(double v0, double rate_per_s, double start_s) {
+    return Profile{ProfileKind::Rotation, v0, v0, start_s, 0, rate_per_s};
+  }
+
+  /// Throws InputError naming `what` when the profile is inconsistent.
+  void validate(const std::string& what) const;
+  /// Times [s] at which the rate may jump (where generalized momenta are carried over).
+  std::vector<double> breakPoints() const;
+  /// Largest and smallest value the profile takes over [0, t_end] (for range checks).
+  double maxValue(double t_end_s) const;
+  double minValue(double t_end_s) const;
+  bool isConstant() const { return kind == ProfileKind::Constant; }
+
+  /// Value at time t [s].
+  template <class S>
+  S value(const S& t, Side side = Side::After) const;
+  /// d value / dt at time t [per s].
+  template <class S>
+  S rate(const S& t, Side side = Side::After) const;
+
+ private:
+  /// Where t lies: -1 before the maneuver, 0 during, +1 after (one-sided at the ends).
+  int phase(double t, Side side) const;
+};
+
+double scalarValue(double x);
+
+template <class S>
+S Profile::value(const S& t, Side side) const {
+  using std::sin;
+  const double kTwoPi = 2.0 * M_PI;
+  switch (kind) {
+    case ProfileKind::Constant:
+      return S(value0);
+    case ProfileKind::Rotation:
+      if (phase(scalarValue(t), side) < 0) return S(value0);
+      return S(value0) + (t - start_s) * rate_per_s;
+    case ProfileKind::Sinusoidal:
+    case ProfileKind::ConstantRate: {
+      const int p = phase(scalarValue(t), side);
+      if (p < 0) return S(value0);
+      if (p > 0) return S(value1);
+      const S tau = (t - start_s) / duration_s;
+      const S shape = kind == ProfileKind::Sinusoidal ? S(tau - sin(kTwoPi * tau) / kTwoPi) : tau;
+      return S(value0) + shape * (value1 - value0);
+    }
+  }
+  return S(value0);
+}
+
+template <class S>
+S Profile::rate(const S& t, Side side) const {
+  using std::cos;
+  const double kTwoPi = 2.0 * M_PI;
+  switch (kind) {
+    case ProfileKind::Constant:
+      return S(0.0);
+    case ProfileKind::Rotation:
+      return phase(scalarValue(t), side) < 0 ? S(0.0) : S(rate_per_s);
+    case ProfileKind::Sinusoidal:
+    case ProfileKind::ConstantRate: {
+      if (phase(scalarValue(t), side) != 0) return S(0.0);
+      const double slope = (value1 - value0) / duration_s;
+      if (kind == ProfileKind::ConstantRate) return S(slope);
+      const S tau = (t - start_s) / duration_s;
+      return (1.0 - cos(kTwoPi * tau)) * slope;
+    }
+  }
+  return S(0.0);
+}
+
+}  // namespace dsdsa::model

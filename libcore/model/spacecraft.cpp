@@ -1,0 +1,73 @@
+#include "model/spacecraft.hpp"
+
+#include <algorithm>
+
+#include "model/appendage_tables.hpp"
+
+namespace dsdsa::model {
+
+Spacecraft::Spacecraft(SpacecraftDescription description) : d_(std::move(description)) {
+  validate(d_);
+  layout_.names = {"yaw", "roll", "pitch"};
+  int next = 3;
+  const char* axis_name[3] = {"x", "y", "z"};
+  for (size_t i = 0; i < d_.appendages.size(); ++i) {
+    AppendageCoordinates c;
+    for (int k = 0; k < 3; ++k)
+      if (d_.appendages[i].slew[k].mode == AxisMode::Free) {
+        c.slew_index[k] = next++;
+        layout_.names.push_back("alpha" + std::to_string(i + 1) + "_" + axis_name[k]);
+      }
+    layout_.appendages.push_back(c);
+  }
+  for (size_t i = 0; i < d_.appendages.size(); ++i) {
+    tables_.push_back(buildAppendageTables(d_.appendages[i]));
+    AppendageCoordinates& c = layout_.appendages[i];
+    c.modal_offset = next;
+    c.modal_count = static_cast<int>(tables_.back().mode_names.size());
+    next += c.modal_count;
+    for (const std::string& m : tables_.back().mode_names)
+      layout_.names.push_back("u" + std::to_string(i + 1) + "_" + m);
+  }
+  layout_.size = next;
+}
+
+Spacecraft::~Spacecraft() = default;
+Spacecraft::Spacecraft(const Spacecraft&) = default;
+Spacecraft& Spacecraft::operator=(const Spacecraft&) = default;
+Spacecraft::Spacecraft(Spacecraft&&) noexcept = default;
+Spacecraft& Spacecraft::operator=(Spacecraft&&) noexcept = default;
+
+const AppendageTables& Spacecraft::tables(size_t i) const { return tables_.at(i); }
+
+double Spacecraft::totalMass_kg() const {
+  double m = d_.body.mass_kg;
+  for (const Appendage& a : d_.appendages) m += a.mass_kg;
+  return m;
+}
+
+double Spacecraft::meanMotion() const { return 2.0 * M_PI / d_.orbit.period_s; }
+
+std::vector<double> Spacecraft::breakPoints() const {
+  std::vector<double> t;
+  for (const Appendage& a : d_.appendages) {
+    for (double b : a.length.breakPoints()) t.push_back(b);
+    for (const SlewAxis& s : a.slew)
+      if (s.mode == AxisMode::Prescribed)
+        for (double b : s.profile.breakPoints()) t.push_back(b);
+  }
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end()), t.end());
+  return t;
+}
+
+bool Spacecraft::hasPrescribedMotion() const {
+  for (const Appendage& a : d_.appendages) {
+    if (!a.length.isConstant()) return true;
+    for (const SlewAxis& s : a.slew)
+      if (s.mode == AxisMode::Prescribed && !s.profile.isConstant()) return true;
+  }
+  return false;
+}
+
+}  // namespace dsdsa::model

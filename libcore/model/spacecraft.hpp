@@ -1,0 +1,139 @@
+#pragma once
+// The spacecraft as plain, immutable data (MODEL.md sections 1 to 4).
+// SI inside: kg, m, s, rad. Degrees and minutes only at the I/O edge.
+#include <Eigen/Dense>
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/profile.hpp"
+
+namespace dsdsa::model {
+
+/// Rigid central body; principal axes are the body frame o0-x0y0z0.
+struct CentralBody {
+  double mass_kg = 0.0;
+  Eigen::Vector3d J_body_kgm2 = Eigen::Vector3d::Zero();  ///< J01, J02, J03 about x0, y0, z0
+  double length_m = 0.0;                                   ///< size (informational)
+  /// A_s: reference orientation (orbital -> body components); libration angles are
+  /// measured from it, A = A_s A_B(yaw, roll, pitch) (MODEL.md section 1 [choice]).
+  Eigen::Matrix3d reference_orientation = Eigen::Matrix3d::Identity();
+};
+
+enum class AppendageKind { Beam, Plate };
+/// Plate planform: a rectangle, or a square hinged at a corner with its diagonal along
+/// z_i (the diamond of Section 6.5; full width at mid-length).
+enum class Planform { Rectangle, Diamond };
+/// A slew axis is held at a constant angle, follows a prescribed profile, or is free
+/// (a generalized coordinate).
+enum class AxisMode { Held, Prescribed, Free };
+
+struct SlewAxis {
+  AxisMode mode = AxisMode::Held;
+  Profile profile = Profile::constant(0.0);  ///< angle [rad]; Held/Free use value0 only
+};
+
+/// One plate mode phi_j(z/l) psi_k(eta): j >= 1 cantilever along the length, k >= 0
+/// free-free across the width (0: uniform, 1: linear, 2..: elastic).
+struct PlateMode {
+  int j = 1;
+  int k = 0;
+};
+
+struct Appendage {
+  std::string name;
+  AppendageKind kind = AppendageKind::Beam;
+  double mass_kg = 0.0;    ///< whole appendage, stowed and deployed [kg]
+  double length_m = 0.0;   ///< full (fully deployed) length [m]
+  double width_m = 0.0;    ///< plate: full width 2d (at its widest) [m]
+  Planform planform = Planform::Rectangle;
+  double ei_x_nm2 = 0.0;   ///< beam: bending rigidity for deflection along x_i [N m^2]
+  double ei_y_nm2 = 0.0;   ///< beam: bending rigidity for deflection along y_i [N m^2]
+  double d_nm = 0.0;       ///< plate: flexural rigidity D [N m]
+  double poisson = 0.3;    ///< plate: Poisson's ratio
+  Eigen::Vector3d hinge_body_m = Eigen::Vector3d::Zero();  ///< L_i in the body frame
+  /// C_i0: nominal appendage frame -> body frame components (r_B = C_i0 r_i).
+  Eigen::Matrix3d nominal_orientation = Eigen::Matrix3d::Identity();
+  int modes_x = 0;  ///< beam: cantilever modes 1..modes_x along x_i
+  int modes_y = 0;  ///< beam: cantilever modes 1..modes_y along y_i
+  std::vector<PlateMode> plate_modes;  ///< plate: deflection along x_i
+  std::array<SlewAxis, 3> slew;        ///< alpha_1..3 about x_i, y_i, z_i (Bryant x-y-z)
+  Profile length = Profile::constant(0.0);  ///< deployed length l(t) [m]
+};
+
+struct Orbit {
+  double eccentricity = 0.0;
+  double period_s = 5400.0;
+  double initial_true_anomaly_rad = 0.0;
+};
+
+/// Generalized forces [N m for angles, N for modal coordinates] at physical time, the
+/// thesis' GENFOR hook: (theta, q, dq/dtheta) -> Q.
+using GeneralizedForce =
+    std::function<Eigen::VectorXd(double theta, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)>;
+
+struct SpacecraftDescription {
+  CentralBody body;
+  std::vector<Appendage> appendages;
+  Orbit orbit;
+  bool gravity_gradient = true;
+  GeneralizedForce generalized_force;  ///< empty: Q = 0
+};
+
+}  // namespace dsdsa::model
+
+namespace dsdsa::model {
+
+struct AppendageTables;
+
+/// Where each appendage's coordinates sit in q = [yaw roll pitch | free alphas | modes].
+struct AppendageCoordinates {
+  std::array<int, 3> slew_index{-1, -1, -1};  ///< index in q of free alpha_1..3, -1 if not free
+  int modal_offset = 0;
+  int modal_count = 0;
+};
+
+struct CoordinateLayout {
+  int size = 3;
+  std::vector<std::string> names;  ///< "yaw", "roll", "pitch", "alpha1_z", "u1_x1", ...
+  std::vector<AppendageCoordinates> appendages;
+};
+
+/// A validated spacecraft: the description plus what is derived from it once (the
+/// coordinate layout and the quadrature tables). Immutable; shareable between threads.
+class Spacecraft {
+ public:
+  /// Validates every quantity; throws InputError naming the offending one and its range.
+  explicit Spacecraft(SpacecraftDescription description);
+  ~Spacecraft();
+  Spacecraft(const Spacecraft&);
+  Spacecraft& operator=(const Spacecraft&);
+  Spacecraft(Spacecraft&&) noexcept;
+  Spacecraft& operator=(Spacecraft&&) noexcept;
+
+  const SpacecraftDescription& description() const { return d_; }
+  const CentralBody& body() const { return d_.body; }
+  const std::vector<Appendage>& appendages() const { return d_.appendages; }
+  const Orbit& orbit() const { return d_.orbit; }
+  const CoordinateLayout& layout() const { return layout_; }
+  const AppendageTables& tables(size_t i) const;
+  int dof() const { return layout_.size; }
+  double totalMass_kg() const;
+  /// Mean motion n = 2 pi / period [rad/s].
+  double meanMotion() const;
+  /// Times [s from start] at which some prescribed rate may jump, sorted, unique.
+  std::vector<double> breakPoints() const;
+  /// True when no quantity is prescribed to change in time.
+  bool hasPrescribedMotion() const;
+
+ private:
+  SpacecraftDescription d_;
+  CoordinateLayout layout_;
+  std::vector<AppendageTables> tables_;
+};
+
+/// Throws InputError for the first nonphysical or inconsistent input found.
+void validate(const SpacecraftDescription& d);
+
+}  // namespace dsdsa::model
