@@ -1,0 +1,51 @@
+#pragma once
+// The spacecraft file (TOML, toml++): central body, orbit, appendages, maneuvers,
+// initial conditions and run settings, with units in the key names (degrees and
+// minutes at this edge only). Documented in docs/spacecraft-file.md.
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dynamics/equations.hpp"
+#include "model/spacecraft.hpp"
+
+namespace dsdsa::io {
+
+/// Run settings a file may carry; command-line options override them.
+struct RunSettings {
+  double theta_end_deg = 360.0;   ///< integrate to theta0 + this
+  double step_deg = 1.0;          ///< output sample spacing
+  double rtol = 1e-10;
+  double atol = 1e-12;
+  std::string method = "dopri5";  ///< dopri5 | rkf78
+  double angle_limit_deg = 0.0;   ///< stop when a libration angle exceeds this (0: none)
+};
+
+struct SpacecraftFile {
+  model::SpacecraftDescription description;  ///< not yet validated (model::Spacecraft does that)
+  RunSettings run;
+  /// Initial coordinates and rates by coordinate name of model::CoordinateLayout
+  /// ("yaw", "roll", "pitch", "alpha1_z", "u1_x1"), SI: rad, m, and per rad of theta.
+  std::map<std::string, double> initial_q;
+  std::map<std::string, double> initial_qd;
+  std::string source;        ///< path, or "-" for stdin
+  std::string content_hash;  ///< FNV-1a 64 of the file text, hex
+  std::string title;         ///< optional case title (thesis figure)
+};
+
+/// Parses TOML text. `overrides` are "dotted.key=value" (TOML value syntax) applied to
+/// the document before it is interpreted. Throws InputError: "source:line:column: ..."
+/// for syntax errors; the key and what was expected for an unknown key (with the nearest
+/// valid key suggested), a missing key, a wrong type or a nonphysical value.
+SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& source,
+                                   const std::vector<std::string>& overrides = {});
+/// Reads a path ("-": stdin) and parses it.
+SpacecraftFile loadSpacecraftFile(const std::string& path,
+                                  const std::vector<std::string>& overrides = {});
+
+/// The initial state in the spacecraft's coordinates; InputError for a name the layout
+/// does not have.
+dynamics::State initialState(const model::Spacecraft& sc, const SpacecraftFile& f);
+
+}  // namespace dsdsa::io
