@@ -7,49 +7,41 @@
 
 namespace dsdsa::dynamics {
 
-/// Mass-weighted sums of the material points: the system centre of mass from o0 and
-/// its velocity (both body frame), and the total mass.
+/// Mass-weighted sums over the material points, accumulated as the kinematics visits
+/// them: sum m |w|^2, sum m (|r|^2 - 3 (e_R . r)^2), sum m r, sum m w (body frame).
 template <class S>
-struct MassSums {
-  double total_mass = 0.0;
-  V3<S> cm_pos, cm_vel;
+struct EnergySums {
+  V3<S> e_R;  ///< local vertical in the body frame
+  S kinetic{0.0}, gravity{0.0};
+  V3<S> m_pos, m_vel;
+  void frame(const SystemSample<S>& s) { e_R = s.A.col(0); }
+  void point(const S& m, const V3<S>& pos, const V3<S>& vel) {
+    const S ep = dot(e_R, pos);
+    kinetic += m * dot(vel, vel);
+    gravity += m * (dot(pos, pos) - 3.0 * (ep * ep));
+    m_pos += m * pos;
+    m_vel += m * vel;
+  }
 };
 
+/// Ttilde = 2 T / theta_dot^2 about the system centre of mass (Koenig):
+/// omega^T J0 omega + sum m |w|^2 - M |w_cm|^2.
 template <class S>
-MassSums<S> massSums(const model::Spacecraft& sc, const SystemSample<S>& s) {
-  MassSums<S> m;
-  m.total_mass = sc.totalMass_kg();
-  for (const MassPoint<S>& p : s.points) {
-    m.cm_pos += p.mass * p.pos;
-    m.cm_vel += p.mass * p.vel;
-  }
-  m.cm_pos = scale(1.0 / m.total_mass, m.cm_pos);
-  m.cm_vel = scale(1.0 / m.total_mass, m.cm_vel);
-  return m;
-}
-
-/// Ttilde = 2 T / theta_dot^2 about the system centre of mass (Koenig).
-template <class S>
-S kineticTilde(const model::Spacecraft& sc, const SystemSample<S>& s, const MassSums<S>& ms) {
+S kineticTilde(const model::Spacecraft& sc, const SystemSample<S>& s, const EnergySums<S>& sums) {
   const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
-  S t = J0[0] * (s.omega.x * s.omega.x) + J0[1] * (s.omega.y * s.omega.y) + J0[2] * (s.omega.z * s.omega.z);
-  for (const MassPoint<S>& p : s.points) t += p.mass * dot(p.vel, p.vel);
-  return t - ms.total_mass * dot(ms.cm_vel, ms.cm_vel);
+  const S t = J0[0] * (s.omega.x * s.omega.x) + J0[1] * (s.omega.y * s.omega.y) + J0[2] * (s.omega.z * s.omega.z);
+  return t + sums.kinetic - dot(sums.m_vel, sums.m_vel) / sc.totalMass_kg();
 }
 
 /// 3 e_R^T J e_R - tr J for the inertia tensor J of the deformed system about its
 /// instantaneous centre of mass, e_R the local vertical (MacCullagh, MODEL.md section 3).
 template <class S>
-S gravityShape(const model::Spacecraft& sc, const SystemSample<S>& s, const MassSums<S>& ms) {
+S gravityShape(const model::Spacecraft& sc, const EnergySums<S>& sums) {
   const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
-  const V3<S> e = s.A.col(0);
-  S g = 3.0 * (J0[0] * (e.x * e.x) + J0[1] * (e.y * e.y) + J0[2] * (e.z * e.z)) - (J0[0] + J0[1] + J0[2]);
-  for (const MassPoint<S>& p : s.points) {
-    const S ep = dot(e, p.pos);
-    g += p.mass * (dot(p.pos, p.pos) - 3.0 * (ep * ep));
-  }
-  const S ec = dot(e, ms.cm_pos);
-  return g - ms.total_mass * (dot(ms.cm_pos, ms.cm_pos) - 3.0 * (ec * ec));
+  const V3<S>& e = sums.e_R;
+  const S g = 3.0 * (J0[0] * (e.x * e.x) + J0[1] * (e.y * e.y) + J0[2] * (e.z * e.z)) - (J0[0] + J0[1] + J0[2]);
+  const S ec = dot(e, sums.m_pos);
+  return g + sums.gravity - (dot(sums.m_pos, sums.m_pos) - 3.0 * (ec * ec)) / sc.totalMass_kg();
 }
 
 /// V_g / (n^2 nu) = 1/2 (1 + e cos theta) / (1 - e^2)^(3/2) (3 J_RR - tr J), using
@@ -61,20 +53,23 @@ S gravityTerm(const model::Spacecraft& sc, const S& theta, const S& shape) {
   return 0.5 * (1.0 + e * cos(theta)) / std::pow(1.0 - e * e, 1.5) * shape;
 }
 
-/// The normalised Lagrangian (see the top of this file) at (q, q', theta).
+/// The normalised Lagrangian (see the top of this file) from a sample and its sums.
 template <class S>
-S lagrangian(const model::Spacecraft& sc, const SystemSample<S>& s, const S& theta) {
-  const MassSums<S> ms = massSums(sc, s);
+S lagrangian(const model::Spacecraft& sc, const SystemSample<S>& s, const EnergySums<S>& sums,
+             const S& theta) {
   const double n = sc.meanMotion();
-  S L = 0.5 * s.nu * kineticTilde(sc, s, ms) - s.strain_energy / (n * n * s.nu);
-  if (sc.description().gravity_gradient) L -= gravityTerm(sc, theta, gravityShape(sc, s, ms));
+  S L = 0.5 * s.nu * kineticTilde(sc, s, sums) - s.strain_energy / (n * n * s.nu);
+  if (sc.description().gravity_gradient) L -= gravityTerm(sc, theta, gravityShape(sc, sums));
   return L;
 }
 
+/// The normalised Lagrangian at (q, q', theta).
 template <class S>
 S lagrangian(const model::Spacecraft& sc, const std::vector<S>& q, const std::vector<S>& qd,
-             const S& theta, model::Side side = model::Side::After) {
-  return lagrangian(sc, sampleSystem(sc, q, qd, theta, side), theta);
+             const S& theta, model::Regime regime = {}) {
+  EnergySums<S> sums;
+  const SystemSample<S> s = sampleSystem(sc, q, qd, theta, regime, sums);
+  return lagrangian(sc, s, sums, theta);
 }
 
 }  // namespace dsdsa::dynamics

@@ -21,25 +21,30 @@ struct Equations {
   double lagrangian = 0.0;   ///< normalised L [kg m^2]
 };
 
-/// M, f, the momenta and L at a state. `side` picks the one-sided limit of prescribed
-/// rates at a break point. Throws EvaluationError at the Bryant singularity.
+/// M, f, the momenta and L at a state. `regime` picks the piece of piecewise prescribed
+/// profiles (default: the piece containing the state's time; see model::Regime). Throws EvaluationError at the Bryant singularity.
 Equations equationsOfMotion(const model::Spacecraft& sc, const State& s,
-                            model::Side side = model::Side::After);
+                            model::Regime regime = {});
 
 /// q'' = M^-1 f.
 Eigen::VectorXd accelerations(const model::Spacecraft& sc, const State& s,
-                              model::Side side = model::Side::After);
+                              model::Regime regime = {});
 
 /// The Lagrangian in double precision (the second route for tests).
 double lagrangianValue(const model::Spacecraft& sc, const State& s,
-                       model::Side side = model::Side::After);
+                       model::Regime regime = {});
 
 /// Jacobi integral H = q' . dL/dq' - L = T2 - T0 + V (normalised; constant in a circular
 /// orbit with nothing prescribed and Q = 0).
 double jacobiIntegral(const model::Spacecraft& sc, const State& s);
 
 /// Rates just after a break point at which a prescribed rate jumps: the generalized
-/// momenta of the free coordinates are continuous (MODEL.md section 1).
-Eigen::VectorXd ratesAfterJump(const model::Spacecraft& sc, const State& before);
+/// momenta of the free coordinates are continuous (MODEL.md section 1). `before` and
+/// `after` name the regimes (times [s] inside the segments) on either side.
+Eigen::VectorXd ratesAfterJump(const model::Spacecraft& sc, const State& at_break,
+                               model::Regime before, model::Regime after);
+
+/// Time since the start of the run [s] at true anomaly theta.
+double runTime_s(const model::Spacecraft& sc, double theta);
 
 }  // namespace dsdsa::dynamics

@@ -58,9 +58,12 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
                             const std::function<void(const State&)>& on_sample) {
   const int n = sc.dof();
   IntegrationResult res;
+  // Each segment between break points evaluates the profiles' pieces of its own interior
+  // (model::Regime), so a step that overshoots the segment end continues smoothly.
+  model::Regime regime;
   auto rhs = [&](const Vec& x, Vec& dxdt, double theta) {
     const State s = toState(x, theta, n);
-    const Eigen::VectorXd qdd = accelerations(sc, s);
+    const Eigen::VectorXd qdd = accelerations(sc, s, regime);
     ++res.rhs_evaluations;
     dxdt.resize(2 * n);
     for (int i = 0; i < n; ++i) {
@@ -101,6 +104,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   try {
     for (size_t j = 0; j + 1 < bounds.size(); ++j) {
       const double a = bounds[j], b = bounds[j + 1];
+      regime = model::Regime::of(runTime_s(sc, 0.5 * (a + b)));
       std::vector<double> times{a};
       std::vector<char> emit{static_cast<char>(next < samples.size() && samples[next] == a)};
       if (emit[0]) ++next;
@@ -126,7 +130,8 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
         odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
       }
       if (j + 2 < bounds.size()) {  // crossing a break point
-        const Eigen::VectorXd qd_after = ratesAfterJump(sc, toState(x, b, n));
+        const model::Regime next = model::Regime::of(runTime_s(sc, 0.5 * (b + bounds[j + 2])));
+        const Eigen::VectorXd qd_after = ratesAfterJump(sc, toState(x, b, n), regime, next);
         for (int i = 0; i < n; ++i) x[n + i] = qd_after[i];
       }
     }

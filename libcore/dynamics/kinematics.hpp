@@ -25,12 +25,13 @@ struct MassPoint {
   V3<S> vel;   ///< inertial velocity relative to o0 / theta_dot [m/rad], body frame
 };
 
-/// The spacecraft at one (q, q', theta): what the energies are made of.
+/// The spacecraft at one (q, q', theta): what the energies are made of, but for the
+/// material points, which go to a visitor as they are computed (no storage on the
+/// right-hand-side path).
 template <class S>
 struct SystemSample {
   M3<S> A;                 ///< orbital -> body components (A = A_s A_B, eq. 2.1)
   V3<S> omega;             ///< inertial angular velocity of the body / theta_dot, body frame
-  std::vector<MassPoint<S>> points;  ///< appendage material: stowed and deployed
   S strain_energy{0.0};    ///< [J]
   S nu{1.0};               ///< theta_dot / n
   S time_s{0.0};           ///< time since the start of the run [s]
@@ -70,7 +71,7 @@ S runTime(const model::Spacecraft& sc, const S& theta) {
 template <class S>
 AppendageMotion<S> appendageMotion(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
                                    const std::vector<S>& qd, const S& t, const S& dt_dtheta,
-                                   model::Side side) {
+                                   model::Regime regime) {
   const model::Appendage& a = sc.appendages()[i];
   const model::AppendageCoordinates& c = sc.layout().appendages[i];
   AppendageMotion<S> m;
@@ -80,15 +81,15 @@ AppendageMotion<S> appendageMotion(const model::Spacecraft& sc, size_t i, const 
       m.alpha[k] = q[c.slew_index[k]];
       m.alpha_rate[k] = qd[c.slew_index[k]];
     } else if (ax.mode == model::AxisMode::Prescribed) {
-      m.alpha[k] = ax.profile.value(t, side);
-      m.alpha_rate[k] = ax.profile.rate(t, side) * dt_dtheta;
+      m.alpha[k] = ax.profile.value(t, regime);
+      m.alpha_rate[k] = ax.profile.rate(t, regime) * dt_dtheta;
     } else {
       m.alpha[k] = S(ax.profile.value0);
       m.alpha_rate[k] = S(0.0);
     }
   }
-  m.length = a.length.value(t, side);
-  m.length_rate = a.length.rate(t, side) * dt_dtheta;
+  m.length = a.length.value(t, regime);
+  m.length_rate = a.length.rate(t, regime) * dt_dtheta;
   return m;
 }
 
@@ -97,10 +98,12 @@ AppendageMotion<S> appendageMotion(const model::Spacecraft& sc, size_t i, const 
 void checkRegular(double roll_rad, const double* q, const double* qd, int n);
 
 /// The kinematics of every material point at (q, q', theta) (MODEL.md section 3).
-template <class S>
+/// `visit.frame(sample)` is called once A and omega are known, then
+/// `visit.point(mass, pos, vel)` for every material point (stowed and deployed).
+template <class S, class Visitor>
 SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& q,
-                             const std::vector<S>& qd, const S& theta,
-                             model::Side side = model::Side::After) {
+                             const std::vector<S>& qd, const S& theta, model::Regime regime,
+                             Visitor& visit) {
   using std::cos;
   const model::Orbit& o = sc.orbit();
   SystemSample<S> out;
@@ -112,12 +115,13 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
   const M3<S> As = toScalar<S>(sc.body().reference_orientation);
   out.A = As * bryantMatrix(q[0], q[1], q[2]);
   out.omega = As * bryantRate(q[1], q[2], qd[0], qd[1], qd[2]) + out.A.col(2);
+  visit.frame(out);
 
   for (size_t i = 0; i < sc.appendages().size(); ++i) {
     const model::Appendage& a = sc.appendages()[i];
     const model::AppendageTables& tab = sc.tables(i);
     const model::AppendageCoordinates& coords = sc.layout().appendages[i];
-    const AppendageMotion<S> mo = appendageMotion(sc, i, q, qd, out.time_s, dt_dtheta, side);
+    const AppendageMotion<S> mo = appendageMotion(sc, i, q, qd, out.time_s, dt_dtheta, regime);
 
     // Slewed appendage frame: r_B = C r_i, C = C_i0 S(alpha)^T; its angular velocity
     // relative to the body, in appendage components.
@@ -130,7 +134,7 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
     auto addPoint = [&](const S& mass, const V3<S>& r, const V3<S>& r_rate) {
       const V3<S> pos = hinge + C * r;
       const V3<S> vel = cross(out.omega, pos) + C * (cross(w_rel, r) + r_rate);
-      out.points.push_back({mass, pos, vel});
+      visit.point(mass, pos, vel);
     };
 
     const S linear_density = S(a.mass_kg / a.length_m);
@@ -172,5 +176,13 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
   }
   return out;
 }
+
+/// A visitor that keeps the points (for the double-precision properties).
+template <class S>
+struct PointCollector {
+  std::vector<MassPoint<S>> points;
+  void frame(const SystemSample<S>&) {}
+  void point(const S& m, const V3<S>& pos, const V3<S>& vel) { points.push_back({m, pos, vel}); }
+};
 
 }  // namespace dsdsa::dynamics

@@ -5,45 +5,60 @@
 namespace dsdsa::dynamics {
 namespace {
 
-SystemSample<double> sample(const model::Spacecraft& sc, const State& s) {
+/// The sample and its material points, in double precision.
+struct Sampled {
+  SystemSample<double> sample;
+  std::vector<MassPoint<double>> points;
+  Eigen::Vector3d cm_pos = Eigen::Vector3d::Zero(), cm_vel = Eigen::Vector3d::Zero();
+};
+
+Eigen::Vector3d eig(const V3<double>& v) { return {v.x, v.y, v.z}; }
+
+Sampled sample(const model::Spacecraft& sc, const State& s) {
   checkRegular(s.q[1], s.q.data(), s.qd.data(), sc.dof());
   std::vector<double> q(s.q.data(), s.q.data() + s.q.size());
   std::vector<double> qd(s.qd.data(), s.qd.data() + s.qd.size());
-  return sampleSystem(sc, q, qd, s.theta);
+  PointCollector<double> collect;
+  Sampled out;
+  out.sample = sampleSystem(sc, q, qd, s.theta, model::Regime{}, collect);
+  out.points = std::move(collect.points);
+  for (const MassPoint<double>& p : out.points) {
+    out.cm_pos += p.mass * eig(p.pos);
+    out.cm_vel += p.mass * eig(p.vel);
+  }
+  out.cm_pos /= sc.totalMass_kg();
+  out.cm_vel /= sc.totalMass_kg();
+  return out;
 }
-
-Eigen::Vector3d eig(const V3<double>& v) { return {v.x, v.y, v.z}; }
 
 }  // namespace
 
 Eigen::Vector3d centerOfMass_body(const model::Spacecraft& sc, const State& s) {
-  return eig(massSums(sc, sample(sc, s)).cm_pos);
+  return sample(sc, s).cm_pos;
 }
 
 Eigen::Matrix3d systemInertia_body(const model::Spacecraft& sc, const State& s) {
-  const SystemSample<double> smp = sample(sc, s);
-  const MassSums<double> ms = massSums(sc, smp);
+  const Sampled smp = sample(sc, s);
   Eigen::Matrix3d J = sc.body().J_body_kgm2.asDiagonal();
   auto add = [&J](double m, const Eigen::Vector3d& r) {
     J += m * (r.squaredNorm() * Eigen::Matrix3d::Identity() - r * r.transpose());
   };
   for (const MassPoint<double>& p : smp.points) add(p.mass, eig(p.pos));
-  add(-ms.total_mass, eig(ms.cm_pos));
+  add(-sc.totalMass_kg(), smp.cm_pos);
   return J;
 }
 
 Eigen::Vector3d angularMomentum_inertial(const model::Spacecraft& sc, const State& s) {
-  const SystemSample<double> smp = sample(sc, s);
-  const MassSums<double> ms = massSums(sc, smp);
-  const Eigen::Vector3d omega = eig(smp.omega);
+  const Sampled smp = sample(sc, s);
+  const Eigen::Vector3d omega = eig(smp.sample.omega);
   Eigen::Vector3d h = sc.body().J_body_kgm2.cwiseProduct(omega);
-  h += sc.body().mass_kg * eig(ms.cm_pos).cross(eig(ms.cm_vel));  // the body mass at o0
+  h += sc.body().mass_kg * smp.cm_pos.cross(smp.cm_vel);  // the body mass at o0
   for (const MassPoint<double>& p : smp.points)
-    h += p.mass * (eig(p.pos) - eig(ms.cm_pos)).cross(eig(p.vel) - eig(ms.cm_vel));
-  h *= sc.meanMotion() * smp.nu;  // rates per radian -> per second
+    h += p.mass * (eig(p.pos) - smp.cm_pos).cross(eig(p.vel) - smp.cm_vel);
+  h *= sc.meanMotion() * smp.sample.nu;  // rates per radian -> per second
   Eigen::Matrix3d A;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) A(r, c) = smp.A(r, c);
+    for (int c = 0; c < 3; ++c) A(r, c) = smp.sample.A(r, c);
   const Eigen::Vector3d h_orbital = A.transpose() * h;
   return Eigen::AngleAxisd(s.theta, Eigen::Vector3d::UnitZ()) * h_orbital;
 }

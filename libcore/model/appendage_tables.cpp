@@ -37,17 +37,22 @@ AppendageTables buildAppendageTables(const Appendage& a) {
   AppendageTables t;
   const std::vector<ModeSpec> specs = modeSpecs(a);
   const int n_modes = static_cast<int>(specs.size());
-  int max_j = 1, max_k = 1;
-  for (const ModeSpec& s : specs) {
-    max_j = std::max(max_j, s.j);
-    max_k = std::max(max_k, s.k + 1);
-  }
+  int max_j = 1;
+  for (const ModeSpec& s : specs) max_j = std::max(max_j, s.j);
   const bool plate = a.kind == AppendageKind::Plate;
   const double d_max = plate ? 0.5 * a.width_m : 0.0;
   const modes::QuadratureRule along = modes::gaussLegendre(modes::quadratureOrderFor(max_j));
+  // Across the width the integrands are polynomials in y of degree 2 (mass, y, y^2) for
+  // the uniform shape (k = 0) and degree 4 with the linear one (k = 1): 2 and 3 Gauss
+  // points are exact. Elastic free-free shapes (k >= 2) need the full order.
+  int across_order = 1;
+  if (plate) {
+    int k_max = 0;
+    for (const ModeSpec& s : specs) k_max = std::max(k_max, s.k);
+    across_order = k_max == 0 ? 2 : (k_max == 1 ? 3 : modes::quadratureOrderFor(k_max));
+  }
   const modes::QuadratureRule across =
-      plate ? modes::gaussLegendre(std::max(4, modes::quadratureOrderFor(max_k)))
-            : modes::QuadratureRule{{0.5}, {1.0}};
+      plate ? modes::gaussLegendre(across_order) : modes::QuadratureRule{{0.5}, {1.0}};
 
   // The diamond has a kink at mid-length: integrate each half with its own rule.
   std::vector<std::pair<double, double>> xi_nodes;  // (xi, weight)

@@ -7,14 +7,9 @@ namespace dsdsa::model {
 
 double scalarValue(double x) { return x; }
 
-int Profile::phase(double t, Side side) const {
-  const double end = start_s + duration_s;
-  if (kind == ProfileKind::Rotation) {
-    if (t < start_s || (t == start_s && side == Side::Before)) return -1;
-    return 0;
-  }
-  if (t < start_s || (t == start_s && side == Side::Before)) return -1;
-  if (t > end || (t == end && side == Side::After)) return 1;
+int Profile::phase(double t) const {
+  if (t < start_s) return -1;
+  if (kind != ProfileKind::Rotation && t > start_s + duration_s) return 1;
   return 0;
 }
 

@@ -4,6 +4,7 @@
 // Evaluated over any scalar type (double, dual numbers, AD jets) so that the
 // equations of motion can differentiate through them.
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,15 @@
 
 namespace dsdsa::model {
 
-/// At a break point (a jump in the rate), which one-sided limit to take.
-enum class Side { Before, After };
+/// Which piece of a piecewise profile applies. By default the piece that contains the
+/// evaluation time; `Regime::of(t)` picks the piece that contains t instead, so that an
+/// integrator step past a break point continues its own segment's formula smoothly, and
+/// the two one-sided limits at a break point can be taken (MODEL.md section 1).
+struct Regime {
+  double t_s = std::numeric_limits<double>::quiet_NaN();
+  static Regime of(double t_s) { return Regime{t_s}; }
+  double timeFor(double t) const { return std::isnan(t_s) ? t : t_s; }
+};
 
 enum class ProfileKind {
   Constant,      ///< value0 for all time (held, or a failed maneuver)
@@ -52,31 +60,31 @@ struct Profile {
 
   /// Value at time t [s].
   template <class S>
-  S value(const S& t, Side side = Side::After) const;
+  S value(const S& t, Regime regime = {}) const;
   /// d value / dt at time t [per s].
   template <class S>
-  S rate(const S& t, Side side = Side::After) const;
+  S rate(const S& t, Regime regime = {}) const;
 
  private:
-  /// Where t lies: -1 before the maneuver, 0 during, +1 after (one-sided at the ends).
-  int phase(double t, Side side) const;
+  /// Where t lies: -1 before the maneuver, 0 during, +1 after.
+  int phase(double t) const;
 };
 
 double scalarValue(double x);
 
 template <class S>
-S Profile::value(const S& t, Side side) const {
+S Profile::value(const S& t, Regime regime) const {
   using std::sin;
   const double kTwoPi = 2.0 * M_PI;
   switch (kind) {
     case ProfileKind::Constant:
       return S(value0);
     case ProfileKind::Rotation:
-      if (phase(scalarValue(t), side) < 0) return S(value0);
+      if (phase(regime.timeFor(scalarValue(t))) < 0) return S(value0);
       return S(value0) + (t - start_s) * rate_per_s;
     case ProfileKind::Sinusoidal:
     case ProfileKind::ConstantRate: {
-      const int p = phase(scalarValue(t), side);
+      const int p = phase(regime.timeFor(scalarValue(t)));
       if (p < 0) return S(value0);
       if (p > 0) return S(value1);
       const S tau = (t - start_s) / duration_s;
@@ -88,17 +96,17 @@ S Profile::value(const S& t, Side side) const {
 }
 
 template <class S>
-S Profile::rate(const S& t, Side side) const {
+S Profile::rate(const S& t, Regime regime) const {
   using std::cos;
   const double kTwoPi = 2.0 * M_PI;
   switch (kind) {
     case ProfileKind::Constant:
       return S(0.0);
     case ProfileKind::Rotation:
-      return phase(scalarValue(t), side) < 0 ? S(0.0) : S(rate_per_s);
+      return phase(regime.timeFor(scalarValue(t))) < 0 ? S(0.0) : S(rate_per_s);
     case ProfileKind::Sinusoidal:
     case ProfileKind::ConstantRate: {
-      if (phase(scalarValue(t), side) != 0) return S(0.0);
+      if (phase(regime.timeFor(scalarValue(t))) != 0) return S(0.0);
       const double slope = (value1 - value0) / duration_s;
       if (kind == ProfileKind::ConstantRate) return S(slope);
       const S tau = (t - start_s) / duration_s;
