@@ -94,9 +94,16 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   for (double th : sample_thetas)
     if (th >= initial.theta) samples.push_back(th);
   if (samples.empty()) return res;
+  // A break point within rounding of a sample (a maneuver ending on a sample) is the
+  // sample itself: segments shorter than kSnapRad would be degenerate for the steppers.
+  constexpr double kSnapRad = 1e-10;
   std::vector<double> bounds{initial.theta};
-  for (double b : breakPointAnomalies(sc))
-    if (b > initial.theta && b < samples.back()) bounds.push_back(b);
+  for (double b : breakPointAnomalies(sc)) {
+    if (b <= initial.theta + kSnapRad || b >= samples.back() - kSnapRad) continue;
+    for (double& th : samples)
+      if (std::abs(th - b) < kSnapRad) th = b;
+    if (b - bounds.back() > kSnapRad) bounds.push_back(b);
+  }
   bounds.push_back(samples.back());
 
   Vec x = toVec(initial);
