@@ -163,6 +163,20 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
       addPoint(deployed_mass * tab.mass_frac[p], r, r_rate);
     }
 
+    // A plate rigid across its width: the spread along y_i as its second moment I_y, as
+    // a pair of points at +-1 m along b = C e_y moving with (omega + C w_rel) x b, mass
+    // I_y / 2 each. They carry no first moment, so every sum over the material (kinetic,
+    // gravity gradient, mass matrix, inertia, angular momentum) is exact.
+    const double Iy_dep = tab.width_moment_deployed_m2, Iy_st = tab.width_moment_stowed_m2;
+    if (Iy_dep > 0.0 || Iy_st > 0.0) {
+      const S half_moment = 0.5 * (deployed_mass * Iy_dep + stowed_mass * Iy_st);
+      const V3<S> b = C.col(1);
+      const V3<S> a_rate = cross(out.omega + C * w_rel, b);
+      const V3<S> nb{-b.x, -b.y, -b.z}, na{-a_rate.x, -a_rate.y, -a_rate.z};
+      visit.point(half_moment, b, a_rate);
+      visit.point(half_moment, nb, na);
+    }
+
     // Strain energy V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u (MODEL.md section 2).
     const S inv_l = 1.0 / mo.length;
     const S c3 = inv_l * inv_l * inv_l;

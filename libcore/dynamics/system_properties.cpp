@@ -52,9 +52,9 @@ Eigen::Vector3d angularMomentum_inertial(const model::Spacecraft& sc, const Stat
   const Sampled smp = sample(sc, s);
   const Eigen::Vector3d omega = eig(smp.sample.omega);
   Eigen::Vector3d h = sc.body().J_body_kgm2.cwiseProduct(omega);
-  h += sc.body().mass_kg * smp.cm_pos.cross(smp.cm_vel);  // the body mass at o0
-  for (const MassPoint<double>& p : smp.points)
-    h += p.mass * (eig(p.pos) - smp.cm_pos).cross(eig(p.vel) - smp.cm_vel);
+  // About the centre of mass (Koenig): sum m r x w - M r_cm x w_cm.
+  for (const MassPoint<double>& p : smp.points) h += p.mass * eig(p.pos).cross(eig(p.vel));
+  h -= sc.totalMass_kg() * smp.cm_pos.cross(smp.cm_vel);
   h *= sc.meanMotion() * smp.sample.nu;  // rates per radian -> per second
   Eigen::Matrix3d A;
   for (int r = 0; r < 3; ++r)

@@ -40,6 +40,8 @@ AppendageTables buildAppendageTables(const Appendage& a) {
   int max_j = 1;
   for (const ModeSpec& s : specs) max_j = std::max(max_j, s.j);
   const bool plate = a.kind == AppendageKind::Plate;
+  bool rigid_across = plate;
+  for (const ModeSpec& s : specs) rigid_across = rigid_across && s.k == 0;
   const double d_max = plate ? 0.5 * a.width_m : 0.0;
   const modes::QuadratureRule along = modes::gaussLegendre(modes::quadratureOrderFor(max_j));
   // Across the width the integrands are polynomials in y of degree 2 (mass, y, y^2) for
@@ -51,8 +53,8 @@ AppendageTables buildAppendageTables(const Appendage& a) {
     for (const ModeSpec& s : specs) k_max = std::max(k_max, s.k);
     across_order = k_max == 0 ? 2 : (k_max == 1 ? 3 : modes::quadratureOrderFor(k_max));
   }
-  const modes::QuadratureRule across =
-      plate ? modes::gaussLegendre(across_order) : modes::QuadratureRule{{0.5}, {1.0}};
+  const modes::QuadratureRule across = plate && !rigid_across ? modes::gaussLegendre(across_order)
+                                                                : modes::QuadratureRule{{0.5}, {1.0}};
 
   // The diamond has a kink at mid-length: integrate each half with its own rule.
   std::vector<std::pair<double, double>> xi_nodes;  // (xi, weight)
@@ -94,6 +96,8 @@ AppendageTables buildAppendageTables(const Appendage& a) {
       t.xi.push_back(xi);
       t.y_m.push_back(y);
       t.mass_frac.push_back(w_xi * across.weights[e] * halfWidthFraction(a.planform, xi) / area_norm);
+      // Uniform across [-half, half]: second moment half^2 / 3 per unit mass.
+      if (rigid_across) t.width_moment_deployed_m2 += t.mass_frac.back() * half * half / 3.0;
       // Shapes and second derivatives at this point.
       std::vector<modes::PlateShapeValue> sv(n_modes);
       for (int m = 0; m < n_modes; ++m) {
@@ -136,7 +140,11 @@ AppendageTables buildAppendageTables(const Appendage& a) {
 
   // Stowed mass: a point at the hinge, or spread along the attached edge of a plate.
   const double edge_half = d_max * halfWidthFraction(a.planform, 0.0);
-  if (plate && edge_half > 0.0) {
+  if (rigid_across) {
+    t.stowed_y_m.push_back(0.0);
+    t.stowed_frac.push_back(1.0);
+    t.width_moment_stowed_m2 = edge_half * edge_half / 3.0;
+  } else if (plate && edge_half > 0.0) {
     for (size_t e = 0; e < across.nodes.size(); ++e) {
       t.stowed_y_m.push_back(edge_half * (2.0 * across.nodes[e] - 1.0));
       t.stowed_frac.push_back(across.weights[e]);

@@ -24,6 +24,12 @@ struct AppendageTables {
   // Stowed mass at the hinge (a point for a beam, spread along the edge for a plate).
   std::vector<double> stowed_y_m;
   std::vector<double> stowed_frac;  ///< sums to 1
+  // A plate whose modes are all uniform across the width (k = 0, or rigid) moves rigidly
+  // across it: its points sit at y = 0 and the spread in y enters exactly through the
+  // second moments sum m y^2 per unit deployed and stowed mass [m^2] (the kinematics adds
+  // them as one pair of points at +-1 m along y_i; the first moments vanish).
+  double width_moment_deployed_m2 = 0.0;
+  double width_moment_stowed_m2 = 0.0;
   // Strain energy V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u, u in metres.
   Eigen::MatrixXd K_l3, K_l1, K_lm1;
   /// Tip value of each mode shape at (xi = 1, y = 0), for tip deflections.

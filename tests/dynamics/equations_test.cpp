@@ -222,3 +222,46 @@ TEST(DynamicsSingularity, BryantSingularityIsAnError) {
 
 }  // namespace
 }  // namespace dsdsa
+
+namespace dsdsa {
+namespace {
+
+// A plate rigid across its width is summed with its width as a second moment (a pair of
+// points); the same plate with an extra width mode (k = 1) held at zero goes through the
+// full quadrature across the width. The two must agree to round-off.
+TEST(DynamicsRoutes, PlateWidthMomentEqualsQuadratureAcrossWidth) {
+  model::SpacecraftDescription rigid = testing::sfu('B');
+  for (model::Appendage& a : rigid.appendages) {
+    a.length = model::Profile::constantRate(2, 10, 0, 900);
+    a.slew[0].mode = model::AxisMode::Prescribed;
+    a.slew[0].profile = model::Profile::sinusoidal(0, 0.5, 0, 600);
+  }
+  model::SpacecraftDescription wide = rigid;
+  for (model::Appendage& a : wide.appendages) a.plate_modes = {{1, 0}, {1, 1}};
+  const model::Spacecraft sr(rigid), sw(wide);
+  ASSERT_EQ(sr.dof() + 2, sw.dof());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 5; ++trial) {
+    State a = rest(sr, 0.2 + 0.1 * trial), b = rest(sw, 0.2 + 0.1 * trial);
+    for (int i = 0; i < sr.dof(); ++i) {
+      a.q[i] = 0.3 * u(rng);
+      a.qd[i] = 0.3 * u(rng);
+    }
+    // sw's layout: angles, u1_x1, u1_x1w1, u2_x1, u2_x1w1.
+    const std::vector<int> map{0, 1, 2, 3, 5};
+    for (int i = 0; i < sr.dof(); ++i) {
+      b.q[map[i]] = a.q[i];
+      b.qd[map[i]] = a.qd[i];
+    }
+    const dynamics::Equations er = dynamics::equationsOfMotion(sr, a), ew = dynamics::equationsOfMotion(sw, b);
+    EXPECT_NEAR(er.lagrangian, ew.lagrangian, 1e-12 * std::abs(er.lagrangian));
+    for (int i = 0; i < sr.dof(); ++i) {
+      EXPECT_NEAR(er.f[i], ew.f[map[i]], 1e-9 * er.f.norm()) << i;
+      for (int j = 0; j < sr.dof(); ++j) EXPECT_NEAR(er.M(i, j), ew.M(map[i], map[j]), 1e-12 * er.M.norm());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dsdsa
