@@ -1,0 +1,111 @@
+#include "io/sim_run.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "dsdsa_error.hpp"
+#include "dynamics/orbit_time.hpp"
+
+namespace dsdsa::io {
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+constexpr long kMaxRows = 10'000'000;
+}  // namespace
+
+dynamics::Method parseMethod(const std::string& name) {
+  if (name == "dopri5") return dynamics::Method::Dopri5;
+  if (name == "rkf78") return dynamics::Method::Rkf78;
+  throw InputError("method \"" + name + "\" is not one of \"dopri5\", \"rkf78\"");
+}
+
+std::vector<std::string> simColumns(const model::Spacecraft& sc) {
+  std::vector<std::string> c = {"theta_deg", "orbit", "t_min"};
+  const auto& names = sc.layout().names;
+  for (const auto& n : names) {
+    const bool angle = n == "yaw" || n == "roll" || n == "pitch" || n.rfind("alpha", 0) == 0;
+    c.push_back(n + (angle ? "_deg" : "_m"));
+  }
+  for (size_t i = 0; i < sc.appendages().size(); ++i) c.push_back("l" + std::to_string(i + 1) + "_m");
+  c.push_back("jacobi_rel");
+  return c;
+}
+
+std::vector<double> sampleAnomalies(double theta0_rad, const RunSettings& run) {
+  const double n_steps = std::floor(run.theta_end_deg / run.step_deg * (1.0 + 1e-12));
+  if (!(n_steps < static_cast<double>(kMaxRows)))
+    throw InputError("theta_end / step gives more than 10^7 rows (theta_end " +
+                     std::to_string(run.theta_end_deg) + " deg, step " + std::to_string(run.step_deg) +
+                     " deg)");
+  std::vector<double> th;
+  const long n = static_cast<long>(n_steps);
+  for (long k = 0; k <= n; ++k) th.push_back(theta0_rad + static_cast<double>(k) * run.step_deg * kDeg);
+  const double end = theta0_rad + run.theta_end_deg * kDeg;
+  if (end - th.back() > 1e-9 * run.step_deg * kDeg) th.push_back(end);
+  return th;
+}
+
+bool jacobiConserved(const model::Spacecraft& sc) {
+  return sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() &&
+         !sc.description().generalized_force;
+}
+
+SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
+                   const std::function<void(double fraction)>& progress) {
+  const model::Spacecraft sc(f.description);
+  const dynamics::State s0 = initialState(sc, f);
+  const std::vector<double> thetas = sampleAnomalies(s0.theta, run);
+  dynamics::IntegratorOptions opt;
+  opt.rtol = run.rtol;
+  opt.atol = run.atol;
+  opt.method = parseMethod(run.method);
+  opt.angle_limit_rad = run.angle_limit_deg * kDeg;
+
+  SimResult r;
+  r.columns = simColumns(sc);
+  r.jacobi_conserved = jacobiConserved(sc);
+  const double H0 = r.jacobi_conserved ? dynamics::jacobiIntegral(sc, s0) : 0.0;
+  const double e = sc.orbit().eccentricity, n = sc.meanMotion();
+  const double t0 = dynamics::timeSincePerigee(e, n, s0.theta);
+  const double span = thetas.back() - thetas.front();
+
+  auto row = [&](const dynamics::State& s) {
+    std::vector<double> v;
+    v.reserve(r.columns.size());
+    const double dth = s.theta - s0.theta;
+    const double t = dynamics::timeSincePerigee(e, n, s.theta) - t0;
+    v.push_back(dth / kDeg);
+    v.push_back(dth / (2.0 * M_PI));
+    v.push_back(t / 60.0);
+    const auto& names = sc.layout().names;
+    for (int i = 0; i < sc.dof(); ++i) {
+      const auto& nm = names[static_cast<size_t>(i)];
+      const bool angle = nm == "yaw" || nm == "roll" || nm == "pitch" || nm.rfind("alpha", 0) == 0;
+      v.push_back(angle ? s.q[i] / kDeg : s.q[i]);
+    }
+    for (const auto& a : sc.appendages()) v.push_back(a.length.value(t));
+    if (r.jacobi_conserved) {
+      const double H = dynamics::jacobiIntegral(sc, s);
+      v.push_back(H0 != 0.0 ? (H - H0) / std::abs(H0) : H - H0);
+    } else {
+      v.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+    r.rows.push_back(std::move(v));
+    if (progress && span > 0) progress((s.theta - thetas.front()) / span);
+  };
+  try {
+    const dynamics::IntegrationResult res = dynamics::integrate(sc, s0, thetas, opt, row);
+    r.stopped = res.stopped;
+    r.stop_reason = res.stop_reason;
+    r.rhs_evaluations = res.rhs_evaluations;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& ex) {  // e.g. odeint's step-size underflow
+    r.stopped = true;
+    const double last = r.rows.empty() ? 0.0 : r.rows.back()[0];
+    r.stop_reason = std::string("the integrator gave up: ") + ex.what() +
+                    " (last sample at theta_deg = " + std::to_string(last) + ")";
+  }
+  return r;
+}
+
+}  // namespace dsdsa::io
