@@ -10,6 +10,7 @@ namespace dsdsa::io {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr long kMaxRows = 10'000'000;
+constexpr double kSnapRad = 1e-12;  // ~1e4 ulps of 1 rad; printed theta_deg has 12 digits
 }  // namespace
 
 dynamics::Method parseMethod(const std::string& name) {
@@ -53,7 +54,13 @@ SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
                    const std::function<void(double fraction)>& progress) {
   const model::Spacecraft sc(f.description);
   const dynamics::State s0 = initialState(sc, f);
-  const std::vector<double> thetas = sampleAnomalies(s0.theta, run);
+  std::vector<double> thetas = sampleAnomalies(s0.theta, run);
+  // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
+  // = 48 deg) is put exactly on it: dynamics::integrate crashes on a segment end a few
+  // ulps past a sample (reported; the shift is < 1e-12 rad, far below the printed digits).
+  for (double b : dynamics::breakPointAnomalies(sc))
+    for (double& th : thetas)
+      if (std::abs(th - b) < kSnapRad) th = b;
   dynamics::IntegratorOptions opt;
   opt.rtol = run.rtol;
   opt.atol = run.atol;

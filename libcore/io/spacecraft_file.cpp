@@ -436,7 +436,9 @@ void applyOverride(toml::table& doc, const std::string& text) {
   }
 }
 
-std::string fnv1a64(std::string_view text) {
+}  // namespace
+
+std::string fnv1a64Hex(std::string_view text) {
   uint64_t h = 14695981039346656037ull;
   for (unsigned char c : text) {
     h ^= c;
@@ -446,6 +448,8 @@ std::string fnv1a64(std::string_view text) {
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
+
+namespace {
 
 /// One "[initial]" key as written: the coordinate it names and its unit class.
 struct InitialKey {
@@ -478,8 +482,7 @@ std::vector<InitialKey> readInitial(const Section& s, SpacecraftFile& f) {
     } else if (ends("_m")) {
       f.initial_q[ik.coordinate] = s.number(key);
     } else {
-      s.fail(key, "an initial value is <coordinate>_deg, <coordinate>_m, <coordinate>_rate_deg_per_deg or "
-                  "<coordinate>_rate_m_per_rad (e.g. pitch_deg, u1_x1_m)");
+      ik.coordinate = key;  // no unit suffix: reported with the valid names by checkInitialNames
     }
     keys.push_back(ik);
   }
@@ -500,14 +503,16 @@ void checkInitialNames(const std::string& source, const std::vector<InitialKey>&
   }
   for (const InitialKey& k : keys) {
     if (std::ranges::find(valid, k.key) != valid.end()) continue;
-    const bool known = std::ranges::find(layout.names, k.coordinate) != layout.names.end();
+    const bool known = std::ranges::find(layout.names, k.coordinate) != layout.names.end() && k.coordinate != k.key;
     std::string msg = source + ": ";
     if (known) {
       msg += "initial." + k.key + ": '" + k.coordinate + "' is " +
              (isAngle(k.coordinate) ? "an angle: use _deg (rates _rate_deg_per_deg)"
                                     : "a modal coordinate: use _m (rates _rate_m_per_rad)");
     } else {
-      msg += "unknown key 'initial." + k.key + "': this spacecraft has no coordinate '" + k.coordinate + "'";
+      msg += "unknown key 'initial." + k.key + "'";
+      msg += k.coordinate == k.key ? std::string(" (an initial value is <coordinate>_deg or _m, rates _rate_deg_per_deg or _rate_m_per_rad)")
+                                   : ": this spacecraft has no coordinate '" + k.coordinate + "'";
       const std::string near = nearestName(k.key, valid);
       if (!near.empty()) msg += " (did you mean 'initial." + near + "'?)";
     }
@@ -521,7 +526,7 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
                                    const std::vector<std::string>& overrides) {
   SpacecraftFile f;
   f.source = source;
-  f.content_hash = fnv1a64(text);
+  f.content_hash = fnv1a64Hex(text);
   toml::table doc;
   try {
     doc = toml::parse(text, std::string_view(source));

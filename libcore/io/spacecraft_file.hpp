@@ -44,6 +44,9 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
 SpacecraftFile loadSpacecraftFile(const std::string& path,
                                   const std::vector<std::string>& overrides = {});
 
+/// FNV-1a 64 of the text as 16 lower-case hex digits (SpacecraftFile::content_hash).
+std::string fnv1a64Hex(std::string_view text);
+
 /// The initial state in the spacecraft's coordinates; InputError for a name the layout
 /// does not have.
 dynamics::State initialState(const model::Spacecraft& sc, const SpacecraftFile& f);

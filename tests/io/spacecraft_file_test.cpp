@@ -1,0 +1,221 @@
+// The spacecraft file: parsing, every kind of bad input, overrides, the hash.
+#include "io/spacecraft_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "dsdsa_error.hpp"
+#include "io/text_distance.hpp"
+
+namespace {
+
+using dsdsa::InputError;
+using dsdsa::io::parseSpacecraftFile;
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kExact = 1e-15;  // values pass through one multiplication by pi/180
+
+const std::string kBase = R"(title = "test"
+[orbit]
+eccentricity = 0.1
+period_min = 90
+[central_body]
+mass_kg = 1000
+j1_kgm2 = 500
+j2_kgm2 = 600
+j3_kgm2 = 700
+[[appendage]]
+name = "beam"
+type = "beam"
+mass_kg = 10
+length_m = 5
+ei_x_nm2 = 100
+ei_y_nm2 = 100
+hinge_m = [1, 0, 0]
+z_axis = "+x0"
+y_axis = "+z0"
+modes_x = 1
+[appendage.slew_y]
+mode = "prescribed"
+profile = "sinusoidal"
+from_deg = 0
+to_deg = 30
+start_min = 1
+duration_min = 2.5
+[initial]
+pitch_deg = 5.7
+u1_x1_m = 0.3
+pitch_rate_deg_per_deg = 0.01
+[run]
+theta_end_deg = 30
+step_deg = 0.5
+)";
+
+std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    (void)parseSpacecraftFile(text, "case.toml", sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto p = text.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return text.replace(p, from.size(), to);
+}
+
+TEST(SpacecraftFile, ReadsEveryQuantityInSI) {
+  const auto f = parseSpacecraftFile(kBase, "case.toml");
+  const auto& d = f.description;
+  EXPECT_EQ(f.title, "test");
+  EXPECT_DOUBLE_EQ(d.orbit.eccentricity, 0.1);
+  EXPECT_DOUBLE_EQ(d.orbit.period_s, 5400.0);
+  EXPECT_DOUBLE_EQ(d.body.J_body_kgm2[2], 700.0);
+  ASSERT_EQ(d.appendages.size(), 1u);
+  const auto& a = d.appendages[0];
+  EXPECT_EQ(a.kind, dsdsa::model::AppendageKind::Beam);
+  EXPECT_EQ(a.modes_x, 1);
+  // Frame: z_i = +x0, y_i = +z0, so x_i = y_i x z_i = +y0.
+  EXPECT_EQ(a.nominal_orientation.col(0), Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(a.nominal_orientation.col(2), Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(a.slew[1].mode, dsdsa::model::AxisMode::Prescribed);
+  EXPECT_EQ(a.slew[1].profile.kind, dsdsa::model::ProfileKind::Sinusoidal);
+  EXPECT_NEAR(a.slew[1].profile.value1, 30 * kDeg, kExact);
+  EXPECT_DOUBLE_EQ(a.slew[1].profile.start_s, 60.0);
+  EXPECT_DOUBLE_EQ(a.slew[1].profile.duration_s, 150.0);
+  EXPECT_DOUBLE_EQ(a.length.value(0.0), 5.0);  // no deployment: the full length
+  EXPECT_NEAR(f.initial_q.at("pitch"), 5.7 * kDeg, kExact);
+  EXPECT_DOUBLE_EQ(f.initial_q.at("u1_x1"), 0.3);
+  EXPECT_DOUBLE_EQ(f.initial_qd.at("pitch"), 0.01);  // deg per deg = rad per rad
+  EXPECT_DOUBLE_EQ(f.run.theta_end_deg, 30.0);
+  EXPECT_DOUBLE_EQ(f.run.step_deg, 0.5);
+
+  const dsdsa::model::Spacecraft sc(d);
+  const auto s = dsdsa::io::initialState(sc, f);
+  EXPECT_NEAR(s.q[2], 5.7 * kDeg, kExact);
+  EXPECT_DOUBLE_EQ(s.q[3], 0.3);
+  EXPECT_DOUBLE_EQ(s.qd[2], 0.01);
+}
+
+TEST(SpacecraftFile, ReferenceAxesAreTheBodyAxesInOrbitalComponents) {
+  // Orientation (b) of Chapter 4: x0 along +X, y0 along +Z, z0 along -Y.
+  const auto f = parseSpacecraftFile(
+      replaced(kBase, "j3_kgm2 = 700\n", "j3_kgm2 = 700\nreference = [\"+X\", \"+Z\", \"-Y\"]\n"), "c");
+  const Eigen::Matrix3d& A = f.description.body.reference_orientation;  // orbital -> body
+  EXPECT_EQ(A * Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0));   // Z is y0
+  EXPECT_EQ(A * Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1));  // -Y is z0
+  EXPECT_NE(errorOf(replaced(kBase, "j3_kgm2 = 700\n", "j3_kgm2 = 700\nreference = [\"+X\", \"+Z\", \"+Y\"]\n"))
+                .find("central_body.reference: [\"+X\", \"+Z\", \"+Y\"] is not a right-handed"),
+            std::string::npos);
+}
+
+TEST(SpacecraftFile, OrientationDegIsTheBryantRotation) {
+  // [0, 30, 0]: z_i tilted from +z0 toward +x0 by 30 deg (Shuttle, Figure 6-29a).
+  const auto f = parseSpacecraftFile(
+      replaced(kBase, "z_axis = \"+x0\"\ny_axis = \"+z0\"\n", "orientation_deg = [0, 30, 0]\n"), "c");
+  const Eigen::Vector3d z = f.description.appendages[0].nominal_orientation.col(2);
+  EXPECT_NEAR(z.x(), 0.5, 1e-15);
+  EXPECT_NEAR(z.z(), std::sqrt(3.0) / 2, 1e-15);
+}
+
+TEST(SpacecraftFile, FailedManeuversFollowModelChoices) {
+  std::string t = replaced(kBase, "duration_min = 2.5\n", "duration_min = 2.5\nfailed = true\n");
+  t = replaced(t, "[initial]", "[appendage.deployment]\nfrom_m = 1\nto_m = 5\nduration_min = 3\nfailed = true\n[initial]");
+  const auto f = parseSpacecraftFile(t, "c");
+  const auto& a = f.description.appendages[0];
+  EXPECT_TRUE(a.slew[1].profile.isConstant());
+  EXPECT_EQ(a.slew[1].profile.value0, 0.0);  // a failed slew stays at the nominal orientation
+  EXPECT_TRUE(a.length.isConstant());
+  EXPECT_EQ(a.length.value0, 1.0);  // a failed deployment keeps its initial length
+}
+
+TEST(SpacecraftFile, SyntaxErrorGivesFileLineColumn) {
+  const std::string msg = errorOf(replaced(kBase, "period_min = 90", "period_min = = 90"));
+  EXPECT_EQ(msg.rfind("case.toml:4:", 0), 0u) << msg;
+  const auto col = msg.substr(std::string("case.toml:4:").size());
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(col[0]))) << msg;
+}
+
+TEST(SpacecraftFile, UnknownKeyIsNamedWithTheNearestValidKey) {
+  EXPECT_EQ(errorOf(replaced(kBase, "eccentricity", "eccentricty")),
+            "case.toml: unknown key 'orbit.eccentricty' (did you mean 'orbit.eccentricity'?)");
+  EXPECT_EQ(errorOf(replaced(kBase, "ei_x_nm2", "ei_x_nm")),
+            "case.toml: unknown key 'appendage[1].ei_x_nm' (did you mean 'appendage[1].ei_x_nm2'?)");
+  EXPECT_EQ(errorOf(replaced(kBase, "pitch_deg", "pitch_dge")).find("unknown key 'initial.pitch_dge'"),
+            std::string("case.toml: ").size());
+  EXPECT_NE(errorOf(replaced(kBase, "pitch_deg", "pich_deg")).find("did you mean 'initial.pitch_deg'?"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("colour = 1\n" + kBase), "case.toml: unknown key 'colour'");  // nothing near
+}
+
+TEST(SpacecraftFile, MissingKeyWrongTypeAndChoices) {
+  EXPECT_EQ(errorOf(replaced(kBase, "mass_kg = 1000\n", "")),
+            "case.toml: central_body.mass_kg: missing (a number is required)");
+  EXPECT_EQ(errorOf(replaced(kBase, "mass_kg = 1000", "mass_kg = \"heavy\"")),
+            "case.toml: central_body.mass_kg: expected a number, got a string");
+  EXPECT_EQ(errorOf(replaced(kBase, "modes_x = 1", "modes_x = 1.5")),
+            "case.toml: appendage[1].modes_x: expected an integer, got a number");
+  EXPECT_EQ(errorOf(replaced(kBase, "\"sinusoidal\"", "\"sinusoid\"")),
+            "case.toml: appendage[1].slew_y.profile: \"sinusoid\" is not one of \"sinusoidal\", "
+            "\"constant_rate\", \"rotation\" (did you mean \"sinusoidal\"?)");
+  EXPECT_EQ(errorOf(replaced(kBase, "ei_y_nm2 = 100\n", "ei_y_nm2 = 100\nd_nm = 5\n")),
+            "case.toml: appendage[1].d_nm: is a key of a plate (this appendage has type = \"beam\")");
+}
+
+TEST(SpacecraftFile, NonphysicalValueIsTheModelsErrorWithFileAndKey) {
+  EXPECT_EQ(errorOf(replaced(kBase, "mass_kg = 10\n", "mass_kg = -10\n")),
+            "case.toml: appendage[1].mass_kg: -10 kg is not allowed (must be > 0)");
+  EXPECT_EQ(errorOf(replaced(kBase, "eccentricity = 0.1", "eccentricity = 1.2")),
+            "case.toml: orbit.eccentricity: 1.2 is not allowed (must be in [0, 1))");
+  EXPECT_NE(errorOf(replaced(kBase, "duration_min = 2.5", "duration_min = 0")).find("case.toml: appendage[1].slew_y: "),
+            std::string::npos);
+  // A coordinate this spacecraft does not have; a unit of the wrong kind.
+  EXPECT_NE(errorOf(replaced(kBase, "u1_x1_m", "u1_y1_m")).find("no coordinate 'u1_y1'"), std::string::npos);
+  EXPECT_EQ(errorOf(replaced(kBase, "u1_x1_m", "u1_x1_deg")),
+            "case.toml: initial.u1_x1_deg: 'u1_x1' is a modal coordinate: use _m (rates _rate_m_per_rad)");
+}
+
+TEST(SpacecraftFile, OverridesReplaceAndInsertBeforeInterpretation) {
+  const auto f = parseSpacecraftFile(kBase, "c",
+                                     {"orbit.eccentricity=0", "appendage[1].slew_y.to_deg = 45",
+                                      "initial.roll_deg=2", "run.method=\"rkf78\"", "gravity_gradient=false"});
+  EXPECT_EQ(f.description.orbit.eccentricity, 0.0);
+  EXPECT_NEAR(f.description.appendages[0].slew[1].profile.value1, 45 * kDeg, kExact);
+  EXPECT_NEAR(f.initial_q.at("roll"), 2 * kDeg, kExact);
+  EXPECT_EQ(f.run.method, "rkf78");
+  EXPECT_FALSE(f.description.gravity_gradient);
+  // An inserted table.
+  const auto g = parseSpacecraftFile(kBase, "c", {"appendage[1].slew_z.mode=\"free\""});
+  EXPECT_EQ(g.description.appendages[0].slew[2].mode, dsdsa::model::AxisMode::Free);
+}
+
+TEST(SpacecraftFile, BadOverridesAreErrors) {
+  EXPECT_EQ(errorOf(kBase, {"orbit.eccentricty=0"}),
+            "case.toml: unknown key 'orbit.eccentricty' (did you mean 'orbit.eccentricity'?)");
+  EXPECT_NE(errorOf(kBase, {"run.method=rkf78"}).find("--set run.method=rkf78: the value is not TOML"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kBase, {"orbit.eccentricity"}).find("expected key.path=value"), std::string::npos);
+  EXPECT_NE(errorOf(kBase, {"appendage[3].mass_kg=1"}).find("appendage[3] does not exist (the file has 1)"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kBase, {"appendage.mass_kg=1"}).find("name the element"), std::string::npos);
+}
+
+TEST(SpacecraftFile, HashIsFnv1a64OfTheText) {
+  // Test vectors of FNV-1a 64 (Fowler, Noll, Vo): "" and "a".
+  EXPECT_EQ(dsdsa::io::fnv1a64Hex(""), "cbf29ce484222325");
+  EXPECT_EQ(dsdsa::io::fnv1a64Hex("a"), "af63dc4c8601ec8c");
+  EXPECT_EQ(parseSpacecraftFile(kBase, "c").content_hash, dsdsa::io::fnv1a64Hex(kBase));
+  EXPECT_NE(parseSpacecraftFile(kBase, "c").content_hash, parseSpacecraftFile(kBase + "\n", "c").content_hash);
+}
+
+TEST(TextDistance, EditDistanceAndNearest) {
+  EXPECT_EQ(dsdsa::io::editDistance("kitten", "sitting"), 3);
+  EXPECT_EQ(dsdsa::io::editDistance("", "abc"), 3);
+  EXPECT_EQ(dsdsa::io::nearestName("mas_kg", {"mass_kg", "length_m"}), "mass_kg");
+  EXPECT_EQ(dsdsa::io::nearestName("zzzzzz", {"mass_kg", "length_m"}), "");
+}
+
+}  // namespace
