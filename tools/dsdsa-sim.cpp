@@ -90,7 +90,9 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "dsdsa-sim: " << e.what() << " (see --help)\n";
+    return 2;
   }
 
   Progress progress(quiet);
