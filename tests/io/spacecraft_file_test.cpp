@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "dsdsa_error.hpp"
@@ -216,6 +218,20 @@ TEST(TextDistance, EditDistanceAndNearest) {
   EXPECT_EQ(dsdsa::io::editDistance("", "abc"), 3);
   EXPECT_EQ(dsdsa::io::nearestName("mas_kg", {"mass_kg", "length_m"}), "mass_kg");
   EXPECT_EQ(dsdsa::io::nearestName("zzzzzz", {"mass_kg", "length_m"}), "");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SpacecraftFileDoc, TheAnnotatedExampleParses) {
+  std::ifstream in(DSDSA_SOURCE_DIR "/docs/spacecraft-file.md");
+  const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const auto a = doc.find("```toml\n"), b = doc.find("```", a + 8);
+  ASSERT_NE(a, std::string::npos);
+  const auto f = dsdsa::io::parseSpacecraftFile(doc.substr(a + 8, b - a - 8), "docs example");
+  EXPECT_EQ(f.description.appendages.size(), 1u);
+  EXPECT_DOUBLE_EQ(f.run.step_deg, 0.25);
 }
 
 }  // namespace

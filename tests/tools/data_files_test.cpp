@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <regex>
 #include <set>
 #include <string>
@@ -56,9 +58,11 @@ TEST_P(DataFile, LoadsNamesItsFigureAndRuns) {
   EXPECT_TRUE(std::regex_search(f.title, std::regex("^(Figure [4-6]-[0-9]+|Test Configuration [12])")))
       << path << ": title '" << f.title << "'";
   // Two degrees, or half a period of the fastest mode when that is shorter (smoke run).
-  const double span_deg = std::min(2.0, 180.0 / std::max(stiffestRatio(f), 1.0));
-  const auto r = runSim(path + " --quiet --rtol 1e-6 --theta-end " + std::to_string(span_deg) +
-                        " --step " + std::to_string(span_deg / 2));
+  const double step_deg = std::min(1.0, 90.0 / std::max(stiffestRatio(f), 1.0));
+  std::ostringstream args;
+  args << std::setprecision(17) << path << " --quiet --rtol 1e-6 --theta-end " << 2 * step_deg
+       << " --step " << step_deg;
+  const auto r = runSim(args.str());
   ASSERT_EQ(r.status, 0) << path << ": " << r.err;
   const auto t = parseTable(r.out);
   EXPECT_EQ(t.rows.size(), 3u);

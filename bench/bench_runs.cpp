@@ -1,0 +1,41 @@
+// Whole runs of thesis cases through io::simulate (what dsdsa-sim does): wall time and
+// evaluations of the equations of motion, at two tolerances.
+//   cmake -DDSDSA_BENCH=ON ... && build/bench/bench_runs
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "io/sim_run.hpp"
+
+namespace {
+
+void run(benchmark::State& state, const std::string& file, double theta_end_deg) {
+  const auto f = dsdsa::io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR "/") + file);
+  dsdsa::io::RunSettings r = f.run;
+  r.theta_end_deg = theta_end_deg;
+  r.step_deg = 1.0;
+  r.rtol = state.range(0) == 8 ? 1e-8 : 1e-10;
+  r.atol = 1e-12;
+  long rhs = 0;
+  for (auto _ : state) {
+    const auto res = dsdsa::io::simulate(f, r);
+    if (res.stopped) state.SkipWithError(res.stop_reason.c_str());
+    rhs = res.rhs_evaluations;
+    benchmark::DoNotOptimize(res.rows.data());
+  }
+  state.counters["rhs"] = static_cast<double>(rhs);
+  state.counters["s_per_rhs"] = benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void Case1To30(benchmark::State& s) { run(s, "data/ch5/case1.toml", 30); }
+void Case1To360(benchmark::State& s) { run(s, "data/ch5/case1.toml", 360); }
+void SfuDeploymentA180(benchmark::State& s) { run(s, "data/ch6/sfu/fig6-06a.toml", 180); }
+void ShuttleReference5Orbits(benchmark::State& s) { run(s, "data/ch6/shuttle/reference.toml", 1800); }
+
+// Arg: -log10(rtol).
+BENCHMARK(Case1To30)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(Case1To360)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(SfuDeploymentA180)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(ShuttleReference5Orbits)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
