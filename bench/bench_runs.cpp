@@ -24,18 +24,32 @@ void run(benchmark::State& state, const std::string& file, double theta_end_deg)
     benchmark::DoNotOptimize(res.rows.data());
   }
   state.counters["rhs"] = static_cast<double>(rhs);
-  state.counters["s_per_rhs"] = benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["s_per_rhs"] =
+      benchmark::Counter(static_cast<double>(rhs), benchmark::Counter::kIsIterationInvariantRate |
+                                                       benchmark::Counter::kInvert);
 }
 
 void Case1To30(benchmark::State& s) { run(s, "data/ch5/case1.toml", 30); }
 void Case1To360(benchmark::State& s) { run(s, "data/ch5/case1.toml", 360); }
 void SfuDeploymentA180(benchmark::State& s) { run(s, "data/ch6/sfu/fig6-06a.toml", 180); }
-void ShuttleReference5Orbits(benchmark::State& s) { run(s, "data/ch6/shuttle/reference.toml", 1800); }
+void ShuttleReference5Orbits(benchmark::State& s) {
+  run(s, "data/ch6/shuttle/reference.toml", 1800);
+}
 
 // Arg: -log10(rtol).
 BENCHMARK(Case1To30)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(Case1To360)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
-BENCHMARK(SfuDeploymentA180)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
-BENCHMARK(ShuttleReference5Orbits)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(SfuDeploymentA180)
+    ->Arg(8)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
+BENCHMARK(ShuttleReference5Orbits)
+    ->Arg(8)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 }  // namespace

@@ -40,7 +40,8 @@ class Progress {
       last_ = pct;
       const int w = 40, fill = pct * w / 100;
       std::cerr << "\rdsdsa-sim [" << std::string(static_cast<size_t>(fill), '#')
-                << std::string(static_cast<size_t>(w - fill), ' ') << "] " << pct << "%" << std::flush;
+                << std::string(static_cast<size_t>(w - fill), ' ') << "] " << pct << "%"
+                << std::flush;
     } else {
       const int tenth = pct / 10;
       if (tenth == last_) return;
@@ -65,9 +66,12 @@ int run(int argc, char** argv) {
   std::vector<std::string> sets;
   double theta_end = 0, orbits = 0, step = 0, rtol = 0, atol = 0, angle_limit = 0;
   bool quiet = false;
-  app.add_option("FILE", input, "spacecraft file (TOML, docs/spacecraft-file.md), or - for stdin")->required();
-  auto* o_end = app.add_option("--theta-end", theta_end, "integrate DEG of true anomaly from the start");
-  auto* o_orb = app.add_option("--orbits", orbits, "integrate N orbits (360 deg each)")->excludes(o_end);
+  app.add_option("FILE", input, "spacecraft file (TOML, docs/spacecraft-file.md), or - for stdin")
+      ->required();
+  auto* o_end =
+      app.add_option("--theta-end", theta_end, "integrate DEG of true anomaly from the start");
+  auto* o_orb =
+      app.add_option("--orbits", orbits, "integrate N orbits (360 deg each)")->excludes(o_end);
   auto* o_step = app.add_option("--step", step, "output spacing in true anomaly [deg]");
   auto* o_rtol = app.add_option("--rtol", rtol, "relative tolerance of the integrator");
   auto* o_atol = app.add_option("--atol", atol, "absolute tolerance of the integrator");
@@ -108,18 +112,23 @@ int run(int argc, char** argv) {
     if (o_meth->count()) r.method = method;
     if (o_lim->count()) r.angle_limit_deg = angle_limit;
     if (!(r.theta_end_deg > 0) || !std::isfinite(r.theta_end_deg))
-      throw InputError("--theta-end/--orbits: " + fmt(r.theta_end_deg) + " deg is not allowed (must be > 0)");
+      throw InputError("--theta-end/--orbits: " + fmt(r.theta_end_deg) +
+                       " deg is not allowed (must be > 0)");
     if (!(r.step_deg > 0) || !std::isfinite(r.step_deg))
       throw InputError("--step: " + fmt(r.step_deg) + " is not allowed (must be > 0)");
-    if (!(r.rtol > 0 && r.rtol < 1)) throw InputError("--rtol: " + fmt(r.rtol) + " is not allowed (must be in (0, 1))");
-    if (!(r.atol > 0) || !std::isfinite(r.atol)) throw InputError("--atol: " + fmt(r.atol) + " is not allowed (must be > 0)");
+    if (!(r.rtol > 0 && r.rtol < 1))
+      throw InputError("--rtol: " + fmt(r.rtol) + " is not allowed (must be in (0, 1))");
+    if (!(r.atol > 0) || !std::isfinite(r.atol))
+      throw InputError("--atol: " + fmt(r.atol) + " is not allowed (must be > 0)");
     if (!(r.angle_limit_deg >= 0) || !std::isfinite(r.angle_limit_deg))
-      throw InputError("--angle-limit: " + fmt(r.angle_limit_deg) + " is not allowed (must be >= 0)");
+      throw InputError("--angle-limit: " + fmt(r.angle_limit_deg) +
+                       " is not allowed (must be >= 0)");
     (void)dsdsa::io::sampleAnomalies(0.0, r);  // row-count check before any output
 
     if (!out_path.empty()) {
       const auto dir = fs::absolute(out_path).parent_path();
-      if (!fs::is_directory(dir)) throw InputError("-o " + out_path + ": no directory " + dir.string());
+      if (!fs::is_directory(dir))
+        throw InputError("-o " + out_path + ": no directory " + dir.string());
     }
 
     std::vector<std::string> meta = {
@@ -128,8 +137,9 @@ int run(int argc, char** argv) {
     };
     if (!f.title.empty()) meta.push_back("title: " + f.title);
     for (const auto& s : sets) meta.push_back("set: " + s);
-    meta.push_back("options: theta_end_deg=" + fmt(r.theta_end_deg) + " step_deg=" + fmt(r.step_deg) +
-                   " method=" + r.method + " angle_limit_deg=" + fmt(r.angle_limit_deg));
+    meta.push_back("options: theta_end_deg=" + fmt(r.theta_end_deg) +
+                   " step_deg=" + fmt(r.step_deg) + " method=" + r.method +
+                   " angle_limit_deg=" + fmt(r.angle_limit_deg));
     meta.push_back("tolerances: rtol=" + fmt(r.rtol) + " atol=" + fmt(r.atol));
 
     const dsdsa::io::SimResult res =
@@ -137,7 +147,8 @@ int run(int argc, char** argv) {
     progress.done();
     meta.push_back(res.jacobi_conserved
                        ? "jacobi_rel: (H - H0)/|H0|, Jacobi integral H = T2 - T0 + V"
-                       : "jacobi_rel: empty (H is not conserved: elliptic orbit, prescribed motion or a force)");
+                       : "jacobi_rel: empty (H is not conserved: elliptic orbit, prescribed motion "
+                         "or a force)");
 
     auto write = [&](std::ostream& os) {
       dsdsa::io::TableWriter w(os, meta, res.columns);

@@ -26,7 +26,8 @@ std::vector<std::string> simColumns(const model::Spacecraft& sc) {
     const bool angle = n == "yaw" || n == "roll" || n == "pitch" || n.rfind("alpha", 0) == 0;
     c.push_back(n + (angle ? "_deg" : "_m"));
   }
-  for (size_t i = 0; i < sc.appendages().size(); ++i) c.push_back("l" + std::to_string(i + 1) + "_m");
+  for (size_t i = 0; i < sc.appendages().size(); ++i)
+    c.push_back("l" + std::to_string(i + 1) + "_m");
   c.push_back("jacobi_rel");
   return c;
 }
@@ -35,11 +36,12 @@ std::vector<double> sampleAnomalies(double theta0_rad, const RunSettings& run) {
   const double n_steps = std::floor(run.theta_end_deg / run.step_deg * (1.0 + 1e-12));
   if (!(n_steps < static_cast<double>(kMaxRows)))
     throw InputError("theta_end / step gives more than 10^7 rows (theta_end " +
-                     std::to_string(run.theta_end_deg) + " deg, step " + std::to_string(run.step_deg) +
-                     " deg)");
+                     std::to_string(run.theta_end_deg) + " deg, step " +
+                     std::to_string(run.step_deg) + " deg)");
   std::vector<double> th;
   const long n = static_cast<long>(n_steps);
-  for (long k = 0; k <= n; ++k) th.push_back(theta0_rad + static_cast<double>(k) * run.step_deg * kDeg);
+  for (long k = 0; k <= n; ++k)
+    th.push_back(theta0_rad + static_cast<double>(k) * run.step_deg * kDeg);
   const double end = theta0_rad + run.theta_end_deg * kDeg;
   if (end - th.back() > 1e-9 * run.step_deg * kDeg) th.push_back(end);
   return th;

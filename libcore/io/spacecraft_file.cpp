@@ -2,15 +2,15 @@
 // description. Every key is documented in docs/spacecraft-file.md.
 #include "io/spacecraft_file.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "dsdsa_error.hpp"
 #include "io/text_distance.hpp"
@@ -29,16 +29,26 @@ std::string num(double v) {
 
 std::string typeName(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -50,7 +60,9 @@ class Section {
       : t_(t), path_(std::move(path)), source_(source) {}
 
   const std::string& path() const { return path_; }
-  std::string key(std::string_view k) const { return path_.empty() ? std::string(k) : path_ + "." + std::string(k); }
+  std::string key(std::string_view k) const {
+    return path_.empty() ? std::string(k) : path_ + "." + std::string(k);
+  }
 
   [[noreturn]] void fail(std::string_view k, const std::string& msg) const {
     throw InputError(source_ + ": " + key(k) + ": " + msg);
@@ -124,14 +136,18 @@ class Section {
     const toml::node* n = t_.get(k);
     if (!n) fail(k, "missing (an array of " + std::to_string(count) + " numbers is required)");
     const toml::array* a = n->as_array();
-    if (!a) fail(k, "expected an array of " + std::to_string(count) + " numbers, got " + typeName(*n));
+    if (!a)
+      fail(k, "expected an array of " + std::to_string(count) + " numbers, got " + typeName(*n));
     if (a->size() != count)
       fail(k, "expected " + std::to_string(count) + " numbers, got " + std::to_string(a->size()));
     std::vector<double> out;
     for (const toml::node& e : *a) {
-      if (auto v = e.value_exact<double>()) out.push_back(*v);
-      else if (auto w = e.value_exact<int64_t>()) out.push_back(static_cast<double>(*w));
-      else fail(k, "expected numbers, found " + typeName(e));
+      if (auto v = e.value_exact<double>())
+        out.push_back(*v);
+      else if (auto w = e.value_exact<int64_t>())
+        out.push_back(static_cast<double>(*w));
+      else
+        fail(k, "expected numbers, found " + typeName(e));
     }
     return out;
   }
@@ -140,13 +156,16 @@ class Section {
     const toml::node* n = t_.get(k);
     if (!n) fail(k, "missing (an array of " + std::to_string(count) + " strings is required)");
     const toml::array* a = n->as_array();
-    if (!a) fail(k, "expected an array of " + std::to_string(count) + " strings, got " + typeName(*n));
+    if (!a)
+      fail(k, "expected an array of " + std::to_string(count) + " strings, got " + typeName(*n));
     if (a->size() != count)
       fail(k, "expected " + std::to_string(count) + " strings, got " + std::to_string(a->size()));
     std::vector<std::string> out;
     for (const toml::node& e : *a) {
-      if (auto v = e.value_exact<std::string>()) out.push_back(*v);
-      else fail(k, "expected strings, found " + typeName(e));
+      if (auto v = e.value_exact<std::string>())
+        out.push_back(*v);
+      else
+        fail(k, "expected strings, found " + typeName(e));
     }
     return out;
   }
@@ -159,7 +178,9 @@ class Section {
     fail(k, "expected a table ([" + key(k) + "]), got " + typeName(*n));
   }
 
-  Section sub(const toml::table& t, std::string_view k) const { return Section(t, key(k), source_); }
+  Section sub(const toml::table& t, std::string_view k) const {
+    return Section(t, key(k), source_);
+  }
 
   const toml::table& raw() const { return t_; }
 
@@ -183,8 +204,9 @@ Eigen::Vector3d axisVector(const Section& s, std::string_view k, const std::stri
       return v;
     }
   }
-  const std::string expect = suffix.empty() ? "\"+X\", \"-X\", \"+Y\", \"-Y\", \"+Z\" or \"-Z\""
-                                            : "\"+x0\", \"-x0\", \"+y0\", \"-y0\", \"+z0\" or \"-z0\"";
+  const std::string expect = suffix.empty()
+                                 ? "\"+X\", \"-X\", \"+Y\", \"-Y\", \"+Z\" or \"-Z\""
+                                 : "\"+x0\", \"-x0\", \"+y0\", \"-y0\", \"+z0\" or \"-z0\"";
   s.fail(k, "\"" + text + "\" is not an axis (expected " + expect + ")");
 }
 
@@ -237,12 +259,14 @@ model::SlewAxis readSlew(const Section& s) {
 }
 
 const std::vector<std::string> kBeamKeys = {"ei_x_nm2", "ei_y_nm2", "modes_x", "modes_y"};
-const std::vector<std::string> kPlateKeys = {"width_m", "planform", "d_nm", "poisson", "plate_modes"};
+const std::vector<std::string> kPlateKeys = {"width_m", "planform", "d_nm", "poisson",
+                                             "plate_modes"};
 
 model::Appendage readAppendage(const Section& s) {
-  std::vector<std::string> allowed = {"name", "type", "mass_kg", "length_m", "deployed_m", "hinge_m",
-                                      "z_axis", "y_axis", "orientation_deg", "slew_x", "slew_y",
-                                      "slew_z", "deployment"};
+  std::vector<std::string> allowed = {
+      "name",    "type",   "mass_kg",   "length_m",        "deployed_m",
+      "hinge_m", "z_axis", "y_axis",    "orientation_deg", "slew_x",
+      "slew_y",  "slew_z", "deployment"};
   allowed.insert(allowed.end(), kBeamKeys.begin(), kBeamKeys.end());
   allowed.insert(allowed.end(), kPlateKeys.begin(), kPlateKeys.end());
   s.allow(allowed);
@@ -252,8 +276,9 @@ model::Appendage readAppendage(const Section& s) {
   const std::string type = s.choice("type", {"beam", "plate"});
   const bool plate = type == "plate";
   for (const auto& k : plate ? kBeamKeys : kPlateKeys)
-    if (s.has(k)) s.fail(k, std::string("is a key of a ") + (plate ? "beam" : "plate") +
-                                " (this appendage has type = \"" + type + "\")");
+    if (s.has(k))
+      s.fail(k, std::string("is a key of a ") + (plate ? "beam" : "plate") +
+                    " (this appendage has type = \"" + type + "\")");
   a.kind = plate ? model::AppendageKind::Plate : model::AppendageKind::Beam;
   a.mass_kg = s.number("mass_kg");
   a.length_m = s.number("length_m");
@@ -267,7 +292,8 @@ model::Appendage readAppendage(const Section& s) {
   if (by_axes) {
     const Eigen::Vector3d z = axisVector(s, "z_axis", s.string("z_axis"), "0");
     const Eigen::Vector3d y = axisVector(s, "y_axis", s.string("y_axis"), "0");
-    if (std::abs(z.dot(y)) > 0.5) s.fail("y_axis", "must be normal to z_axis (both are along the same body axis)");
+    if (std::abs(z.dot(y)) > 0.5)
+      s.fail("y_axis", "must be normal to z_axis (both are along the same body axis)");
     a.nominal_orientation.col(0) = y.cross(z);
     a.nominal_orientation.col(1) = y;
     a.nominal_orientation.col(2) = z;
@@ -308,7 +334,8 @@ model::Appendage readAppendage(const Section& s) {
     if (const toml::table* t = s.table(axis[k])) a.slew[k] = readSlew(s.sub(*t, axis[k]));
 
   if (const toml::table* t = s.table("deployment")) {
-    if (s.has("deployed_m")) s.fail("deployed_m", "give either deployed_m (a fixed length) or a [deployment] table");
+    if (s.has("deployed_m"))
+      s.fail("deployed_m", "give either deployed_m (a fixed length) or a [deployment] table");
     const Section d = s.sub(*t, "deployment");
     d.allow({"from_m", "to_m", "start_min", "duration_min", "failed"});
     const double l0 = d.number("from_m");
@@ -317,8 +344,8 @@ model::Appendage readAppendage(const Section& s) {
       for (const char* k : {"to_m", "duration_min"}) (void)d.number(k);
       a.length = model::Profile::constant(l0);
     } else {
-      a.length = model::Profile::constantRate(l0, d.number("to_m"), d.number("start_min", 0.0) * kMin,
-                                              d.number("duration_min") * kMin);
+      a.length = model::Profile::constantRate(
+          l0, d.number("to_m"), d.number("start_min", 0.0) * kMin, d.number("duration_min") * kMin);
     }
   } else {
     a.length = model::Profile::constant(s.number("deployed_m", a.length_m));
@@ -329,7 +356,8 @@ model::Appendage readAppendage(const Section& s) {
 RunSettings readRun(const Section& s) {
   s.allow({"theta_end_deg", "orbits", "step_deg", "rtol", "atol", "method", "angle_limit_deg"});
   RunSettings r;
-  if (s.has("theta_end_deg") && s.has("orbits")) s.fail("orbits", "give either theta_end_deg or orbits, not both");
+  if (s.has("theta_end_deg") && s.has("orbits"))
+    s.fail("orbits", "give either theta_end_deg or orbits, not both");
   if (s.has("theta_end_deg")) r.theta_end_deg = s.number("theta_end_deg");
   if (s.has("orbits")) r.theta_end_deg = 360.0 * s.number("orbits");
   r.step_deg = s.number("step_deg", r.step_deg);
@@ -338,12 +366,17 @@ RunSettings readRun(const Section& s) {
   r.method = s.choice("method", {"dopri5", "rkf78"}, r.method);
   r.angle_limit_deg = s.number("angle_limit_deg", r.angle_limit_deg);
   if (!(r.theta_end_deg > 0) || !std::isfinite(r.theta_end_deg))
-    s.fail(s.has("orbits") ? "orbits" : "theta_end_deg", num(r.theta_end_deg) + " deg is not allowed (must be > 0)");
-  if (!(r.step_deg > 0) || !std::isfinite(r.step_deg)) s.fail("step_deg", num(r.step_deg) + " is not allowed (must be > 0)");
-  if (!(r.rtol > 0) || r.rtol >= 1) s.fail("rtol", num(r.rtol) + " is not allowed (must be in (0, 1))");
-  if (!(r.atol > 0) || !std::isfinite(r.atol)) s.fail("atol", num(r.atol) + " is not allowed (must be > 0)");
+    s.fail(s.has("orbits") ? "orbits" : "theta_end_deg",
+           num(r.theta_end_deg) + " deg is not allowed (must be > 0)");
+  if (!(r.step_deg > 0) || !std::isfinite(r.step_deg))
+    s.fail("step_deg", num(r.step_deg) + " is not allowed (must be > 0)");
+  if (!(r.rtol > 0) || r.rtol >= 1)
+    s.fail("rtol", num(r.rtol) + " is not allowed (must be in (0, 1))");
+  if (!(r.atol > 0) || !std::isfinite(r.atol))
+    s.fail("atol", num(r.atol) + " is not allowed (must be > 0)");
   if (!(r.angle_limit_deg >= 0) || !std::isfinite(r.angle_limit_deg))
-    s.fail("angle_limit_deg", num(r.angle_limit_deg) + " is not allowed (must be >= 0; 0: no limit)");
+    s.fail("angle_limit_deg",
+           num(r.angle_limit_deg) + " is not allowed (must be >= 0; 0: no limit)");
   return r;
 }
 
@@ -367,7 +400,8 @@ std::vector<PathPart> splitPath(const std::string& path, const std::string& what
         p.index = std::stoi(idx, &used);
         if (used != idx.size() || p.index < 1) throw std::invalid_argument("index");
       } catch (const std::exception&) {
-        throw InputError(what + ": bad index in '" + seg + "' (appendages count from 1, e.g. appendage[1])");
+        throw InputError(what + ": bad index in '" + seg +
+                         "' (appendages count from 1, e.g. appendage[1])");
       }
       seg = seg.substr(0, br);
     }
@@ -411,14 +445,15 @@ void applyOverride(toml::table& doc, const std::string& text) {
       toml::array* arr = n ? n->as_array() : nullptr;
       if (!arr) throw InputError(what + ": '" + p.name + "' is not an array of tables in the file");
       if (static_cast<size_t>(p.index) > arr->size())
-        throw InputError(what + ": " + p.name + "[" + std::to_string(p.index) + "] does not exist (the file has " +
-                         std::to_string(arr->size()) + ")");
+        throw InputError(what + ": " + p.name + "[" + std::to_string(p.index) +
+                         "] does not exist (the file has " + std::to_string(arr->size()) + ")");
       toml::node& e = (*arr)[static_cast<size_t>(p.index - 1)];
       if (last) {
         throw InputError(what + ": cannot replace a whole array element; set one of its keys");
       }
       t = e.as_table();
-      if (!t) throw InputError(what + ": " + p.name + "[" + std::to_string(p.index) + "] is not a table");
+      if (!t)
+        throw InputError(what + ": " + p.name + "[" + std::to_string(p.index) + "] is not a table");
       continue;
     }
     if (last) {
@@ -430,7 +465,8 @@ void applyOverride(toml::table& doc, const std::string& text) {
       n = t->get(p.name);
     }
     if (n->is_array_of_tables())
-      throw InputError(what + ": '" + p.name + "' is an array; name the element, e.g. " + p.name + "[1]");
+      throw InputError(what + ": '" + p.name + "' is an array; name the element, e.g. " + p.name +
+                       "[1]");
     t = n->as_table();
     if (!t) throw InputError(what + ": '" + p.name + "' is not a table");
   }
@@ -464,7 +500,8 @@ std::vector<InitialKey> readInitial(const Section& s, SpacecraftFile& f) {
     const std::string key(k.str());
     InitialKey ik{key, "", false, false};
     auto ends = [&](const std::string& suffix) {
-      if (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      if (key.size() > suffix.size() &&
+          key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0) {
         ik.coordinate = key.substr(0, key.size() - suffix.size());
         return true;
       }
@@ -503,7 +540,8 @@ void checkInitialNames(const std::string& source, const std::vector<InitialKey>&
   }
   for (const InitialKey& k : keys) {
     if (std::ranges::find(valid, k.key) != valid.end()) continue;
-    const bool known = std::ranges::find(layout.names, k.coordinate) != layout.names.end() && k.coordinate != k.key;
+    const bool known = std::ranges::find(layout.names, k.coordinate) != layout.names.end() &&
+                       k.coordinate != k.key;
     std::string msg = source + ": ";
     if (known) {
       msg += "initial." + k.key + ": '" + k.coordinate + "' is " +
@@ -511,7 +549,9 @@ void checkInitialNames(const std::string& source, const std::vector<InitialKey>&
                                     : "a modal coordinate: use _m (rates _rate_m_per_rad)");
     } else {
       msg += "unknown key 'initial." + k.key + "'";
-      msg += k.coordinate == k.key ? std::string(" (an initial value is <coordinate>_deg or _m, rates _rate_deg_per_deg or _rate_m_per_rad)")
+      msg += k.coordinate == k.key ? std::string(
+                                         " (an initial value is <coordinate>_deg or _m, rates "
+                                         "_rate_deg_per_deg or _rate_m_per_rad)")
                                    : ": this spacecraft has no coordinate '" + k.coordinate + "'";
       const std::string near = nearestName(k.key, valid);
       if (!near.empty()) msg += " (did you mean 'initial." + near + "'?)";
@@ -554,7 +594,9 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
   }
 
   const toml::table* body = top.table("central_body");
-  if (!body) throw InputError(f.source + ": [central_body]: missing table (mass_kg, j1_kgm2, j2_kgm2, j3_kgm2)");
+  if (!body)
+    throw InputError(f.source +
+                     ": [central_body]: missing table (mass_kg, j1_kgm2, j2_kgm2, j3_kgm2)");
   {
     const Section s = top.sub(*body, "central_body");
     s.allow({"mass_kg", "j1_kgm2", "j2_kgm2", "j3_kgm2", "length_m", "reference", "reference_deg"});
@@ -568,8 +610,9 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
       for (int i = 0; i < 3; ++i)
         d.body.reference_orientation.row(i) = axisVector(s, "reference", axes[i], "").transpose();
       if (std::abs(d.body.reference_orientation.determinant() - 1.0) > 1e-12)
-        s.fail("reference", "[\"" + axes[0] + "\", \"" + axes[1] + "\", \"" + axes[2] +
-                                "\"] is not a right-handed set of distinct axes (x0 x y0 must be z0)");
+        s.fail("reference",
+               "[\"" + axes[0] + "\", \"" + axes[1] + "\", \"" + axes[2] +
+                   "\"] is not a right-handed set of distinct axes (x0 x y0 must be z0)");
     } else if (s.has("reference_deg")) {
       const auto a = s.numbers("reference_deg", 3);
       d.body.reference_orientation = bryant(a[0] * kDeg, a[1] * kDeg, a[2] * kDeg);
@@ -586,7 +629,8 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
   }
 
   std::vector<InitialKey> initial_keys;
-  if (const toml::table* t = top.table("initial")) initial_keys = readInitial(top.sub(*t, "initial"), f);
+  if (const toml::table* t = top.table("initial"))
+    initial_keys = readInitial(top.sub(*t, "initial"), f);
   if (const toml::table* t = top.table("run")) f.run = readRun(top.sub(*t, "run"));
 
   // The model's checks, named by file and key; then the initial coordinates' names.
@@ -601,7 +645,8 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
   return f;
 }
 
-SpacecraftFile loadSpacecraftFile(const std::string& path, const std::vector<std::string>& overrides) {
+SpacecraftFile loadSpacecraftFile(const std::string& path,
+                                  const std::vector<std::string>& overrides) {
   std::string text;
   if (path == "-") {
     text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());

@@ -14,8 +14,8 @@ namespace dsdsa::io {
 
 /// Run settings a file may carry; command-line options override them.
 struct RunSettings {
-  double theta_end_deg = 360.0;   ///< integrate to theta0 + this
-  double step_deg = 1.0;          ///< output sample spacing
+  double theta_end_deg = 360.0;  ///< integrate to theta0 + this
+  double step_deg = 1.0;         ///< output sample spacing
   double rtol = 1e-10;
   double atol = 1e-12;
   std::string method = "dopri5";  ///< dopri5 | rkf78

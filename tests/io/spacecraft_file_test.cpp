@@ -105,11 +105,13 @@ TEST(SpacecraftFile, ReadsEveryQuantityInSI) {
 TEST(SpacecraftFile, ReferenceAxesAreTheBodyAxesInOrbitalComponents) {
   // Orientation (b) of Chapter 4: x0 along +X, y0 along +Z, z0 along -Y.
   const auto f = parseSpacecraftFile(
-      replaced(kBase, "j3_kgm2 = 700\n", "j3_kgm2 = 700\nreference = [\"+X\", \"+Z\", \"-Y\"]\n"), "c");
+      replaced(kBase, "j3_kgm2 = 700\n", "j3_kgm2 = 700\nreference = [\"+X\", \"+Z\", \"-Y\"]\n"),
+      "c");
   const Eigen::Matrix3d& A = f.description.body.reference_orientation;  // orbital -> body
-  EXPECT_EQ(A * Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0));   // Z is y0
-  EXPECT_EQ(A * Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1));  // -Y is z0
-  EXPECT_NE(errorOf(replaced(kBase, "j3_kgm2 = 700\n", "j3_kgm2 = 700\nreference = [\"+X\", \"+Z\", \"+Y\"]\n"))
+  EXPECT_EQ(A * Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0));    // Z is y0
+  EXPECT_EQ(A * Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1));   // -Y is z0
+  EXPECT_NE(errorOf(replaced(kBase, "j3_kgm2 = 700\n",
+                             "j3_kgm2 = 700\nreference = [\"+X\", \"+Z\", \"+Y\"]\n"))
                 .find("central_body.reference: [\"+X\", \"+Z\", \"+Y\"] is not a right-handed"),
             std::string::npos);
 }
@@ -117,7 +119,8 @@ TEST(SpacecraftFile, ReferenceAxesAreTheBodyAxesInOrbitalComponents) {
 TEST(SpacecraftFile, OrientationDegIsTheBryantRotation) {
   // [0, 30, 0]: z_i tilted from +z0 toward +x0 by 30 deg (Shuttle, Figure 6-29a).
   const auto f = parseSpacecraftFile(
-      replaced(kBase, "z_axis = \"+x0\"\ny_axis = \"+z0\"\n", "orientation_deg = [0, 30, 0]\n"), "c");
+      replaced(kBase, "z_axis = \"+x0\"\ny_axis = \"+z0\"\n", "orientation_deg = [0, 30, 0]\n"),
+      "c");
   const Eigen::Vector3d z = f.description.appendages[0].nominal_orientation.col(2);
   EXPECT_NEAR(z.x(), 0.5, 1e-15);
   EXPECT_NEAR(z.z(), std::sqrt(3.0) / 2, 1e-15);
@@ -125,7 +128,9 @@ TEST(SpacecraftFile, OrientationDegIsTheBryantRotation) {
 
 TEST(SpacecraftFile, FailedManeuversFollowModelChoices) {
   std::string t = replaced(kBase, "duration_min = 2.5\n", "duration_min = 2.5\nfailed = true\n");
-  t = replaced(t, "[initial]", "[appendage.deployment]\nfrom_m = 1\nto_m = 5\nduration_min = 3\nfailed = true\n[initial]");
+  t = replaced(
+      t, "[initial]",
+      "[appendage.deployment]\nfrom_m = 1\nto_m = 5\nduration_min = 3\nfailed = true\n[initial]");
   const auto f = parseSpacecraftFile(t, "c");
   const auto& a = f.description.appendages[0];
   EXPECT_TRUE(a.slew[1].profile.isConstant());
@@ -144,12 +149,15 @@ TEST(SpacecraftFile, SyntaxErrorGivesFileLineColumn) {
 TEST(SpacecraftFile, UnknownKeyIsNamedWithTheNearestValidKey) {
   EXPECT_EQ(errorOf(replaced(kBase, "eccentricity", "eccentricty")),
             "case.toml: unknown key 'orbit.eccentricty' (did you mean 'orbit.eccentricity'?)");
-  EXPECT_EQ(errorOf(replaced(kBase, "ei_x_nm2", "ei_x_nm")),
-            "case.toml: unknown key 'appendage[1].ei_x_nm' (did you mean 'appendage[1].ei_x_nm2'?)");
-  EXPECT_EQ(errorOf(replaced(kBase, "pitch_deg", "pitch_dge")).find("unknown key 'initial.pitch_dge'"),
-            std::string("case.toml: ").size());
-  EXPECT_NE(errorOf(replaced(kBase, "pitch_deg", "pich_deg")).find("did you mean 'initial.pitch_deg'?"),
-            std::string::npos);
+  EXPECT_EQ(
+      errorOf(replaced(kBase, "ei_x_nm2", "ei_x_nm")),
+      "case.toml: unknown key 'appendage[1].ei_x_nm' (did you mean 'appendage[1].ei_x_nm2'?)");
+  EXPECT_EQ(
+      errorOf(replaced(kBase, "pitch_deg", "pitch_dge")).find("unknown key 'initial.pitch_dge'"),
+      std::string("case.toml: ").size());
+  EXPECT_NE(
+      errorOf(replaced(kBase, "pitch_deg", "pich_deg")).find("did you mean 'initial.pitch_deg'?"),
+      std::string::npos);
   EXPECT_EQ(errorOf("colour = 1\n" + kBase), "case.toml: unknown key 'colour'");  // nothing near
 }
 
@@ -163,8 +171,9 @@ TEST(SpacecraftFile, MissingKeyWrongTypeAndChoices) {
   EXPECT_EQ(errorOf(replaced(kBase, "\"sinusoidal\"", "\"sinusoid\"")),
             "case.toml: appendage[1].slew_y.profile: \"sinusoid\" is not one of \"sinusoidal\", "
             "\"constant_rate\", \"rotation\" (did you mean \"sinusoidal\"?)");
-  EXPECT_EQ(errorOf(replaced(kBase, "ei_y_nm2 = 100\n", "ei_y_nm2 = 100\nd_nm = 5\n")),
-            "case.toml: appendage[1].d_nm: is a key of a plate (this appendage has type = \"beam\")");
+  EXPECT_EQ(
+      errorOf(replaced(kBase, "ei_y_nm2 = 100\n", "ei_y_nm2 = 100\nd_nm = 5\n")),
+      "case.toml: appendage[1].d_nm: is a key of a plate (this appendage has type = \"beam\")");
 }
 
 TEST(SpacecraftFile, NonphysicalValueIsTheModelsErrorWithFileAndKey) {
@@ -172,18 +181,22 @@ TEST(SpacecraftFile, NonphysicalValueIsTheModelsErrorWithFileAndKey) {
             "case.toml: appendage[1].mass_kg: -10 kg is not allowed (must be > 0)");
   EXPECT_EQ(errorOf(replaced(kBase, "eccentricity = 0.1", "eccentricity = 1.2")),
             "case.toml: orbit.eccentricity: 1.2 is not allowed (must be in [0, 1))");
-  EXPECT_NE(errorOf(replaced(kBase, "duration_min = 2.5", "duration_min = 0")).find("case.toml: appendage[1].slew_y: "),
+  EXPECT_NE(errorOf(replaced(kBase, "duration_min = 2.5", "duration_min = 0"))
+                .find("case.toml: appendage[1].slew_y: "),
             std::string::npos);
   // A coordinate this spacecraft does not have; a unit of the wrong kind.
-  EXPECT_NE(errorOf(replaced(kBase, "u1_x1_m", "u1_y1_m")).find("no coordinate 'u1_y1'"), std::string::npos);
+  EXPECT_NE(errorOf(replaced(kBase, "u1_x1_m", "u1_y1_m")).find("no coordinate 'u1_y1'"),
+            std::string::npos);
   EXPECT_EQ(errorOf(replaced(kBase, "u1_x1_m", "u1_x1_deg")),
-            "case.toml: initial.u1_x1_deg: 'u1_x1' is a modal coordinate: use _m (rates _rate_m_per_rad)");
+            "case.toml: initial.u1_x1_deg: 'u1_x1' is a modal coordinate: use _m (rates "
+            "_rate_m_per_rad)");
 }
 
 TEST(SpacecraftFile, OverridesReplaceAndInsertBeforeInterpretation) {
-  const auto f = parseSpacecraftFile(kBase, "c",
-                                     {"orbit.eccentricity=0", "appendage[1].slew_y.to_deg = 45",
-                                      "initial.roll_deg=2", "run.method=\"rkf78\"", "gravity_gradient=false"});
+  const auto f =
+      parseSpacecraftFile(kBase, "c",
+                          {"orbit.eccentricity=0", "appendage[1].slew_y.to_deg = 45",
+                           "initial.roll_deg=2", "run.method=\"rkf78\"", "gravity_gradient=false"});
   EXPECT_EQ(f.description.orbit.eccentricity, 0.0);
   EXPECT_NEAR(f.description.appendages[0].slew[1].profile.value1, 45 * kDeg, kExact);
   EXPECT_NEAR(f.initial_q.at("roll"), 2 * kDeg, kExact);
@@ -197,10 +210,13 @@ TEST(SpacecraftFile, OverridesReplaceAndInsertBeforeInterpretation) {
 TEST(SpacecraftFile, BadOverridesAreErrors) {
   EXPECT_EQ(errorOf(kBase, {"orbit.eccentricty=0"}),
             "case.toml: unknown key 'orbit.eccentricty' (did you mean 'orbit.eccentricity'?)");
-  EXPECT_NE(errorOf(kBase, {"run.method=rkf78"}).find("--set run.method=rkf78: the value is not TOML"),
+  EXPECT_NE(
+      errorOf(kBase, {"run.method=rkf78"}).find("--set run.method=rkf78: the value is not TOML"),
+      std::string::npos);
+  EXPECT_NE(errorOf(kBase, {"orbit.eccentricity"}).find("expected key.path=value"),
             std::string::npos);
-  EXPECT_NE(errorOf(kBase, {"orbit.eccentricity"}).find("expected key.path=value"), std::string::npos);
-  EXPECT_NE(errorOf(kBase, {"appendage[3].mass_kg=1"}).find("appendage[3] does not exist (the file has 1)"),
+  EXPECT_NE(errorOf(kBase, {"appendage[3].mass_kg=1"})
+                .find("appendage[3] does not exist (the file has 1)"),
             std::string::npos);
   EXPECT_NE(errorOf(kBase, {"appendage.mass_kg=1"}).find("name the element"), std::string::npos);
 }
@@ -210,7 +226,8 @@ TEST(SpacecraftFile, HashIsFnv1a64OfTheText) {
   EXPECT_EQ(dsdsa::io::fnv1a64Hex(""), "cbf29ce484222325");
   EXPECT_EQ(dsdsa::io::fnv1a64Hex("a"), "af63dc4c8601ec8c");
   EXPECT_EQ(parseSpacecraftFile(kBase, "c").content_hash, dsdsa::io::fnv1a64Hex(kBase));
-  EXPECT_NE(parseSpacecraftFile(kBase, "c").content_hash, parseSpacecraftFile(kBase + "\n", "c").content_hash);
+  EXPECT_NE(parseSpacecraftFile(kBase, "c").content_hash,
+            parseSpacecraftFile(kBase + "\n", "c").content_hash);
 }
 
 TEST(TextDistance, EditDistanceAndNearest) {

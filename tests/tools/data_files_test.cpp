@@ -6,9 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
-#include <sstream>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -55,7 +55,8 @@ class DataFile : public ::testing::TestWithParam<std::string> {};
 TEST_P(DataFile, LoadsNamesItsFigureAndRuns) {
   const std::string path = GetParam();
   const auto f = dsdsa::io::loadSpacecraftFile(DSDSA_SOURCE_DIR "/" + path);
-  EXPECT_TRUE(std::regex_search(f.title, std::regex("^(Figure [4-6]-[0-9]+|Test Configuration [12])")))
+  EXPECT_TRUE(
+      std::regex_search(f.title, std::regex("^(Figure [4-6]-[0-9]+|Test Configuration [12])")))
       << path << ": title '" << f.title << "'";
   // Two degrees, or half a period of the fastest mode when that is shorter (smoke run).
   const double step_deg = std::min(1.0, 90.0 / std::max(stiffestRatio(f), 1.0));
@@ -87,7 +88,8 @@ TEST(DataIndex, MapsEveryFigureAndEveryFile) {
   figures.push_back("6-3");
   for (int k = 6; k <= 45; ++k) figures.push_back("6-" + std::to_string(k));
   for (const auto& fig : figures)
-    EXPECT_NE(index.find("| " + fig + " "), std::string::npos) << "Figure " << fig << " not in data/INDEX.md";
+    EXPECT_NE(index.find("| " + fig + " "), std::string::npos)
+        << "Figure " << fig << " not in data/INDEX.md";
   for (const auto& file : dataFiles())
     EXPECT_NE(index.find(file.substr(5)), std::string::npos) << file << " not in data/INDEX.md";
 }
@@ -129,7 +131,8 @@ TEST(SfuOrientationA, InPlaneDeploymentLeavesRollYawAndVibrationAtZero) {
   const auto r = runSim("data/ch6/sfu/fig6-06a.toml --theta-end 90 --step 2 --rtol 1e-8 --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto t = parseTable(r.out);
-  for (const char* c : {"yaw_deg", "roll_deg", "u1_x1_m", "u2_x1_m"}) EXPECT_LT(maxAbs(t, c), kZero) << c;
+  for (const char* c : {"yaw_deg", "roll_deg", "u1_x1_m", "u2_x1_m"})
+    EXPECT_LT(maxAbs(t, c), kZero) << c;
   // Pitch is excited (Coriolis): the thesis reads about 13 deg (Figure 6-6, Section 6.3.3).
   constexpr double kThesisReadingDeg = 2.0;  // read off a plot
   EXPECT_NEAR(maxAbs(t, "pitch_deg"), 13.0, kThesisReadingDeg);
@@ -137,13 +140,15 @@ TEST(SfuOrientationA, InPlaneDeploymentLeavesRollYawAndVibrationAtZero) {
 
 /// Rigid paddles (plate_modes = []): the libration stability of the orientation is the
 /// question, and a 10 m flexible paddle costs ~300 steps per degree.
-const std::string kRigidPaddles = " --set 'appendage[1].plate_modes=[]' --set 'appendage[2].plate_modes=[]'";
+const std::string kRigidPaddles =
+    " --set 'appendage[1].plate_modes=[]' --set 'appendage[2].plate_modes=[]'";
 
 TEST(SfuOrientationA, StableForASmallRollDisturbance) {
   // Figure 6-8(a)'s disturbance (roll 1 deg), paddles fully deployed and held.
-  const auto r = runSim("data/ch6/sfu/fig6-08a.toml --orbits 2 --step 5 --rtol 1e-7 --quiet" + kRigidPaddles +
-                        " --set appendage[1].deployment.from_m=10 --set appendage[2].deployment.from_m=10"
-                        " --set appendage[1].deployment.failed=true --set appendage[2].deployment.failed=true");
+  const auto r = runSim(
+      "data/ch6/sfu/fig6-08a.toml --orbits 2 --step 5 --rtol 1e-7 --quiet" + kRigidPaddles +
+      " --set appendage[1].deployment.from_m=10 --set appendage[2].deployment.from_m=10"
+      " --set appendage[1].deployment.failed=true --set appendage[2].deployment.failed=true");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto t = parseTable(r.out);
   EXPECT_DOUBLE_EQ(t.values("theta_deg").back(), 720.0);
@@ -156,11 +161,13 @@ TEST(SfuOrientationA, StableForASmallRollDisturbance) {
 
 TEST(SfuOrientationC, DivergesUnderAThreeDegreeYawDisturbance) {
   // Figure 6-12(b): C is an unstable equilibrium; the retrieval alone (6-12a) leaves it at rest.
-  const auto b = runSim("data/ch6/sfu/fig6-12b.toml --orbits 2 --step 5 --rtol 1e-7 --angle-limit 45 --quiet" +
-                        kRigidPaddles);
+  const auto b =
+      runSim("data/ch6/sfu/fig6-12b.toml --orbits 2 --step 5 --rtol 1e-7 --angle-limit 45 --quiet" +
+             kRigidPaddles);
   EXPECT_EQ(b.status, 3) << b.err;
   EXPECT_NE(b.err.find("exceeds the angle limit 45 deg"), std::string::npos) << b.err;
-  const auto a = runSim("data/ch6/sfu/fig6-12a.toml --theta-end 180 --step 5 --rtol 1e-7 --quiet" + kRigidPaddles);
+  const auto a = runSim("data/ch6/sfu/fig6-12a.toml --theta-end 180 --step 5 --rtol 1e-7 --quiet" +
+                        kRigidPaddles);
   ASSERT_EQ(a.status, 0) << a.err;
   const auto t = parseTable(a.out);
   for (const char* c : {"yaw_deg", "roll_deg", "pitch_deg"}) EXPECT_LT(maxAbs(t, c), kZero) << c;

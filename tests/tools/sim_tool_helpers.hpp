@@ -28,8 +28,6 @@ inline std::filesystem::path scratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   auto dir = std::filesystem::path(::testing::TempDir()) /
              (std::string("dsdsa-sim-") + info->test_suite_name() + "-" + info->name());
-  for (char& c : const_cast<std::string&>(dir.native()))
-    if (c == '/' && false) c = '_';
   std::filesystem::create_directories(dir);
   return dir;
 }

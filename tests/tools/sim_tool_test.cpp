@@ -23,9 +23,9 @@ TEST(SimTool, HeaderMetadataAndColumnsInOrder) {
   const auto r = runSim("data/ch3/config2.toml --theta-end 2 --step 1" + kFast);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto t = parseTable(r.out);
-  const std::vector<std::string> expected = {"theta_deg", "orbit",  "t_min",   "yaw_deg", "roll_deg",
-                                             "pitch_deg", "u1_x1_m", "u2_x1_m", "l1_m",    "l2_m",
-                                             "jacobi_rel"};
+  const std::vector<std::string> expected = {"theta_deg", "orbit",     "t_min",     "yaw_deg",
+                                             "roll_deg",  "pitch_deg", "u1_x1_m",   "u2_x1_m",
+                                             "l1_m",      "l2_m",      "jacobi_rel"};
   EXPECT_EQ(t.columns, expected);
   ASSERT_EQ(t.rows.size(), 3u);
   EXPECT_EQ(t.values("theta_deg"), (std::vector<double>{0, 1, 2}));
@@ -34,7 +34,8 @@ TEST(SimTool, HeaderMetadataAndColumnsInOrder) {
   EXPECT_EQ(t.meta[0].rfind("dsdsa-sim ", 0), 0u);
   EXPECT_EQ(t.meta[1].rfind("input: data/ch3/config2.toml fnv1a64:", 0), 0u) << t.meta[1];
   const auto has = [&](const std::string& s) {
-    return std::ranges::any_of(t.meta, [&](const std::string& m) { return m.find(s) != std::string::npos; });
+    return std::ranges::any_of(
+        t.meta, [&](const std::string& m) { return m.find(s) != std::string::npos; });
   };
   EXPECT_TRUE(has("theta_end_deg=2 step_deg=1 method=dopri5 angle_limit_deg=0"));
   EXPECT_TRUE(has("tolerances: rtol=1e-06 atol=1e-12"));
@@ -58,26 +59,30 @@ TEST(SimTool, FreeRotationColumnsAndJacobiInACircularOrbit) {
 
 TEST(SimTool, StdinIsTheSameAsTheFile) {
   const auto a = runSim("data/ch5/case2.toml --theta-end 4 --step 1" + kFast);
-  const auto b = runSim("- --theta-end 4 --step 1" + kFast, DSDSA_SOURCE_DIR "/data/ch5/case2.toml");
+  const auto b =
+      runSim("- --theta-end 4 --step 1" + kFast, DSDSA_SOURCE_DIR "/data/ch5/case2.toml");
   ASSERT_EQ(a.status, 0) << a.err;
   ASSERT_EQ(b.status, 0) << b.err;
   const auto ta = parseTable(a.out), tb = parseTable(b.out);
   ASSERT_EQ(ta.rows.size(), tb.rows.size());
   const auto body = [](const std::string& text) { return text.substr(text.find("\ntheta_deg")); };
   EXPECT_EQ(body(a.out), body(b.out));  // rows identical to the printed digit
-  EXPECT_NE(std::ranges::find_if(tb.meta, [](const std::string& m) { return m.rfind("input: - fnv1a64:", 0) == 0; }),
+  EXPECT_NE(std::ranges::find_if(
+                tb.meta, [](const std::string& m) { return m.rfind("input: - fnv1a64:", 0) == 0; }),
             tb.meta.end());
 }
 
 TEST(SimTool, SetChangesTheResult) {
   // Case 2 starts with pitch 5.7 deg: --set replaces it; the first row shows it.
-  const auto r = runSim("data/ch5/case2.toml --theta-end 1 --step 1 --set initial.pitch_deg=2.5" + kFast);
+  const auto r =
+      runSim("data/ch5/case2.toml --theta-end 1 --step 1 --set initial.pitch_deg=2.5" + kFast);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto t = parseTable(r.out);
   EXPECT_DOUBLE_EQ(t.values("pitch_deg")[0], 2.5);
   EXPECT_NE(std::ranges::find(t.meta, std::string("set: initial.pitch_deg=2.5")), t.meta.end());
   // Without the beam's slew (held), the beam is not excited from rest: u stays 0 in Case 1.
-  const auto held = runSim("data/ch5/case1.toml --theta-end 10 --step 5 --set appendage[1].slew_y.failed=true" + kFast);
+  const auto held = runSim(
+      "data/ch5/case1.toml --theta-end 10 --step 5 --set appendage[1].slew_y.failed=true" + kFast);
   ASSERT_EQ(held.status, 0) << held.err;
   EXPECT_EQ(maxAbs(parseTable(held.out), "u1_x1_m"), 0.0);
   const auto slewing = runSim("data/ch5/case1.toml --theta-end 10 --step 5" + kFast);
@@ -85,7 +90,7 @@ TEST(SimTool, SetChangesTheResult) {
 }
 
 struct BadInput {
-  std::string args, stdin_text, message;
+  std::string name, args, stdin_text, message;
 };
 
 class SimToolBadInput : public ::testing::TestWithParam<BadInput> {};
@@ -107,18 +112,24 @@ TEST_P(SimToolBadInput, ExitTwoOneMessageNothingOnStdout) {
 INSTANTIATE_TEST_SUITE_P(
     Kinds, SimToolBadInput,
     ::testing::Values(
-        BadInput{"no/such/file.toml", "", "no/such/file.toml: cannot open the file"},
-        BadInput{"-", "[orbit]\neccentricity = = 0\n", "-:2:"},
-        BadInput{"data/ch5/case1.toml --set orbit.eccentricty=0", "",
+        BadInput{"MissingFile", "no/such/file.toml", "", "no/such/file.toml: cannot open the file"},
+        BadInput{"SyntaxError", "-", "[orbit]\neccentricity = = 0\n", "-:2:"},
+        BadInput{"UnknownKey", "data/ch5/case1.toml --set orbit.eccentricty=0", "",
                  "unknown key 'orbit.eccentricty' (did you mean 'orbit.eccentricity'?)"},
-        BadInput{"data/ch5/case1.toml --set 'central_body.mass_kg=\"x\"'", "",
+        BadInput{"WrongType", "data/ch5/case1.toml --set 'central_body.mass_kg=\"x\"'", "",
                  "central_body.mass_kg: expected a number, got a string"},
-        BadInput{"data/ch5/case1.toml --set central_body.j1_kgm2=-1", "",
-                 "data/ch5/case1.toml: central_body.j1_kgm2: -1 kg m^2 is not allowed (must be > 0)"},
-        BadInput{"-", "[orbit]\neccentricity = 0\nperiod_min = 90\n", "-: [central_body]: missing table"},
-        BadInput{"data/ch5/case1.toml --step 0", "", "--step: 0 is not allowed (must be > 0)"},
-        BadInput{"data/ch5/case1.toml --method euler", "", "--method: euler not in {dopri5,rkf78}"},
-        BadInput{"data/ch5/case1.toml -o /no/such/dir/out.tsv", "", "no directory"}));
+        BadInput{
+            "Nonphysical", "data/ch5/case1.toml --set central_body.j1_kgm2=-1", "",
+            "data/ch5/case1.toml: central_body.j1_kgm2: -1 kg m^2 is not allowed (must be > 0)"},
+        BadInput{"MissingTable", "-", "[orbit]\neccentricity = 0\nperiod_min = 90\n",
+                 "-: [central_body]: missing table"},
+        BadInput{"BadStep", "data/ch5/case1.toml --step 0", "",
+                 "--step: 0 is not allowed (must be > 0)"},
+        BadInput{"BadMethod", "data/ch5/case1.toml --method euler", "",
+                 "--method: euler not in {dopri5,rkf78}"},
+        BadInput{"BadOutputDir", "data/ch5/case1.toml -o /no/such/dir/out.tsv", "",
+                 "no directory"}),
+    [](const ::testing::TestParamInfo<BadInput>& p) { return p.param.name; });
 
 TEST(SimTool, UnstableOrientationBStopsWithExitThreeKeepingRows) {
   // Figure 4-4: orientation (b) is always unstable; the yaw grows past 10 deg within 2 orbits.
@@ -166,13 +177,16 @@ TEST(SimTool, SampleOnABreakPoint) {
   // The retrieval of Figure 6-12 ends at 12 min = 48 deg, on a 1 deg sample (rigid paddles to
   // keep the run short). This crashed dynamics::integrate before sim_run put such samples
   // exactly on the break point.
-  const auto r = runSim("data/ch6/sfu/fig6-12a.toml --theta-end 50 --step 1 --set appendage[1].plate_modes=[] "
-                        "--set appendage[2].plate_modes=[]" + kFast);
+  const auto r = runSim(
+      "data/ch6/sfu/fig6-12a.toml --theta-end 50 --step 1 --set appendage[1].plate_modes=[] "
+      "--set appendage[2].plate_modes=[]" +
+      kFast);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto t = parseTable(r.out);
   ASSERT_EQ(t.rows.size(), 51u);
   EXPECT_DOUBLE_EQ(t.values("l1_m")[48], 1.0);
-  EXPECT_DOUBLE_EQ(t.values("l1_m")[47], 1.0 + 9.0 / 48.0);  // 9 m over 48 deg, 1 deg before the end
+  EXPECT_DOUBLE_EQ(t.values("l1_m")[47],
+                   1.0 + 9.0 / 48.0);  // 9 m over 48 deg, 1 deg before the end
 }
 
 }  // namespace
