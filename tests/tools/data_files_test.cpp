@@ -194,3 +194,45 @@ TEST(Chapter5, CaseOneKeepsRollAndYawAtZero) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Chapter 5, Case 1 against the thesis' Butenin solution after the slew (Section 5.3):
+/// psi = -0.0798 + 0.0190 sin(1.4431 theta + 1.0589), u = -0.0005 + 0.0213 sin(66.0603 theta
+/// - 7.3535). The mean pitch and the vibration frequency are compared; the approximate
+/// solution "agrees quite well" with the thesis' numerical one, hence the tolerances.
+TEST(Chapter5, CaseOneAfterTheSlewMatchesButenin) {
+  const auto r = runSim("data/ch5/case1.toml --theta-end 360 --step 0.02 --rtol 1e-9 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto t = parseTable(r.out);
+  const auto th = t.values("theta_deg"), psi = t.values("pitch_deg"), u = t.values("u1_x1_m");
+  constexpr double kSlewEndDeg = 10, kSettleDeg = 2;  // skip the slew and a little after it
+  double sum = 0, usum = 0;
+  int n = 0;
+  for (size_t i = 0; i < th.size(); ++i)
+    if (th[i] >= kSlewEndDeg + kSettleDeg) {
+      sum += psi[i];
+      usum += u[i];
+      ++n;
+    }
+  constexpr double kButeninPitchDeg = -0.0798 * 180 / M_PI;  // -4.57 deg
+  constexpr double kApproximateDeg = 0.5;  // first-order solution vs. the full equations
+  EXPECT_NEAR(sum / n, kButeninPitchDeg, kApproximateDeg);
+  // Frequency from the zero crossings of u about its mean over 60 deg after the slew.
+  const double umean = usum / n;
+  std::vector<double> crossings;
+  for (size_t i = 1; i < th.size(); ++i)
+    if (th[i - 1] >= kSlewEndDeg + kSettleDeg && th[i] <= 72 &&
+        (u[i - 1] - umean) * (u[i] - umean) < 0)
+      crossings.push_back(th[i]);
+  ASSERT_GT(crossings.size(), 10u);
+  const double span_rad = (crossings.back() - crossings.front()) * M_PI / 180;
+  const double freq = (static_cast<double>(crossings.size()) - 1) / 2 * 2 * M_PI / span_rad;
+  constexpr double kButeninFreq = 66.0603;  // rad per rad of theta (r_s = 60 plus coupling)
+  // 1.5%: the approximate solution vs. the full equations; sampling 0.02 deg over 60 deg
+  // adds < 0.1%.
+  constexpr double kFreqTol = 1.0;
+  EXPECT_NEAR(freq, kButeninFreq, kFreqTol);
+}
+
+}  // namespace
