@@ -58,8 +58,9 @@ SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
   const dynamics::State s0 = initialState(sc, f);
   std::vector<double> thetas = sampleAnomalies(s0.theta, run);
   // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
-  // = 48 deg) is put exactly on it: dynamics::integrate crashes on a segment end a few
-  // ulps past a sample (reported; the shift is < 1e-12 rad, far below the printed digits).
+  // = 48 deg) is put exactly on it: dynamics::integrate segfaults when a sample lies 1 ulp
+  // after a break point (a segment whose first two times are 1 ulp apart; reported). The
+  // shift is < 1e-12 rad, far below the printed digits.
   for (double b : dynamics::breakPointAnomalies(sc))
     for (double& th : thetas)
       if (std::abs(th - b) < kSnapRad) th = b;
