@@ -192,4 +192,11 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { return run(argc, argv); }
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // e.g. out of memory while reporting
+    std::cerr << "dsdsa-sim: error: " << e.what() << '\n';
+    return 1;
+  }
+}

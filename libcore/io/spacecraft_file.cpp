@@ -115,7 +115,7 @@ class Section {
   std::string choice(std::string_view k, const std::vector<std::string>& options,
                      const std::string& fallback = "") const {
     if (!has(k) && !fallback.empty()) return fallback;
-    const std::string v = string(k);
+    std::string v = string(k);
     if (std::ranges::find(options, v) != options.end()) return v;
     std::string list;
     for (const auto& o : options) list += (list.empty() ? "\"" : ", \"") + o + "\"";
