@@ -14,8 +14,8 @@ namespace dsdsa::io {
 
 /// Run settings a file may carry; command-line options override them.
 struct RunSettings {
-  double theta_end_deg = 360.0;   ///< integrate to theta0 + this
-  double step_deg = 1.0;          ///< output sample spacing
+  double theta_end_deg = 360.0;  ///< integrate to theta0 + this
+  double step_deg = 1.0;         ///< output sample spacing
   double rtol = 1e-10;
   double atol = 1e-12;
   std::string method = "dopri5";  ///< dopri5 | rkf78
@@ -43,6 +43,9 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
 /// Reads a path ("-": stdin) and parses it.
 SpacecraftFile loadSpacecraftFile(const std::string& path,
                                   const std::vector<std::string>& overrides = {});
+
+/// FNV-1a 64 of the text as 16 lower-case hex digits (SpacecraftFile::content_hash).
+std::string fnv1a64Hex(std::string_view text);
 
 /// The initial state in the spacecraft's coordinates; InputError for a name the layout
 /// does not have.
