@@ -92,6 +92,8 @@ TEST(SimTool, SetChangesTheResult) {
 struct BadInput {
   std::string name, args, stdin_text, message;
 };
+// Readable test names in ctest instead of the struct's bytes.
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
 
 class SimToolBadInput : public ::testing::TestWithParam<BadInput> {};
 
