@@ -373,6 +373,22 @@ ButeninSolution::ButeninSolution(const model::Spacecraft& sc, const dynamics::St
                     initial.qd[p.u_index]);
   for (size_t k = 0; k < spans.size(); ++k) {
     const StandardForm sf = standardForm(p, spans[k].first, spans[k].second, slewing[k], opt);
+    if (k > 0 && opt.modal_handoff) {
+      // x + (Phi_next - Phi_prev) eta_prev: the free part keeps its modal amplitudes.
+      const PhaseSolution& prev = phases_.back();
+      const Modes mp = linearModes(prev.sf), mn = linearModes(sf);
+      const double te = spans[k].first;
+      const FreeMode* fm[2] = {&prev.pitch, &prev.vibration};
+      Eigen::Vector2d eta, etad;
+      for (int j = 0; j < 2; ++j) {
+        const double A = fm[j]->amplitudeAt(te, prev.sf.theta_begin), tau = fm[j]->phaseAt(te, prev.sf.theta_begin);
+        eta[j] = A * std::sin(tau);
+        etad[j] = fm[j]->amplitude_rate * std::sin(tau) + A * (fm[j]->omega + fm[j]->phase_rate) * std::cos(tau);
+      }
+      const Eigen::Matrix2d dPhi = mn.Phi - mp.Phi;
+      x.head<2>() += dPhi * eta;
+      x.tail<2>() += dPhi * etad;
+    }
     phases_.push_back(solvePhase(p, sf, x, opt));
     if (std::isfinite(spans[k].second)) x = phases_.back().state(spans[k].second);
   }

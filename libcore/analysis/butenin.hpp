@@ -29,6 +29,10 @@ struct ButeninOptions {
   int average_theta_points = 16;
   /// false: the linear solution only (amplitudes and phases constant), for comparison.
   bool vary_parameters = true;
+  /// How the next phase starts. false (thesis, Section 5.3): from the physical state
+  /// (psi, u, psi', u') at the end of the previous phase. true: the free modes' amplitudes
+  /// and phases carry over and only the forced part is re-projected (docs/butenin.md).
+  bool modal_handoff = false;
 };
 
 /// A forcing component D1 sin(w theta + g) (pitch), D2 sin(w theta + g) (vibration);

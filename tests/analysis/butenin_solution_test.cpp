@@ -1,0 +1,104 @@
+// Butenin's approximate solution against the numerical solution of the general
+// equations (dynamics::integrate, rtol 1e-10) for the eight Chapter 5 cases.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "analysis/butenin.hpp"
+#include "dynamics/integrate.hpp"
+
+namespace {
+
+using namespace dsdsa;
+constexpr double kDeg = M_PI / 180.0;
+
+struct Errors {
+  double pitch_rad = 0, u = 0;  // max |analytical - numerical| of psi [rad] and u/l
+  double pitch_slew = 0, u_slew = 0;
+};
+
+Errors measure(int k, const analysis::ButeninOptions& opt = {}) {
+  const auto p = analysis::chapter5Case(k);
+  const model::Spacecraft sc(analysis::planarSlewDescription(p));
+  const dynamics::State s0 = analysis::planarSlewInitialState(sc, p);
+  const analysis::ButeninSolution sol(sc, s0, opt);
+  std::vector<double> th;
+  for (int i = 0; i <= 300; ++i) th.push_back(i * 0.1 * kDeg);
+  const auto r = dynamics::integrate(sc, s0, th, {1e-10, 1e-12, dynamics::Method::Dopri5, 0});
+  EXPECT_FALSE(r.stopped);
+  Errors e;
+  const double l = sol.problem().l;
+  for (const auto& s : r.samples) {
+    const Eigen::Vector4d x = sol.state(s.theta);
+    const double dp = std::abs(x[0] - s.q[2]), du = std::abs(x[1] - s.q[3]) / l;
+    e.pitch_rad = std::max(e.pitch_rad, dp);
+    e.u = std::max(e.u, du);
+    if (s.theta <= p.dtheta_rad) e.pitch_slew = std::max(e.pitch_slew, dp), e.u_slew = std::max(e.u_slew, du);
+  }
+  return e;
+}
+
+/// Max errors over 0..30 deg of true anomaly, measured with this code (Dopri5, rtol
+/// 1e-10 reference) and given ~25 % headroom: pitch [deg], u/l. Row k-1 is Case k.
+struct Tolerance {
+  double pitch_deg, u;
+};
+// The thesis' method (eq. 5.13, hand-off by the physical state). Measured:
+// pitch 0.194 0.303 0.396 0.637 0.085 0.653 0.446 0.193 deg,
+// u/l 4.29e-4 1.89e-3 4.38e-4 1.46e-3 2.39e-3 5.20e-3 4.08e-3 1.01e-2.
+constexpr Tolerance kThesisMethod[8] = {{0.24, 5.4e-4}, {0.38, 2.4e-3}, {0.50, 5.5e-4}, {0.80, 1.8e-3},
+                                        {0.11, 3.0e-3}, {0.82, 6.5e-3}, {0.56, 5.1e-3}, {0.24, 1.27e-2}};
+// First-order Jacobi-Anger alpha expansion and modal hand-off. Measured:
+// pitch 0.0202 0.0358 0.0953 0.0830 0.106 0.235 0.0800 0.621 deg,
+// u/l 4.10e-4 1.82e-3 4.29e-4 1.42e-3 2.34e-3 5.14e-3 3.92e-3 1.06e-2.
+constexpr Tolerance kRefined[8] = {{0.025, 5.1e-4}, {0.045, 2.3e-3}, {0.12, 5.4e-4}, {0.104, 1.8e-3},
+                                   {0.13, 2.9e-3}, {0.29, 6.4e-3}, {0.10, 4.9e-3}, {0.78, 1.33e-2}};
+
+analysis::ButeninOptions refined() {
+  analysis::ButeninOptions o;
+  o.alpha_expansion_order = 1;
+  o.modal_handoff = true;
+  return o;
+}
+
+class AnalysisButeninSolution : public ::testing::TestWithParam<int> {};
+
+TEST_P(AnalysisButeninSolution, ThesisMethodAgreesWithNumericalSolution) {
+  const int k = GetParam();
+  const Errors e = measure(k);
+  std::printf("Case %d (thesis method): max |d pitch| %.4f deg (slew %.4f), max |d u/l| %.2e\n", k,
+              e.pitch_rad / kDeg, e.pitch_slew / kDeg, e.u);
+  EXPECT_LT(e.pitch_rad / kDeg, kThesisMethod[k - 1].pitch_deg);
+  EXPECT_LT(e.u, kThesisMethod[k - 1].u);
+}
+
+TEST_P(AnalysisButeninSolution, RefinedMethodAgreesWithNumericalSolution) {
+  const int k = GetParam();
+  const Errors e = measure(k, refined());
+  std::printf("Case %d (refined): max |d pitch| %.4f deg (slew %.4f), max |d u/l| %.2e\n", k,
+              e.pitch_rad / kDeg, e.pitch_slew / kDeg, e.u);
+  EXPECT_LT(e.pitch_rad / kDeg, kRefined[k - 1].pitch_deg);
+  EXPECT_LT(e.u, kRefined[k - 1].u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Chapter5, AnalysisButeninSolution, ::testing::Range(1, 9));
+
+TEST(AnalysisButeninSolutionTrend, CaseEightPitchDiscrepancyGrowsWithTime) {
+  // Thesis Section 5.4: Cases 1-7 virtually coincide; in Case 8 (fast slew, low stiffness:
+  // the slew's forcing at 2 pi/Dtheta - Dalpha/Dtheta = 66 per rad sits on the vibration
+  // frequency) a small pitch discrepancy appears and grows with time.
+  const Errors e8 = measure(8, refined());
+  for (int k = 1; k <= 7; ++k) EXPECT_LT(measure(k, refined()).pitch_rad, e8.pitch_rad) << "Case " << k;
+  EXPECT_GT(e8.pitch_rad, 3 * e8.pitch_slew);
+}
+
+TEST(AnalysisButeninSolutionTrend, VariationOfParametersImprovesTheVibration) {
+  // The averaged amplitude and phase rates (5.25) against the linear solution alone.
+  for (int k : {1, 3, 8}) {
+    analysis::ButeninOptions lin;
+    lin.vary_parameters = false;
+    EXPECT_LT(measure(k).u, 0.8 * measure(k, lin).u) << "Case " << k;
+  }
+}
+
+}  // namespace
