@@ -1,0 +1,42 @@
+#include "analysis/butenin_table.hpp"
+
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+#include "dsdsa_error.hpp"
+#include "io/table.hpp"
+
+namespace dsdsa::analysis {
+
+std::vector<std::string> buteninColumns(const PlanarSlew&) {
+  return {"theta_deg", "orbit", "t_min", "pitch_deg", "u1_x1_m", "u_over_l", "alpha1_y_deg"};
+}
+
+void writeButeninTable(const ButeninSolution& s, const dynamics::State& initial, const ButeninRun& run,
+                       const std::vector<std::string>& meta, std::ostream& out) {
+  if (!(run.step_deg > 0) || !std::isfinite(run.step_deg))
+    throw InputError("--step " + io::formatCell(run.step_deg) + ": expected a step > 0 deg");
+  if (!(run.theta_end_deg >= 0) || !std::isfinite(run.theta_end_deg))
+    throw InputError("--theta-end " + io::formatCell(run.theta_end_deg) + ": expected >= 0 deg");
+  const PlanarSlew& p = s.problem();
+  std::vector<std::string> m = meta;
+  std::ostringstream method;
+  method << "method: Butenin's approximate analytical solution (thesis Ch. 5, docs/butenin.md); alpha expansion order "
+         << run.method.alpha_expansion_order << ", hand-off " << (run.method.modal_handoff ? "modal" : "physical state")
+         << ", variation of parameters " << (run.method.vary_parameters ? "on" : "off");
+  m.push_back(method.str());
+  io::TableWriter w(out, m, buteninColumns(p));
+  const double kDeg = M_PI / 180.0;
+  const double n = 2 * M_PI / p.period_s;
+  const long count = static_cast<long>(std::floor(run.theta_end_deg / run.step_deg + 1e-9));
+  for (long i = 0; i <= count; ++i) {
+    const double dth = i * run.step_deg * kDeg;
+    const double th = initial.theta + dth;
+    const Eigen::Vector4d x = s.state(th);
+    const double t = dth / n;  // circular orbit
+    w.row({th / kDeg, t / p.period_s, t / 60.0, x[0] / kDeg, x[1], x[1] / p.l, p.alpha(th)[0] / kDeg});
+  }
+}
+
+}  // namespace dsdsa::analysis

@@ -1,0 +1,55 @@
+// The dsdsa-butenin table: dsdsa-sim's first columns, readable by io::readTable, the
+// rows being the solution at the sampled true anomalies.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "analysis/butenin_table.hpp"
+#include "dsdsa_error.hpp"
+#include "io/table.hpp"
+
+namespace {
+
+using namespace dsdsa;
+
+TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows) {
+  const auto p = analysis::chapter5Case(2);
+  const model::Spacecraft sc(analysis::planarSlewDescription(p));
+  const dynamics::State s0 = analysis::planarSlewInitialState(sc, p);
+  const analysis::ButeninSolution sol(sc, s0);
+  analysis::ButeninRun run;
+  run.theta_end_deg = 30;
+  run.step_deg = 0.5;
+  std::stringstream out;
+  analysis::writeButeninTable(sol, s0, run, {"dsdsa-butenin test"}, out);
+  const io::Table t = io::readTable(out, "table");
+  const std::vector<std::string> first = {"theta_deg", "orbit", "t_min", "pitch_deg", "u1_x1_m"};
+  ASSERT_GE(t.columns.size(), first.size());
+  for (size_t i = 0; i < first.size(); ++i) EXPECT_EQ(t.columns[i], first[i]);
+  ASSERT_EQ(t.rows.size(), 61u);
+  EXPECT_EQ(t.meta.front(), "dsdsa-butenin test");
+  const double kDeg = M_PI / 180;
+  for (const auto& r : t.rows) {
+    const Eigen::Vector4d x = sol.state(r[0] * kDeg);
+    EXPECT_NEAR(r[3], x[0] / kDeg, 1e-9);  // 12 significant digits in the table
+    EXPECT_NEAR(r[4], x[1], 1e-12);
+    EXPECT_NEAR(r[1], r[0] / 360.0, 1e-12);           // circular orbit: orbit = theta / 360 deg
+    EXPECT_NEAR(r[2], r[1] * 5400.0 / 60.0, 1e-9);    // period 90 min
+  }
+  EXPECT_NEAR(t.rows.front()[3], 5.7, 1e-9);  // Case 2: psi(0) = 5.7 deg
+  EXPECT_NEAR(t.rows.back()[6], 30.0, 1e-9);  // alpha after the slew
+}
+
+TEST(AnalysisButeninTable, RefusesANonPositiveStep) {
+  const auto p = analysis::chapter5Case(1);
+  const model::Spacecraft sc(analysis::planarSlewDescription(p));
+  const dynamics::State s0 = analysis::planarSlewInitialState(sc, p);
+  const analysis::ButeninSolution sol(sc, s0);
+  analysis::ButeninRun run;
+  run.step_deg = 0;
+  std::stringstream out;
+  EXPECT_THROW(analysis::writeButeninTable(sol, s0, run, {}, out), InputError);
+  EXPECT_TRUE(out.str().empty());
+}
+
+}  // namespace

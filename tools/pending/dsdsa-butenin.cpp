@@ -1,0 +1,103 @@
+// dsdsa-butenin: Butenin's approximate analytical solution of the planar single-beam
+// slew (thesis Chapter 5) for a spacecraft file; docs/butenin.md.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/butenin.hpp"
+#include "analysis/butenin_table.hpp"
+#include "dsdsa/version.hpp"
+#include "dsdsa_error.hpp"
+#include "io/spacecraft_file.hpp"
+#include "io/table.hpp"
+
+namespace {
+
+using dsdsa::EvaluationError;
+using dsdsa::InputError;
+
+int run(int argc, char** argv) {
+  CLI::App app{
+      "Butenin's approximate analytical solution (thesis Chapter 5) of a central body with one\n"
+      "beam slewing in the orbit plane (circular orbit, one in-plane mode): pitch and vibration\n"
+      "during and after the slew, as a table with dsdsa-sim's first columns, or term by term."};
+  std::string path;
+  double theta_end = 0, step = 0;
+  bool coefficients = false, modal = false;
+  int order = 0;
+  std::vector<std::string> sets;
+  app.add_option("FILE", path, "spacecraft file (TOML), or - for stdin")->required();
+  const auto* end_opt = app.add_option("--theta-end", theta_end, "span of true anomaly [deg] (default: the file's)");
+  const auto* step_opt = app.add_option("--step", step, "output step [deg] (default: the file's)");
+  app.add_flag("--coefficients", coefficients,
+               "print the solution term by term (frequencies, phases, amplitudes) instead of the table");
+  app.add_option("--alpha-order", order,
+                 "Jacobi-Anger order of sin/cos(alpha) about alpha0 + s theta (0: thesis eq. 5.13)")
+      ->check(CLI::Range(0, 8));
+  app.add_flag("--modal-handoff", modal,
+               "carry the free modes' amplitudes over the end of the slew (default: the physical state)");
+  app.add_option("--set", sets, "override a file key, key=value (TOML value syntax); repeatable");
+  app.set_version_flag("--version", std::string(dsdsa::kVersion));
+  app.footer(
+      "Example:\n"
+      "  dsdsa-butenin data/ch5/case1.toml --theta-end 30 --step 0.1 > butenin.tsv\n"
+      "  dsdsa-sim data/ch5/case1.toml --theta-end 30 --step 0.1 | dsdsa-compare - butenin.tsv\n"
+      "  dsdsa-butenin data/ch5/case2.toml --coefficients\n"
+      "Exit status: 0 ok, 2 bad input (not a planar single-beam slew, bad option), 3 the method\n"
+      "does not apply (resonance, unstable standard form).");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    const dsdsa::io::SpacecraftFile file = dsdsa::io::loadSpacecraftFile(path, sets);
+    const dsdsa::model::Spacecraft sc(file.description);
+    const dsdsa::dynamics::State s0 = dsdsa::io::initialState(sc, file);
+    dsdsa::analysis::ButeninRun r;
+    r.theta_end_deg = end_opt->count() ? theta_end : file.run.theta_end_deg;
+    r.step_deg = step_opt->count() ? step : file.run.step_deg;
+    r.method.alpha_expansion_order = order;
+    r.method.modal_handoff = modal;
+    const dsdsa::analysis::ButeninSolution sol(sc, s0, r.method);
+    std::ostringstream out;
+    std::vector<std::string> meta = {
+        std::string("dsdsa-butenin ") + dsdsa::kVersion,
+        "input: " + file.source + " (fnv1a64 " + file.content_hash + ")",
+    };
+    if (!file.title.empty()) meta.push_back("title: " + file.title);
+    std::ostringstream opts;
+    opts << "options: --theta-end " << dsdsa::io::formatCell(r.theta_end_deg) << " --step "
+         << dsdsa::io::formatCell(r.step_deg) << " --alpha-order " << order << (modal ? " --modal-handoff" : "")
+         << (coefficients ? " --coefficients" : "");
+    for (const auto& s : sets) opts << " --set " << s;
+    meta.push_back(opts.str());
+    if (coefficients) {
+      for (const auto& m : meta) out << "# " << m << '\n';
+      out << dsdsa::analysis::describeSolution(sol);
+    } else {
+      dsdsa::analysis::writeButeninTable(sol, s0, r, meta, out);
+    }
+    std::cout << out.str();
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "dsdsa-butenin: " << e.what() << '\n';
+    return 2;
+  } catch (const EvaluationError& e) {
+    std::cerr << "dsdsa-butenin: " << e.what() << '\n';
+    return 3;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "dsdsa-butenin: " << e.what() << '\n';
+    return 2;
+  }
+}
