@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 #include "dsdsa_error.hpp"
 
@@ -110,6 +111,21 @@ Eigen::Matrix2d stiffnessAt(const PlanarSlew& p, double psi0, double s1, double 
 }
 
 }  // namespace
+
+ButeninOptions refinedButeninOptions() {
+  ButeninOptions o;
+  o.alpha_expansion_order = 1;
+  o.modal_handoff = true;
+  o.exact_rates = true;
+  return o;
+}
+
+std::pair<double, double> FreeMode::valueAndRate(double theta, double theta_begin, bool exact) const {
+  const double A = amplitudeAt(theta, theta_begin), tau = phaseAt(theta, theta_begin);
+  const double rate = exact ? amplitude_rate * std::sin(tau) + A * (omega + phase_rate) * std::cos(tau)
+                            : A * omega * std::cos(tau);
+  return {A * std::sin(tau), rate};
+}
 
 Eigen::Vector2d StandardForm::forcingAt(double theta) const {
   Eigen::Vector2d F = Eigen::Vector2d::Zero();
@@ -313,10 +329,12 @@ PhaseSolution solvePhase(const PlanarSlew& p, const StandardForm& sf, const Eige
     fm.amplitude_rate = sum_cos[k] / count / w[k];
     const double A = fm.amplitude_begin;
     fm.phase_rate = A > 1e-12 ? -sum_sin[k] / count / (w[k] * A) : 0.0;
-    // Match the state at theta_begin with the solution's own derivative,
+    if (!opt.exact_rates) continue;
+    // Match the state at theta_begin with the closed form's own derivative,
     // eta' = A' sin tau + A (w + gamma') cos tau (a few fixed-point steps; A' is small).
     const double wt = w[k] + fm.phase_rate;
-    double S = eta[k], Cc = etad[k] / wt;
+    const double S = eta[k];
+    double Cc = etad[k] / wt;
     for (int it = 0; it < 4; ++it) {
       const double Ak = std::hypot(S, Cc);
       Cc = (etad[k] - (Ak > 0 ? fm.amplitude_rate * S / Ak : 0.0)) / wt;
@@ -324,6 +342,7 @@ PhaseSolution solvePhase(const PlanarSlew& p, const StandardForm& sf, const Eige
     fm.amplitude_begin = std::hypot(S, Cc);
     fm.phase_begin = std::atan2(S, Cc);
   }
+  ps.exact_rates = opt.exact_rates;
   return ps;
 }
 
@@ -334,12 +353,7 @@ Eigen::Vector4d PhaseSolution::state(double theta) const {
   const Eigen::Matrix<double, 2, 3> f = sf.forcedResponse(theta);
   double eta[2], etad[2];
   const FreeMode* modes[2] = {&pitch, &vibration};
-  for (int k = 0; k < 2; ++k) {
-    const FreeMode& m = *modes[k];
-    const double A = m.amplitudeAt(theta, tb), tau = m.phaseAt(theta, tb);
-    eta[k] = A * std::sin(tau);
-    etad[k] = m.amplitude_rate * std::sin(tau) + A * (m.omega + m.phase_rate) * std::cos(tau);
-  }
+  for (int k = 0; k < 2; ++k) std::tie(eta[k], etad[k]) = modes[k]->valueAndRate(theta, tb, exact_rates);
   Eigen::Vector4d x;
   x[0] = sf.psi0 + eta[0] + vibration.shape * eta[1] + f(0, 0);
   x[1] = pitch.shape * eta[0] + eta[1] + f(1, 0);
@@ -380,11 +394,8 @@ ButeninSolution::ButeninSolution(const model::Spacecraft& sc, const dynamics::St
       const double te = spans[k].first;
       const FreeMode* fm[2] = {&prev.pitch, &prev.vibration};
       Eigen::Vector2d eta, etad;
-      for (int j = 0; j < 2; ++j) {
-        const double A = fm[j]->amplitudeAt(te, prev.sf.theta_begin), tau = fm[j]->phaseAt(te, prev.sf.theta_begin);
-        eta[j] = A * std::sin(tau);
-        etad[j] = fm[j]->amplitude_rate * std::sin(tau) + A * (fm[j]->omega + fm[j]->phase_rate) * std::cos(tau);
-      }
+      for (int j = 0; j < 2; ++j)
+        std::tie(eta[j], etad[j]) = fm[j]->valueAndRate(te, prev.sf.theta_begin, prev.exact_rates);
       const Eigen::Matrix2d dPhi = mn.Phi - mp.Phi;
       x.head<2>() += dPhi * eta;
       x.tail<2>() += dPhi * etad;

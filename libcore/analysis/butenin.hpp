@@ -33,7 +33,15 @@ struct ButeninOptions {
   /// (psi, u, psi', u') at the end of the previous phase. true: the free modes' amplitudes
   /// and phases carry over and only the forced part is re-projected (docs/butenin.md).
   bool modal_handoff = false;
+  /// false (thesis, Section 5.3): the rates take the form they have with constant
+  /// amplitudes and phases, eta' = A w cos(tau), when matching a state and handing it
+  /// over. true: the closed form's own derivative, A' sin(tau) + A (w + gamma') cos(tau).
+  bool exact_rates = false;
 };
+
+/// The refined variant measured in tests/analysis/butenin_solution_test.cpp: first-order
+/// Jacobi-Anger alpha, modal hand-off, exact rates.
+ButeninOptions refinedButeninOptions();
 
 /// A forcing component D1 sin(w theta + g) (pitch), D2 sin(w theta + g) (vibration);
 /// w >= 0, g in (-pi/2, pi/2]; w = 0, g = pi/2 is a constant.
@@ -89,12 +97,15 @@ struct FreeMode {
   double phaseAt(double theta, double theta_begin) const {
     return phase_begin + (omega + phase_rate) * (theta - theta_begin);
   }
+  /// eta and eta' at theta (exact: the closed form's derivative; else A w cos(tau)).
+  std::pair<double, double> valueAndRate(double theta, double theta_begin, bool exact) const;
 };
 
 struct PhaseSolution {
   StandardForm sf;
   FreeMode pitch;      ///< psi component 1, u component pitch.shape
   FreeMode vibration;  ///< psi component vibration.shape, u component 1
+  bool exact_rates = false;  ///< see ButeninOptions::exact_rates
   /// (psi, u, psi', u') at theta [rad, m, per rad].
   Eigen::Vector4d state(double theta) const;
 };

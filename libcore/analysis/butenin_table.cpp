@@ -24,7 +24,8 @@ void writeButeninTable(const ButeninSolution& s, const dynamics::State& initial,
   std::ostringstream method;
   method << "method: Butenin's approximate analytical solution (thesis Ch. 5, docs/butenin.md); alpha expansion order "
          << run.method.alpha_expansion_order << ", hand-off " << (run.method.modal_handoff ? "modal" : "physical state")
-         << ", variation of parameters " << (run.method.vary_parameters ? "on" : "off");
+         << ", rates " << (run.method.exact_rates ? "exact" : "A w cos(tau)") << ", variation of parameters "
+         << (run.method.vary_parameters ? "on" : "off");
   m.push_back(method.str());
   io::TableWriter w(out, m, buteninColumns(p));
   const double kDeg = M_PI / 180.0;

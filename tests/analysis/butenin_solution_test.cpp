@@ -44,22 +44,18 @@ struct Tolerance {
   double pitch_deg, u;
 };
 // The thesis' method (eq. 5.13, hand-off by the physical state). Measured:
-// pitch 0.194 0.303 0.396 0.637 0.085 0.653 0.446 0.193 deg,
-// u/l 4.29e-4 1.89e-3 4.38e-4 1.46e-3 2.39e-3 5.20e-3 4.08e-3 1.01e-2.
-constexpr Tolerance kThesisMethod[8] = {{0.24, 5.4e-4}, {0.38, 2.4e-3}, {0.50, 5.5e-4}, {0.80, 1.8e-3},
-                                        {0.11, 3.0e-3}, {0.82, 6.5e-3}, {0.56, 5.1e-3}, {0.24, 1.27e-2}};
-// First-order Jacobi-Anger alpha expansion and modal hand-off. Measured:
+// pitch 0.208 0.253 0.405 0.607 0.259 0.474 0.311 0.252 deg,
+// u/l 4.20e-4 1.80e-3 4.31e-4 1.37e-3 2.30e-3 4.99e-3 3.86e-3 9.71e-3.
+constexpr Tolerance kThesisMethod[8] = {{0.26, 5.3e-4}, {0.32, 2.3e-3}, {0.51, 5.4e-4}, {0.76, 1.7e-3},
+                                        {0.33, 2.9e-3}, {0.60, 6.3e-3}, {0.39, 4.9e-3}, {0.32, 1.22e-2}};
+// analysis::refinedButeninOptions(): first-order Jacobi-Anger alpha expansion, modal
+// hand-off, exact rates. Measured:
 // pitch 0.0202 0.0358 0.0953 0.0830 0.106 0.235 0.0800 0.621 deg,
 // u/l 4.10e-4 1.82e-3 4.29e-4 1.42e-3 2.34e-3 5.14e-3 3.92e-3 1.06e-2.
 constexpr Tolerance kRefined[8] = {{0.025, 5.1e-4}, {0.045, 2.3e-3}, {0.12, 5.4e-4}, {0.104, 1.8e-3},
                                    {0.13, 2.9e-3}, {0.29, 6.4e-3}, {0.10, 4.9e-3}, {0.78, 1.33e-2}};
 
-analysis::ButeninOptions refined() {
-  analysis::ButeninOptions o;
-  o.alpha_expansion_order = 1;
-  o.modal_handoff = true;
-  return o;
-}
+analysis::ButeninOptions refined() { return analysis::refinedButeninOptions(); }
 
 class AnalysisButeninSolution : public ::testing::TestWithParam<int> {};
 

@@ -1,6 +1,7 @@
 // dsdsa-butenin: Butenin's approximate analytical solution of the planar single-beam
 // slew (thesis Chapter 5) for a spacecraft file; docs/butenin.md.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -25,7 +26,7 @@ int run(int argc, char** argv) {
       "during and after the slew, as a table with dsdsa-sim's first columns, or term by term."};
   std::string path;
   double theta_end = 0, step = 0;
-  bool coefficients = false, modal = false;
+  bool coefficients = false, modal = false, exact = false, refined = false;
   int order = 0;
   std::vector<std::string> sets;
   app.add_option("FILE", path, "spacecraft file (TOML), or - for stdin")->required();
@@ -38,6 +39,9 @@ int run(int argc, char** argv) {
       ->check(CLI::Range(0, 8));
   app.add_flag("--modal-handoff", modal,
                "carry the free modes' amplitudes over the end of the slew (default: the physical state)");
+  app.add_flag("--exact-rates", exact,
+               "match and hand over states with the closed form's own derivative (default: A w cos)");
+  app.add_flag("--refined", refined, "--alpha-order 1 --modal-handoff --exact-rates (docs/butenin.md)");
   app.add_option("--set", sets, "override a file key, key=value (TOML value syntax); repeatable");
   app.set_version_flag("--version", std::string(dsdsa::kVersion));
   app.footer(
@@ -59,8 +63,10 @@ int run(int argc, char** argv) {
     dsdsa::analysis::ButeninRun r;
     r.theta_end_deg = end_opt->count() ? theta_end : file.run.theta_end_deg;
     r.step_deg = step_opt->count() ? step : file.run.step_deg;
+    if (refined) order = std::max(order, 1), modal = exact = true;
     r.method.alpha_expansion_order = order;
     r.method.modal_handoff = modal;
+    r.method.exact_rates = exact;
     const dsdsa::analysis::ButeninSolution sol(sc, s0, r.method);
     std::ostringstream out;
     std::vector<std::string> meta = {
@@ -70,7 +76,7 @@ int run(int argc, char** argv) {
     if (!file.title.empty()) meta.push_back("title: " + file.title);
     std::ostringstream opts;
     opts << "options: --theta-end " << dsdsa::io::formatCell(r.theta_end_deg) << " --step "
-         << dsdsa::io::formatCell(r.step_deg) << " --alpha-order " << order << (modal ? " --modal-handoff" : "")
+         << dsdsa::io::formatCell(r.step_deg) << " --alpha-order " << order << (modal ? " --modal-handoff" : "") << (exact ? " --exact-rates" : "")
          << (coefficients ? " --coefficients" : "");
     for (const auto& s : sets) opts << " --set " << s;
     meta.push_back(opts.str());
