@@ -89,11 +89,15 @@ struct SlewTrig {
   /// alpha' = s (1 - cos y), alpha'' = s w_s sin y.
   TrigSum rate() const {
     if (!slewing) return {};
-    return constant(x_rate) + TrigSum{{-x_rate, y_rate, y0 + M_PI / 2}};
+    TrigSum s = constant(x_rate);
+    add(s, {-x_rate, y_rate, y0 + M_PI / 2});
+    return s;
   }
   TrigSum acceleration() const {
     if (!slewing) return {};
-    return TrigSum{{x_rate * y_rate, y_rate, y0}};
+    TrigSum s;
+    add(s, {x_rate * y_rate, y_rate, y0});
+    return s;
   }
 };
 

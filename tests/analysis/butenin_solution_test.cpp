@@ -17,9 +17,11 @@ struct Errors {
   double pitch_slew = 0, u_slew = 0;
 };
 
-Errors measure(int k, const analysis::ButeninOptions& opt = {}) {
+Errors measure(int k, const analysis::ButeninOptions& opt = {}, double slew_start_deg = 0) {
   const auto p = analysis::chapter5Case(k);
-  const model::Spacecraft sc(analysis::planarSlewDescription(p));
+  model::SpacecraftDescription d = analysis::planarSlewDescription(p);
+  d.appendages[0].slew[1].profile.start_s = slew_start_deg * kDeg / (2 * M_PI / d.orbit.period_s);
+  const model::Spacecraft sc(d);
   const dynamics::State s0 = analysis::planarSlewInitialState(sc, p);
   const analysis::ButeninSolution sol(sc, s0, opt);
   std::vector<double> th;
@@ -33,7 +35,7 @@ Errors measure(int k, const analysis::ButeninOptions& opt = {}) {
     const double dp = std::abs(x[0] - s.q[2]), du = std::abs(x[1] - s.q[3]) / l;
     e.pitch_rad = std::max(e.pitch_rad, dp);
     e.u = std::max(e.u, du);
-    if (s.theta <= p.dtheta_rad) e.pitch_slew = std::max(e.pitch_slew, dp), e.u_slew = std::max(e.u_slew, du);
+    if (s.theta <= p.dtheta_rad + slew_start_deg * kDeg) e.pitch_slew = std::max(e.pitch_slew, dp), e.u_slew = std::max(e.u_slew, du);
   }
   return e;
 }
@@ -86,6 +88,20 @@ TEST(AnalysisButeninSolutionTrend, CaseEightPitchDiscrepancyGrowsWithTime) {
   const Errors e8 = measure(8, refined());
   for (int k = 1; k <= 7; ++k) EXPECT_LT(measure(k, refined()).pitch_rad, e8.pitch_rad) << "Case " << k;
   EXPECT_GT(e8.pitch_rad, 3 * e8.pitch_slew);
+}
+
+TEST(AnalysisButeninSolutionTrend, SlewStartingLaterHasAFreePhaseBefore) {
+  // Case 6 (beam at 60 deg, deflected) with the slew from theta = 8 deg: three phases,
+  // the free one before the slew continued into the slew while the beam vibrates.
+  const Errors refined_e = measure(6, refined(), 8.0);
+  std::printf("Case 6, slew from 8 deg (refined): %.4f deg, %.2e\n", refined_e.pitch_rad / kDeg, refined_e.u);
+  EXPECT_LT(refined_e.pitch_rad / kDeg, 0.34);  // measured 0.27
+  EXPECT_LT(refined_e.u, 6.3e-3);               // measured 5.0e-3
+  // The physical-state hand-off (thesis) puts the change of the vibration mode's pitch
+  // share a_v (averaged over the slew vs. at alpha0) into the pitch mode: measured 2.7 deg.
+  const Errors thesis_e = measure(6, {}, 8.0);
+  std::printf("Case 6, slew from 8 deg (thesis method): %.4f deg, %.2e\n", thesis_e.pitch_rad / kDeg, thesis_e.u);
+  EXPECT_GT(thesis_e.pitch_rad, 5 * refined_e.pitch_rad);
 }
 
 TEST(AnalysisButeninSolutionTrend, VariationOfParametersImprovesTheVibration) {
