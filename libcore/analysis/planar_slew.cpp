@@ -104,6 +104,22 @@ dynamics::State planarSlewInitialState(const model::Spacecraft& sc, const Planar
   return s;
 }
 
+PlanarSlewParameters planarSlewParameters(const PlanarSlew& p, const dynamics::State& s) {
+  PlanarSlewParameters r;
+  r.eps_m = p.m1 / p.m0;
+  r.eps_l = p.l / p.L;
+  r.J_ratio = Eigen::Vector3d(p.J01, p.J02, p.J03) / (p.m0 * p.L * p.L);
+  r.r_s = std::sqrt(p.kappa / (p.m1 * p.a3));  // kappa = r_s^2 m1 int phi^2
+  r.dalpha_rad = p.alpha1 - p.alpha0;
+  r.dtheta_rad = p.slew_duration;
+  r.alpha0_rad = p.alpha0;
+  r.psi0_rad = s.q[p.pitch_index];
+  r.psi_rate0 = s.qd[p.pitch_index];
+  r.u0 = s.q[p.u_index] / p.l;
+  r.u_rate0 = s.qd[p.u_index] / p.l;
+  return r;
+}
+
 PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
   const model::SpacecraftDescription& d = sc.description();
   if (d.appendages.size() != 1)

@@ -80,4 +80,21 @@ TEST(AnalysisButeninPlanarIntegrals, ModalIntegralsOfTheFirstCantileverMode) {
   EXPECT_NEAR(ps.kappa / (ps.m1 * ps.a3), 60.0 * 60.0, 1e-8 * 3600);
 }
 
+TEST(AnalysisButeninPlanarParameters, RoundTripThroughTheDescription) {
+  for (int k = 1; k <= 8; ++k) {
+    const auto p = analysis::chapter5Case(k);
+    const model::Spacecraft sc(analysis::planarSlewDescription(p));
+    const auto q = analysis::planarSlewParameters(PlanarSlew(sc), analysis::planarSlewInitialState(sc, p));
+    EXPECT_NEAR(q.eps_m, p.eps_m, 1e-15);
+    EXPECT_NEAR(q.eps_l, p.eps_l, 1e-15);
+    EXPECT_NEAR((q.J_ratio - p.J_ratio).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(q.r_s, p.r_s, 1e-9 * p.r_s);  // through the quadrature's int phi''^2
+    EXPECT_NEAR(q.dalpha_rad, p.dalpha_rad, 1e-15);
+    EXPECT_NEAR(q.dtheta_rad, p.dtheta_rad, 1e-14);
+    EXPECT_NEAR(q.alpha0_rad, p.alpha0_rad, 1e-15);
+    EXPECT_NEAR(q.psi0_rad, p.psi0_rad, 1e-15);
+    EXPECT_NEAR(q.u0, p.u0, 1e-15);
+  }
+}
+
 }  // namespace
