@@ -10,7 +10,9 @@
 namespace dsdsa::analysis {
 
 std::vector<std::string> buteninColumns(const PlanarSlew&) {
-  return {"theta_deg", "orbit", "t_min", "pitch_deg", "u1_x1_m", "u_over_l", "alpha1_y_deg"};
+  // dsdsa-sim's columns up to the mode (docs/dsdsa-sim.md; yaw and roll stay zero in
+  // planar motion), then the thesis' u and the slew angle.
+  return {"theta_deg", "orbit", "t_min", "yaw_deg", "roll_deg", "pitch_deg", "u1_x1_m", "u_over_l", "alpha1_y_deg"};
 }
 
 void writeButeninTable(const ButeninSolution& s, const dynamics::State& initial, const ButeninRun& run,
@@ -30,13 +32,18 @@ void writeButeninTable(const ButeninSolution& s, const dynamics::State& initial,
   io::TableWriter w(out, m, buteninColumns(p));
   const double kDeg = M_PI / 180.0;
   const double n = 2 * M_PI / p.period_s;
-  const long count = static_cast<long>(std::floor(run.theta_end_deg / run.step_deg + 1e-9));
-  for (long i = 0; i <= count; ++i) {
-    const double dth = i * run.step_deg * kDeg;
+  // theta0, theta0 + step, ..., theta0 + theta_end, the end included (as dsdsa-sim).
+  std::vector<double> dths;
+  const long count = static_cast<long>(std::floor(run.theta_end_deg / run.step_deg * (1 + 1e-12)));
+  if (count > 10000000) throw InputError("--theta-end / --step: more than 10^7 rows");
+  for (long i = 0; i <= count; ++i) dths.push_back(i * run.step_deg);
+  if (run.theta_end_deg - dths.back() > 1e-9 * run.step_deg) dths.push_back(run.theta_end_deg);
+  for (const double d : dths) {
+    const double dth = d * kDeg;
     const double th = initial.theta + dth;
     const Eigen::Vector4d x = s.state(th);
     const double t = dth / n;  // circular orbit
-    w.row({th / kDeg, t / p.period_s, t / 60.0, x[0] / kDeg, x[1], x[1] / p.l, p.alpha(th)[0] / kDeg});
+    w.row({th / kDeg, t / p.period_s, t / 60.0, 0.0, 0.0, x[0] / kDeg, x[1], x[1] / p.l, p.alpha(th)[0] / kDeg});
   }
 }
 

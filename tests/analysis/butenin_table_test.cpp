@@ -23,7 +23,8 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
   std::stringstream out;
   analysis::writeButeninTable(sol, s0, run, {"dsdsa-butenin test"}, out);
   const io::Table t = io::readTable(out, "table");
-  const std::vector<std::string> first = {"theta_deg", "orbit", "t_min", "pitch_deg", "u1_x1_m"};
+  // dsdsa-sim's first columns (io::simColumns): theta, orbit, time, yaw, roll, pitch, mode.
+  const std::vector<std::string> first = {"theta_deg", "orbit", "t_min", "yaw_deg", "roll_deg", "pitch_deg", "u1_x1_m"};
   ASSERT_GE(t.columns.size(), first.size());
   for (size_t i = 0; i < first.size(); ++i) EXPECT_EQ(t.columns[i], first[i]);
   ASSERT_EQ(t.rows.size(), 61u);
@@ -31,13 +32,22 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
   const double kDeg = M_PI / 180;
   for (const auto& r : t.rows) {
     const Eigen::Vector4d x = sol.state(r[0] * kDeg);
-    EXPECT_NEAR(r[3], x[0] / kDeg, 1e-9);  // 12 significant digits in the table
-    EXPECT_NEAR(r[4], x[1], 1e-12);
+    EXPECT_EQ(r[3], 0.0);
+    EXPECT_EQ(r[4], 0.0);
+    EXPECT_NEAR(r[5], x[0] / kDeg, 1e-9);  // 12 significant digits in the table
+    EXPECT_NEAR(r[6], x[1], 1e-12);
     EXPECT_NEAR(r[1], r[0] / 360.0, 1e-12);           // circular orbit: orbit = theta / 360 deg
     EXPECT_NEAR(r[2], r[1] * 5400.0 / 60.0, 1e-9);    // period 90 min
   }
-  EXPECT_NEAR(t.rows.front()[3], 5.7, 1e-9);  // Case 2: psi(0) = 5.7 deg
-  EXPECT_NEAR(t.rows.back()[6], 30.0, 1e-9);  // alpha after the slew
+  EXPECT_NEAR(t.rows.front()[5], 5.7, 1e-9);  // Case 2: psi(0) = 5.7 deg
+  EXPECT_NEAR(t.rows.back()[8], 30.0, 1e-9);  // alpha after the slew
+  // The end is included when it is not a multiple of the step.
+  run.theta_end_deg = 1.2;
+  std::stringstream out2;
+  analysis::writeButeninTable(sol, s0, run, {}, out2);
+  const io::Table t2 = io::readTable(out2, "table2");
+  ASSERT_EQ(t2.rows.size(), 4u);
+  EXPECT_NEAR(t2.rows.back()[0], 1.2, 1e-12);
 }
 
 TEST(AnalysisButeninTable, RefusesANonPositiveStep) {
