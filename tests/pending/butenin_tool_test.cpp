@@ -1,0 +1,127 @@
+// dsdsa-butenin end to end: the built binary on the Chapter 5 data files, against
+// dsdsa-sim on the same files, and its refusals.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "io/table.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string data(const std::string& name) { return std::string(DSDSA_SOURCE_DIR "/data/") + name; }
+
+class ButeninTool : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("dsdsa-butenin-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  Result run(const std::string& tool, const std::string& args, const std::string& out = "out") const {
+    const std::string cmd = std::string(DSDSA_BINARY_DIR "/") + tool + " " + args + " >" + path(out) + " 2>" +
+                            path(out + ".err");
+    const int rc = std::system(cmd.c_str());
+    Result r;
+    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    r.out = slurp(path(out));
+    r.err = slurp(path(out + ".err"));
+    return r;
+  }
+  fs::path dir_;
+};
+
+/// Max |butenin - sim| of a column over the common samples (same theta grid).
+double maxDiff(const dsdsa::io::Table& a, const dsdsa::io::Table& b, const std::string& col) {
+  const auto x = a.values(col), y = b.values(col), ta = a.values("theta_deg"), tb = b.values("theta_deg");
+  EXPECT_EQ(x.size(), y.size());
+  double m = 0;
+  for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+    EXPECT_NEAR(ta[i], tb[i], 1e-9);
+    m = std::max(m, std::abs(x[i] - y[i]));
+  }
+  return m;
+}
+
+TEST_F(ButeninTool, AgreesWithTheSimulatorOnTheDataFiles) {
+  // Cases 1 and 8 over 0..30 deg; tolerances of tests/analysis/butenin_solution_test.cpp
+  // (thesis method): pitch 0.26 and 0.32 deg, u/l 5.3e-4 and 1.22e-2 (l = 3 m).
+  const struct {
+    int k;
+    double pitch_deg, u_m;
+  } cases[] = {{1, 0.26, 5.3e-4 * 3}, {8, 0.32, 1.22e-2 * 3}};
+  for (const auto& c : cases) {
+    const std::string f = data("ch5/case" + std::to_string(c.k) + ".toml");
+    const Result b = run("dsdsa-butenin", f + " --theta-end 30 --step 0.25", "b");
+    ASSERT_EQ(b.status, 0) << b.err;
+    const Result s = run("dsdsa-sim", f + " --theta-end 30 --step 0.25 -q", "s");
+    ASSERT_EQ(s.status, 0) << s.err;
+    const auto tb = dsdsa::io::readTableFile(path("b"));
+    const auto ts = dsdsa::io::readTableFile(path("s"));
+    for (const char* col : {"theta_deg", "orbit", "t_min", "pitch_deg", "u1_x1_m"}) {
+      EXPECT_GE(tb.column(col), 0) << col;
+      EXPECT_EQ(tb.column(col), ts.column(col)) << col;  // same first columns
+    }
+    EXPECT_LT(maxDiff(tb, ts, "pitch_deg"), c.pitch_deg) << "Case " << c.k;
+    EXPECT_LT(maxDiff(tb, ts, "u1_x1_m"), c.u_m) << "Case " << c.k;
+    EXPECT_LT(maxDiff(tb, ts, "t_min"), 1e-9);
+    // dsdsa-compare reads both directly.
+    const Result cmp = run("dsdsa-compare", path("s") + " " + path("b") + " --columns pitch_deg,u1_x1_m", "c");
+    EXPECT_EQ(cmp.status, 0) << cmp.err;
+  }
+}
+
+TEST_F(ButeninTool, MetadataAndCoefficients) {
+  const std::string f = data("ch5/case2.toml");
+  const Result b = run("dsdsa-butenin", f + " --theta-end 2 --step 1 --refined");
+  ASSERT_EQ(b.status, 0) << b.err;
+  EXPECT_NE(b.out.find("# dsdsa-butenin "), std::string::npos);
+  EXPECT_NE(b.out.find("# input: " + f + " (fnv1a64 "), std::string::npos);
+  EXPECT_NE(b.out.find("--alpha-order 1 --modal-handoff --exact-rates"), std::string::npos);
+  const Result c = run("dsdsa-butenin", f + " --coefficients");
+  ASSERT_EQ(c.status, 0) << c.err;
+  for (const char* s : {"During slew", "After slew", "psi = ", "u   = ", "psi0 (5.8)", "forcing components"})
+    EXPECT_NE(c.out.find(s), std::string::npos) << s;
+}
+
+TEST_F(ButeninTool, RefusesWhatIsNotAPlanarSingleBeamSlew) {
+  const struct {
+    std::string args, words;
+  } bad[] = {
+      {data("ch3/config2.toml"), "appendages"},
+      {data("ch3/config1.toml"), "appendages"},
+      {data("ch5/case1.toml") + " --set orbit.eccentricity=0.05", "circular"},
+      {data("ch5/case1.toml") + " --set appendage.0.modes_y=1", "in-plane mode"},
+      {data("ch5/case1.toml") + " --step 0", "step"},
+      {data("ch5/no-such-file.toml"), ""},
+  };
+  for (const auto& c : bad) {
+    const Result r = run("dsdsa-butenin", c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+    EXPECT_NE(r.err.find("dsdsa-butenin: "), std::string::npos) << c.args;
+    EXPECT_NE(r.err.find(c.words), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+}  // namespace
