@@ -111,7 +111,8 @@ TEST_F(ButeninTool, RefusesWhatIsNotAPlanarSingleBeamSlew) {
       {data("ch3/config2.toml"), "appendages"},
       {data("ch3/config1.toml"), "appendages"},
       {data("ch5/case1.toml") + " --set orbit.eccentricity=0.05", "circular"},
-      {data("ch5/case1.toml") + " --set appendage.0.modes_y=1", "in-plane mode"},
+      {data("ch5/case1.toml") + " --set 'appendage[1].modes_y=1'", "in-plane mode"},
+      {data("ch5/case1.toml") + " --set 'appendage[1].y_axis=\"+y0\"'", "beam frame"},  // out of plane
       {data("ch5/case1.toml") + " --step 0", "step"},
       {data("ch5/no-such-file.toml"), ""},
   };
