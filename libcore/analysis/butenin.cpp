@@ -469,12 +469,8 @@ std::string describeSolution(const ButeninSolution& s) {
       const double icpt = coeff * (m.amplitude_begin - m.amplitude_rate * tb);
       const double w = m.omega + m.phase_rate;
       const double g = wrapPhase(m.phase_begin - w * tb);
-      std::string amp;
-      if (std::abs(rate) >= 5e-5)
-        amp = "(" + num(rate) + " theta" + signedTerm(icpt) + ") ";
-      else
-        amp = num(icpt) + " ";
-      return " + " + amp + sinArg(w, g);
+      if (std::abs(rate) >= 5e-5) return " + (" + num(rate) + " theta" + signedTerm(icpt) + ") " + sinArg(w, g);
+      return signedTerm(icpt) + " " + sinArg(w, g);
     };
     double const_psi = sf.psi0, const_u = 0;
     for (const ForcingComponent& c : sf.forcing)
