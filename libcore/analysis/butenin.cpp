@@ -80,7 +80,8 @@ struct SlewTrig {
     if (!slewing) return constant(std::sin(m * alpha_const + c));
     TrigSum s;
     for (int k = -order; k <= order; ++k) {
-      const double jk = (k < 0 ? (k % 2 ? -1.0 : 1.0) : 1.0) * std::cyl_bessel_j(std::abs(k), m * b);
+      const double jk =
+          (k < 0 ? (k % 2 ? -1.0 : 1.0) : 1.0) * std::cyl_bessel_j(std::abs(k), m * b);
       add(s, {jk, m * x_rate - k * y_rate, m * x0 + c - k * y0});
     }
     return s;
@@ -101,14 +102,15 @@ struct SlewTrig {
   }
 };
 
-Eigen::Matrix2d stiffnessAt(const PlanarSlew& p, double psi0, double s1, double c1, double s2, double c2) {
+Eigen::Matrix2d stiffnessAt(const PlanarSlew& p, double psi0, double s1, double c1, double s2,
+                            double c2) {
   const double m1 = p.m1, LL = p.mu * p.L * p.l * p.c1, La = p.mu * p.L * p.a1;
   const double C2p = std::cos(2 * psi0), S2p = std::sin(2 * psi0);
   const double cos_a2p = c1 * C2p - s1 * S2p;   // <cos(alpha + 2 psi0)>
   const double cos_2a2p = c2 * C2p - s2 * S2p;  // <cos(2 alpha + 2 psi0)>
   Eigen::Matrix2d K;
-  K(0, 0) = 3 * (p.J02 - p.J01 + m1 * p.mu * p.L * p.L) * C2p + 3 * m1 * p.B2 * p.l * p.l * cos_2a2p +
-            6 * m1 * LL * cos_a2p;
+  K(0, 0) = 3 * (p.J02 - p.J01 + m1 * p.mu * p.L * p.L) * C2p +
+            3 * m1 * p.B2 * p.l * p.l * cos_2a2p + 6 * m1 * LL * cos_a2p;
   K(0, 1) = K(1, 0) = 3 * m1 * (La * cos_a2p + p.Bx * p.l * cos_2a2p);
   K(1, 1) = p.kappa - 1.5 * m1 * p.Bu * (1 - cos_2a2p);
   return K;
@@ -124,10 +126,12 @@ ButeninOptions refinedButeninOptions() {
   return o;
 }
 
-std::pair<double, double> FreeMode::valueAndRate(double theta, double theta_begin, bool exact) const {
+std::pair<double, double> FreeMode::valueAndRate(double theta, double theta_begin,
+                                                 bool exact) const {
   const double A = amplitudeAt(theta, theta_begin), tau = phaseAt(theta, theta_begin);
-  const double rate = exact ? amplitude_rate * std::sin(tau) + A * (omega + phase_rate) * std::cos(tau)
-                            : A * omega * std::cos(tau);
+  const double rate =
+      exact ? amplitude_rate * std::sin(tau) + A * (omega + phase_rate) * std::cos(tau)
+            : A * omega * std::cos(tau);
   return {A * std::sin(tau), rate};
 }
 
@@ -197,8 +201,9 @@ StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_
                    2 * m1 * LL * sf.avg_cos;
   double psi0 = 0.5 * std::atan2(-N, D);
   if (stiffnessAt(p, psi0, sf.avg_sin, sf.avg_cos, sf.avg_sin2, sf.avg_cos2)(0, 0) <= 0)
-    throw EvaluationError("the pitch equilibrium of the averaged gravitational moment is unstable "
-                          "(C13 <= 0): the standard form (5.9) has no oscillatory pitch");
+    throw EvaluationError(
+        "the pitch equilibrium of the averaged gravitational moment is unstable "
+        "(C13 <= 0): the standard form (5.9) has no oscillatory pitch");
   sf.psi0 = psi0;
   // Constant inertia (u terms into f, cos alpha averaged) and stiffness (eqs. 5.10-5.12).
   sf.C_inertia = p.massMatrix(0.0, 0.0);
@@ -211,10 +216,13 @@ StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_
   const TrigSum ad = tr.rate(), add_ = tr.acceleration();
   const TrigSum Sa = tr.sinOf(1, 0), Ca = tr.cosOf(1, 0);
   const double S2p = std::sin(2 * psi0);
-  const TrigSum F1 = (2 * m1 * LL) * (Sa * ad) + (m1 * LL) * (Sa * (ad * ad)) + (-m1 * p.B2 * p.l * p.l) * add_ +
-                     (-m1 * LL) * (Ca * add_) + constant(-1.5 * (p.J02 - p.J01 + m1 * p.mu * p.L * p.L) * S2p) +
-                     (-1.5 * m1 * p.B2 * p.l * p.l) * tr.sinOf(2, 2 * psi0) + (-3 * m1 * LL) * tr.sinOf(1, 2 * psi0);
-  const TrigSum F2 = (-m1 * p.l * p.Bx) * add_ + (-3 * m1 * La * std::cos(psi0)) * tr.sinOf(1, psi0) +
+  const TrigSum F1 = (2 * m1 * LL) * (Sa * ad) + (m1 * LL) * (Sa * (ad * ad)) +
+                     (-m1 * p.B2 * p.l * p.l) * add_ + (-m1 * LL) * (Ca * add_) +
+                     constant(-1.5 * (p.J02 - p.J01 + m1 * p.mu * p.L * p.L) * S2p) +
+                     (-1.5 * m1 * p.B2 * p.l * p.l) * tr.sinOf(2, 2 * psi0) +
+                     (-3 * m1 * LL) * tr.sinOf(1, 2 * psi0);
+  const TrigSum F2 = (-m1 * p.l * p.Bx) * add_ +
+                     (-3 * m1 * La * std::cos(psi0)) * tr.sinOf(1, psi0) +
                      (-1.5 * m1 * p.Bx * p.l) * tr.sinOf(2, 2 * psi0);
   auto component = [&](const Term& t) -> ForcingComponent& {
     for (ForcingComponent& c : sf.forcing)
@@ -232,7 +240,8 @@ StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_
     const Eigen::Matrix2d A = K - c.frequency * c.frequency * M;  // Delta_i of eq. (5.21)
     if (std::abs(A.determinant()) < 1e-9 * std::abs(K.determinant())) {
       std::ostringstream os;
-      os << "forcing frequency " << c.frequency << " per rad resonates with a linear frequency of the "
+      os << "forcing frequency " << c.frequency
+         << " per rad resonates with a linear frequency of the "
          << "standard form: the method does not apply";
       throw EvaluationError(os.str());
     }
@@ -242,10 +251,12 @@ StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_
   return sf;
 }
 
-Eigen::Vector2d remainder(const PlanarSlew& p, const StandardForm& sf, double theta, const Eigen::Vector2d& qt,
-                          const Eigen::Vector2d& qtd, const Eigen::Vector2d& qtdd) {
+Eigen::Vector2d remainder(const PlanarSlew& p, const StandardForm& sf, double theta,
+                          const Eigen::Vector2d& qt, const Eigen::Vector2d& qtd,
+                          const Eigen::Vector2d& qtdd) {
   const Eigen::Vector2d q(sf.psi0 + qt[0], qt[1]);
-  return sf.C_inertia * qtdd + sf.C_stiffness * qt - sf.forcingAt(theta) - p.residual(p.alpha(theta), q, qtd, qtdd);
+  return sf.C_inertia * qtdd + sf.C_stiffness * qt - sf.forcingAt(theta) -
+         p.residual(p.alpha(theta), q, qtd, qtdd);
 }
 
 namespace {
@@ -263,7 +274,8 @@ Modes linearModes(const StandardForm& sf) {
   const double b = -(K(0, 0) * M(1, 1) + K(1, 1) * M(0, 0) - K(0, 1) * M(1, 0) - K(1, 0) * M(0, 1));
   const double c = K.determinant();
   const double disc = b * b - 4 * a * c;
-  if (!(a > 0) || disc < 0) throw EvaluationError("the standard form has no real linear frequencies");
+  if (!(a > 0) || disc < 0)
+    throw EvaluationError("the standard form has no real linear frequencies");
   const double sq = std::sqrt(disc);
   const double l2 = (-b + sq) / (2 * a), l1 = c / (a * l2);
   if (!(l1 > 0) || !(l2 > 0))
@@ -317,8 +329,8 @@ PhaseSolution solvePhase(const PlanarSlew& p, const StandardForm& sf, const Eige
         const Eigen::Vector2d e(Ap * std::sin(tp), Av * std::sin(tv));
         const Eigen::Vector2d ed(Ap * m.wp * std::cos(tp), Av * m.wv * std::cos(tv));
         const Eigen::Vector2d edd(-m.wp * m.wp * e[0], -m.wv * m.wv * e[1]);
-        const Eigen::Vector2d r =
-            remainder(p, sf, th, m.Phi * e + f.col(0), m.Phi * ed + f.col(1), m.Phi * edd + f.col(2));
+        const Eigen::Vector2d r = remainder(p, sf, th, m.Phi * e + f.col(0), m.Phi * ed + f.col(1),
+                                            m.Phi * edd + f.col(2));
         const Eigen::Vector2d h = m.N * r;  // modal remainder
         sum_cos[0] += h[0] * std::cos(tp), sum_sin[0] += h[0] * std::sin(tp);
         sum_cos[1] += h[1] * std::cos(tv), sum_sin[1] += h[1] * std::sin(tv);
@@ -357,7 +369,8 @@ Eigen::Vector4d PhaseSolution::state(double theta) const {
   const Eigen::Matrix<double, 2, 3> f = sf.forcedResponse(theta);
   double eta[2], etad[2];
   const FreeMode* modes[2] = {&pitch, &vibration};
-  for (int k = 0; k < 2; ++k) std::tie(eta[k], etad[k]) = modes[k]->valueAndRate(theta, tb, exact_rates);
+  for (int k = 0; k < 2; ++k)
+    std::tie(eta[k], etad[k]) = modes[k]->valueAndRate(theta, tb, exact_rates);
   Eigen::Vector4d x;
   x[0] = sf.psi0 + eta[0] + vibration.shape * eta[1] + f(0, 0);
   x[1] = pitch.shape * eta[0] + eta[1] + f(1, 0);
@@ -372,7 +385,9 @@ ButeninSolution::ButeninSolution(const model::Spacecraft& sc, const dynamics::St
   const PlanarSlew& p = problem_;
   if (std::abs(initial.q[0]) > 0 || std::abs(initial.q[1]) > 0 || std::abs(initial.qd[0]) > 0 ||
       std::abs(initial.qd[1]) > 0)
-    throw InputError("the initial yaw and roll and their rates must be zero (planar motion, thesis eqs. 5.2, 5.3)");
+    throw InputError(
+        "the initial yaw and roll and their rates must be zero (planar motion, thesis eqs. 5.2, "
+        "5.3)");
   if (!(opt.alpha_expansion_order >= 0 && opt.alpha_expansion_order <= 8))
     throw InputError("alpha_expansion_order: expected 0 to 8");
   const double inf = std::numeric_limits<double>::infinity();
@@ -424,44 +439,54 @@ std::string describeSolution(const ButeninSolution& s) {
     o << std::fixed << std::setprecision(prec) << v;
     return o.str();
   };
-  auto signedTerm = [&](double v, int prec = 4) { return (v < 0 ? " - " : " + ") + num(std::abs(v), prec); };
+  auto signedTerm = [&](double v, int prec = 4) {
+    return (v < 0 ? " - " : " + ") + num(std::abs(v), prec);
+  };
   auto sinArg = [&](double w, double g) {
     std::string a = "sin(" + num(w) + " theta";
     if (g != 0.0) a += signedTerm(g);
     return a + ")";
   };
-  os << "# theta: true anomaly [rad]; psi: pitch [rad]; u: u1_x1 / l (half the tip deflection / length)\n";
+  os << "# theta: true anomaly [rad]; psi: pitch [rad]; u: u1_x1 / l (half the tip deflection / "
+        "length)\n";
   for (const PhaseSolution& ph : s.phases()) {
     const StandardForm& sf = ph.sf;
     const double tb = sf.theta_begin;
-    os << "\n" << (sf.slewing ? "During slew" : (sf.theta_end < 1e300 ? "Before slew" : "After slew"))
+    os << "\n"
+       << (sf.slewing ? "During slew" : (sf.theta_end < 1e300 ? "Before slew" : "After slew"))
        << ": theta from " << num(tb * 180 / M_PI, 3) << " deg"
-       << (std::isfinite(sf.theta_end) ? " to " + num(sf.theta_end * 180 / M_PI, 3) + " deg" : std::string())
-       << ", alpha " << num(sf.alpha_begin * 180 / M_PI, 3) << " -> " << num(sf.alpha_end * 180 / M_PI, 3)
-       << " deg\n";
+       << (std::isfinite(sf.theta_end) ? " to " + num(sf.theta_end * 180 / M_PI, 3) + " deg"
+                                       : std::string())
+       << ", alpha " << num(sf.alpha_begin * 180 / M_PI, 3) << " -> "
+       << num(sf.alpha_end * 180 / M_PI, 3) << " deg\n";
     os << "  standard form (5.9): C11 " << std::setprecision(6) << sf.C_inertia(0, 0) << "  C12 "
-       << sf.C_inertia(0, 1) << "  C21 " << sf.C_inertia(1, 0) << "  C22 " << sf.C_inertia(1, 1) << "\n"
-       << "                      C13 " << sf.C_stiffness(0, 0) << "  C14 " << sf.C_stiffness(0, 1) << "  C23 "
-       << sf.C_stiffness(1, 0) << "  C24 " << sf.C_stiffness(1, 1) << "   (m0 = " << p.m0 << " kg, L = " << p.L
-       << " m, u in m)\n";
-    os << "  averages: sin a " << num(sf.avg_sin, 6) << ", cos a " << num(sf.avg_cos, 6) << ", sin 2a "
-       << num(sf.avg_sin2, 6) << ", cos 2a " << num(sf.avg_cos2, 6) << "; psi0 (5.8) " << num(sf.psi0, 6)
-       << " rad\n";
+       << sf.C_inertia(0, 1) << "  C21 " << sf.C_inertia(1, 0) << "  C22 " << sf.C_inertia(1, 1)
+       << "\n"
+       << "                      C13 " << sf.C_stiffness(0, 0) << "  C14 " << sf.C_stiffness(0, 1)
+       << "  C23 " << sf.C_stiffness(1, 0) << "  C24 " << sf.C_stiffness(1, 1)
+       << "   (m0 = " << p.m0 << " kg, L = " << p.L << " m, u in m)\n";
+    os << "  averages: sin a " << num(sf.avg_sin, 6) << ", cos a " << num(sf.avg_cos, 6)
+       << ", sin 2a " << num(sf.avg_sin2, 6) << ", cos 2a " << num(sf.avg_cos2, 6)
+       << "; psi0 (5.8) " << num(sf.psi0, 6) << " rad\n";
     if (sf.slewing)
-      os << "  slew rate s " << num(sf.slew_rate, 6) << ", profile frequency w_s " << num(sf.slew_frequency, 6)
-         << ", alpha expansion order " << sf.alpha_expansion_order << "\n";
-    os << "  forcing components (frequency, phase, D1 [kg m^2], D2 [kg m]; forced psi [rad], u/l):\n";
+      os << "  slew rate s " << num(sf.slew_rate, 6) << ", profile frequency w_s "
+         << num(sf.slew_frequency, 6) << ", alpha expansion order " << sf.alpha_expansion_order
+         << "\n";
+    os << "  forcing components (frequency, phase, D1 [kg m^2], D2 [kg m]; forced psi [rad], "
+          "u/l):\n";
     for (const ForcingComponent& c : sf.forcing)
       os << "    " << num(c.frequency, 6) << "  " << num(c.phase, 6) << "  " << std::scientific
-         << std::setprecision(5) << c.D1 << "  " << c.D2 << "  " << c.psi << "  " << c.u / p.l << std::fixed
-         << "\n";
+         << std::setprecision(5) << c.D1 << "  " << c.D2 << "  " << c.psi << "  " << c.u / p.l
+         << std::fixed << "\n";
     const FreeMode* modes[2] = {&ph.pitch, &ph.vibration};
     const char* names[2] = {"pitch", "vibration"};
     for (int k = 0; k < 2; ++k) {
       const FreeMode& m = *modes[k];
-      os << "  " << names[k] << " mode: w " << num(m.omega, 6) << ", shape " << (k == 0 ? "a_p (u/l per psi) " : "a_v (psi per u/l) ")
-         << num(k == 0 ? m.shape / p.l : m.shape * p.l, 6) << ", A(theta_b) " << num(m.amplitude_begin / (k ? p.l : 1), 6)
-         << ", A' " << num(m.amplitude_rate / (k ? p.l : 1), 6) << ", gamma' " << num(m.phase_rate, 6) << "\n";
+      os << "  " << names[k] << " mode: w " << num(m.omega, 6) << ", shape "
+         << (k == 0 ? "a_p (u/l per psi) " : "a_v (psi per u/l) ")
+         << num(k == 0 ? m.shape / p.l : m.shape * p.l, 6) << ", A(theta_b) "
+         << num(m.amplitude_begin / (k ? p.l : 1), 6) << ", A' "
+         << num(m.amplitude_rate / (k ? p.l : 1), 6) << ", gamma' " << num(m.phase_rate, 6) << "\n";
     }
     // psi and u term by term (global theta).
     auto modeTerm = [&](const FreeMode& m, double coeff) {
@@ -469,14 +494,17 @@ std::string describeSolution(const ButeninSolution& s) {
       const double icpt = coeff * (m.amplitude_begin - m.amplitude_rate * tb);
       const double w = m.omega + m.phase_rate;
       const double g = wrapPhase(m.phase_begin - w * tb);
-      if (std::abs(rate) >= 5e-5) return " + (" + num(rate) + " theta" + signedTerm(icpt) + ") " + sinArg(w, g);
+      if (std::abs(rate) >= 5e-5)
+        return " + (" + num(rate) + " theta" + signedTerm(icpt) + ") " + sinArg(w, g);
       return signedTerm(icpt) + " " + sinArg(w, g);
     };
     double const_psi = sf.psi0, const_u = 0;
     for (const ForcingComponent& c : sf.forcing)
       if (c.frequency == 0.0) const_psi += c.psi, const_u += c.u;
-    std::string psi = "  psi = " + num(const_psi) + modeTerm(ph.pitch, 1.0) + modeTerm(ph.vibration, ph.vibration.shape);
-    std::string u = "  u   = " + num(const_u / p.l) + modeTerm(ph.pitch, ph.pitch.shape / p.l) + modeTerm(ph.vibration, 1.0 / p.l);
+    std::string psi = "  psi = " + num(const_psi) + modeTerm(ph.pitch, 1.0) +
+                      modeTerm(ph.vibration, ph.vibration.shape);
+    std::string u = "  u   = " + num(const_u / p.l) + modeTerm(ph.pitch, ph.pitch.shape / p.l) +
+                    modeTerm(ph.vibration, 1.0 / p.l);
     for (const ForcingComponent& c : sf.forcing) {
       if (c.frequency == 0.0) continue;
       psi += signedTerm(c.psi) + " " + sinArg(c.frequency, c.phase);

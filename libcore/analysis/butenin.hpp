@@ -47,8 +47,8 @@ ButeninOptions refinedButeninOptions();
 /// w >= 0, g in (-pi/2, pi/2]; w = 0, g = pi/2 is a constant.
 struct ForcingComponent {
   double frequency = 0, phase = 0;
-  double D1 = 0, D2 = 0;          ///< [kg m^2], [kg m]
-  double psi = 0, u = 0;          ///< forced response amplitudes [rad], [m]
+  double D1 = 0, D2 = 0;  ///< [kg m^2], [kg m]
+  double psi = 0, u = 0;  ///< forced response amplitudes [rad], [m]
 };
 
 /// The standard form (5.9) of one phase (before, during or after the slew).
@@ -59,9 +59,9 @@ struct StandardForm {
   /// Averages over the phase of sin alpha, cos alpha, sin 2 alpha, cos 2 alpha (eq. 5.8:
   /// over alpha linear in theta; the values at alpha if the phase has no slew).
   double avg_sin = 0, avg_cos = 1, avg_sin2 = 0, avg_cos2 = 1;
-  double psi0 = 0;               ///< pitch equilibrium offset, eq. (5.8) [rad]
-  Eigen::Matrix2d C_inertia;     ///< [[C11, C12], [C21, C22]]
-  Eigen::Matrix2d C_stiffness;   ///< [[C13, C14], [C23, C24]]
+  double psi0 = 0;              ///< pitch equilibrium offset, eq. (5.8) [rad]
+  Eigen::Matrix2d C_inertia;    ///< [[C11, C12], [C21, C22]]
+  Eigen::Matrix2d C_stiffness;  ///< [[C13, C14], [C23, C24]]
   std::vector<ForcingComponent> forcing;
   /// Slew rate s = Dalpha / Dtheta and the profile frequency w_s = 2 pi / Dtheta (0 if none).
   double slew_rate = 0, slew_frequency = 0;
@@ -82,13 +82,14 @@ StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_
 /// The remainders (f, g) of eq. (5.9): C q~'' + K q~ - forcing(theta) - E(q, q', q'')
 /// with q = (psi0 + psi~, u) and E the exact planar equations (the slew exact).
 Eigen::Vector2d remainder(const PlanarSlew& p, const StandardForm& sf, double theta,
-                          const Eigen::Vector2d& qt, const Eigen::Vector2d& qtd, const Eigen::Vector2d& qtdd);
+                          const Eigen::Vector2d& qt, const Eigen::Vector2d& qtd,
+                          const Eigen::Vector2d& qtdd);
 
 /// One free mode of the standard form with its slowly varying amplitude and phase,
 /// A(theta) = A_rate theta + A_intercept, phase (w + phase_rate) theta + phase_intercept.
 struct FreeMode {
-  double omega = 0;          ///< linear frequency of the standard form [per rad]
-  double shape = 0;          ///< a_p (u per psi, pitch mode) or a_v (psi per u, vibration)
+  double omega = 0;  ///< linear frequency of the standard form [per rad]
+  double shape = 0;  ///< a_p (u per psi, pitch mode) or a_v (psi per u, vibration)
   double amplitude_begin = 0, phase_begin = 0;  ///< A and w theta + gamma at theta_begin
   double amplitude_rate = 0, phase_rate = 0;    ///< A', gamma' (eq. 5.25)
   double amplitudeAt(double theta, double theta_begin) const {
@@ -103,8 +104,8 @@ struct FreeMode {
 
 struct PhaseSolution {
   StandardForm sf;
-  FreeMode pitch;      ///< psi component 1, u component pitch.shape
-  FreeMode vibration;  ///< psi component vibration.shape, u component 1
+  FreeMode pitch;            ///< psi component 1, u component pitch.shape
+  FreeMode vibration;        ///< psi component vibration.shape, u component 1
   bool exact_rates = false;  ///< see ButeninOptions::exact_rates
   /// (psi, u, psi', u') at theta [rad, m, per rad].
   Eigen::Vector4d state(double theta) const;

@@ -18,8 +18,8 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kGeometryTol = 1e-9;
 
 [[noreturn]] void refuse(const std::string& what) {
-  throw InputError("dsdsa-butenin applies to the planar single-beam slew of thesis Chapter 5 only: " +
-                   what);
+  throw InputError(
+      "dsdsa-butenin applies to the planar single-beam slew of thesis Chapter 5 only: " + what);
 }
 
 }  // namespace
@@ -123,9 +123,11 @@ PlanarSlewParameters planarSlewParameters(const PlanarSlew& p, const dynamics::S
 PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
   const model::SpacecraftDescription& d = sc.description();
   if (d.appendages.size() != 1)
-    refuse("it has " + std::to_string(d.appendages.size()) + " appendages, expected exactly one beam");
+    refuse("it has " + std::to_string(d.appendages.size()) +
+           " appendages, expected exactly one beam");
   const model::Appendage& a = d.appendages[0];
-  if (a.kind != model::AppendageKind::Beam) refuse("appendage '" + a.name + "' is a plate, expected a beam");
+  if (a.kind != model::AppendageKind::Beam)
+    refuse("appendage '" + a.name + "' is a plate, expected a beam");
   if (d.orbit.eccentricity != 0.0) {
     std::ostringstream os;
     os << "orbit eccentricity " << d.orbit.eccentricity << ", expected a circular orbit (0)";
@@ -142,7 +144,9 @@ PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
   C << 0, 0, 1, 1, 0, 0, 0, 1, 0;
   if (!a.nominal_orientation.isApprox(C, kGeometryTol) &&
       (a.nominal_orientation - C).cwiseAbs().maxCoeff() > kGeometryTol)
-    refuse("the beam frame must be z_i = +x0, x_i = +y0, y_i = +z0 (in-plane deflection, slew about the orbit normal)");
+    refuse(
+        "the beam frame must be z_i = +x0, x_i = +y0, y_i = +z0 (in-plane deflection, slew about "
+        "the orbit normal)");
   if (a.modes_x != 1 || a.modes_y != 0)
     refuse("the beam must have exactly one in-plane mode (modes_x = 1, modes_y = 0)");
   if (!a.length.isConstant() || std::abs(a.length.value0 - a.length_m) > kGeometryTol * a.length_m)
@@ -154,7 +158,8 @@ PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
              " is out of the orbit plane; only the slew about y_i (parallel to z0) is allowed");
   }
   const model::SlewAxis& ax = a.slew[1];
-  if (ax.mode == model::AxisMode::Free) refuse("the slew about y_i is free; it must be prescribed or held");
+  if (ax.mode == model::AxisMode::Free)
+    refuse("the slew about y_i is free; it must be prescribed or held");
   const double n = sc.meanMotion();
   theta_initial = d.orbit.initial_true_anomaly_rad;
   period_s = d.orbit.period_s;
@@ -208,7 +213,8 @@ Eigen::Vector3d PlanarSlew::alpha(double theta) const {
 
 Eigen::Matrix2d PlanarSlew::massMatrix(double al, double u) const {
   const double Sa = std::sin(al), Ca = std::cos(al);
-  const double trS = mu * L * L + B2 * l * l + Bu * u * u + 2 * mu * L * l * c1 * Ca - 2 * mu * L * a1 * u * Sa;
+  const double trS =
+      mu * L * L + B2 * l * l + Bu * u * u + 2 * mu * L * l * c1 * Ca - 2 * mu * L * a1 * u * Sa;
   Eigen::Matrix2d M;
   M(0, 0) = J03 + m1 * trS;
   M(0, 1) = M(1, 0) = m1 * (mu * L * a1 * Ca + Bx * l);
@@ -233,22 +239,26 @@ Eigen::Vector2d PlanarSlew::residual(const Eigen::Vector3d& a, const Eigen::Vect
       -1.5 * (J02 - J01) * std::sin(2 * psi) +
       1.5 * m1 *
           (-mu * L * L * std::sin(2 * psi) - (B2 * l * l - Bu * u * u) * std::sin(2 * beta) -
-           2 * LL * std::sin(psi + beta) - 2 * La * u * std::cos(psi + beta) - 2 * Bx * l * u * std::cos(2 * beta));
+           2 * LL * std::sin(psi + beta) - 2 * La * u * std::cos(psi + beta) -
+           2 * Bx * l * u * std::cos(2 * beta));
   Eigen::Vector2d E;
-  E[0] = M(0, 0) * qdd[0] + M(0, 1) * qdd[1] + Om * m1 * dtrS + m1 * (add * Ib + ad * dIb) + ud * dM12 - Qpsi;
+  E[0] = M(0, 0) * qdd[0] + M(0, 1) * qdd[1] + Om * m1 * dtrS + m1 * (add * Ib + ad * dIb) +
+         ud * dM12 - Qpsi;
   const double sb = std::sin(beta);
   E[1] = M(1, 0) * qdd[0] + M(1, 1) * qdd[1] + m1 * l * Bx * add + kappa * u -
-         m1 * Bu * u * ((Om + ad) * (Om + ad) - 1) + m1 * La * Sa * (Om * Om - 1) - 3 * m1 * Bu * u * sb * sb +
-         3 * m1 * La * std::cos(psi) * sb + 1.5 * m1 * Bx * l * std::sin(2 * beta);
+         m1 * Bu * u * ((Om + ad) * (Om + ad) - 1) + m1 * La * Sa * (Om * Om - 1) -
+         3 * m1 * Bu * u * sb * sb + 3 * m1 * La * std::cos(psi) * sb +
+         1.5 * m1 * Bx * l * std::sin(2 * beta);
   return E;
 }
 
-double PlanarSlew::averagedPitchMoment(double psi, double s1, double c1a, double s2, double c2a) const {
+double PlanarSlew::averagedPitchMoment(double psi, double s1, double c1a, double s2,
+                                       double c2a) const {
   // <sin(k alpha + 2 psi)> = <sin k alpha> cos 2psi + <cos k alpha> sin 2psi.
   const double sin2a2p = s2 * std::cos(2 * psi) + c2a * std::sin(2 * psi);
   const double sina2p = s1 * std::cos(2 * psi) + c1a * std::sin(2 * psi);
-  return -1.5 * (J02 - J01 + m1 * mu * L * L) * std::sin(2 * psi) - 1.5 * m1 * B2 * l * l * sin2a2p -
-         3 * m1 * mu * L * l * c1 * sina2p;
+  return -1.5 * (J02 - J01 + m1 * mu * L * L) * std::sin(2 * psi) -
+         1.5 * m1 * B2 * l * l * sin2a2p - 3 * m1 * mu * L * l * c1 * sina2p;
 }
 
 }  // namespace dsdsa::analysis

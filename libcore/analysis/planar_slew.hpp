@@ -18,17 +18,17 @@ namespace dsdsa::analysis {
 
 /// The nondimensional parameters of a Chapter 5 case (thesis Section 5.4).
 struct PlanarSlewParameters {
-  double eps_m = 0.02;                  ///< m1 / m0
-  double eps_l = 3.0;                   ///< l / L
-  Eigen::Vector3d J_ratio{0.1, 0.5, 0.6};  ///< J0i / (m0 L^2)
-  double r_s = 60.0;                    ///< clamped cantilever frequency / orbital rate
+  double eps_m = 0.02;                      ///< m1 / m0
+  double eps_l = 3.0;                       ///< l / L
+  Eigen::Vector3d J_ratio{0.1, 0.5, 0.6};   ///< J0i / (m0 L^2)
+  double r_s = 60.0;                        ///< clamped cantilever frequency / orbital rate
   double dalpha_rad = 30.0 * M_PI / 180.0;  ///< slew magnitude (positive: +x0 toward +y0)
   double dtheta_rad = 10.0 * M_PI / 180.0;  ///< slew duration in true anomaly
-  double alpha0_rad = 0.0;              ///< beam angle from x0 before the slew
-  double psi0_rad = 0.0;                ///< initial pitch
-  double u0 = 0.0;                      ///< initial u / l (half the tip deflection / l)
-  double psi_rate0 = 0.0;               ///< initial dpsi/dtheta
-  double u_rate0 = 0.0;                 ///< initial d(u/l)/dtheta
+  double alpha0_rad = 0.0;                  ///< beam angle from x0 before the slew
+  double psi0_rad = 0.0;                    ///< initial pitch
+  double u0 = 0.0;                          ///< initial u / l (half the tip deflection / l)
+  double psi_rate0 = 0.0;                   ///< initial dpsi/dtheta
+  double u_rate0 = 0.0;                     ///< initial d(u/l)/dtheta
 };
 
 /// Thesis Chapter 5, Cases 1 to 8 (MODEL.md section 5). Throws InputError otherwise.
@@ -62,15 +62,15 @@ class PlanarSlew {
   double mu = 0;                     ///< m0 / (m0 + m1)
   double eps = 0;                    ///< m1 / (m0 + m1)
   // Modal integrals over xi = z/l of the spacecraft's quadrature (per unit beam mass).
-  double c1 = 0, c2 = 0;           ///< int xi, int xi^2
-  double a1 = 0, a2 = 0, a3 = 0;   ///< int phi, int xi phi, int phi^2
-  double B2 = 0, Bx = 0, Bu = 0;   ///< c2 - eps c1^2, a2 - eps c1 a1, a3 - eps a1^2
-  double kappa = 0;                ///< strain stiffness / n^2 [kg]: V/n^2 = 1/2 kappa u^2
+  double c1 = 0, c2 = 0;          ///< int xi, int xi^2
+  double a1 = 0, a2 = 0, a3 = 0;  ///< int phi, int xi phi, int phi^2
+  double B2 = 0, Bx = 0, Bu = 0;  ///< c2 - eps c1^2, a2 - eps c1 a1, a3 - eps a1^2
+  double kappa = 0;               ///< strain stiffness / n^2 [kg]: V/n^2 = 1/2 kappa u^2
   // Slew (in true anomaly, circular orbit).
-  double alpha0 = 0, alpha1 = 0;     ///< before and after [rad]
-  double slew_begin = 0;             ///< true anomaly of the start [rad]
-  double slew_duration = 0;          ///< [rad of theta]; 0: no slew (held)
-  double theta_initial = 0;          ///< true anomaly at the start of the run [rad]
+  double alpha0 = 0, alpha1 = 0;  ///< before and after [rad]
+  double slew_begin = 0;          ///< true anomaly of the start [rad]
+  double slew_duration = 0;       ///< [rad of theta]; 0: no slew (held)
+  double theta_initial = 0;       ///< true anomaly at the start of the run [rad]
   double period_s = 0;
 
   bool slewing(double theta) const {

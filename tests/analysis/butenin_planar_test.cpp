@@ -84,7 +84,8 @@ TEST(AnalysisButeninPlanarParameters, RoundTripThroughTheDescription) {
   for (int k = 1; k <= 8; ++k) {
     const auto p = analysis::chapter5Case(k);
     const model::Spacecraft sc(analysis::planarSlewDescription(p));
-    const auto q = analysis::planarSlewParameters(PlanarSlew(sc), analysis::planarSlewInitialState(sc, p));
+    const auto q =
+        analysis::planarSlewParameters(PlanarSlew(sc), analysis::planarSlewInitialState(sc, p));
     EXPECT_NEAR(q.eps_m, p.eps_m, 1e-15);
     EXPECT_NEAR(q.eps_l, p.eps_l, 1e-15);
     EXPECT_NEAR((q.J_ratio - p.J_ratio).norm(), 0.0, 1e-15);

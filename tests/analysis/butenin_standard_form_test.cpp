@@ -20,7 +20,8 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kFiniteDifferenceRel = 1e-7;
 
 /// Sorted positive imaginary parts of the eigenvalues of the (pitch, u) block.
-std::vector<double> planarFrequencies(const analysis::Linearization& lin, const PlanarSlew& ps, bool with_G) {
+std::vector<double> planarFrequencies(const analysis::Linearization& lin, const PlanarSlew& ps,
+                                      bool with_G) {
   const int i[2] = {ps.pitch_index, ps.u_index};
   analysis::Linearization b;
   b.M.resize(2, 2), b.G.resize(2, 2), b.K.resize(2, 2);
@@ -58,7 +59,8 @@ TEST_P(AnalysisButeninStandardForm, FrequenciesAfterTheSlewAreTheLinearizedOnes)
   for (int r = 0; r < 2; ++r)
     for (int c = 0; c < 2; ++c) {
       EXPECT_NEAR(sf.C_inertia(r, c), lin.M(i[r], i[c]), 1e-12);
-      EXPECT_NEAR(sf.C_stiffness(r, c), lin.K(i[r], i[c]), kFiniteDifferenceRel * std::abs(lin.K(1, 1)) + 1e-9);
+      EXPECT_NEAR(sf.C_stiffness(r, c), lin.K(i[r], i[c]),
+                  kFiniteDifferenceRel * std::abs(lin.K(1, 1)) + 1e-9);
     }
   const analysis::ButeninSolution sol(sc, analysis::planarSlewInitialState(sc, p));
   const analysis::PhaseSolution& post = sol.phases().back();
@@ -88,7 +90,8 @@ TEST_P(AnalysisButeninStandardForm, ForcingIsTheExactEquationsAtTheOffsetForALin
   const PlanarSlew ps(sc);
   analysis::ButeninOptions opt;
   opt.alpha_expansion_order = 8;
-  const analysis::StandardForm sf = analysis::standardForm(ps, ps.slew_begin, ps.slew_begin + ps.slew_duration, true, opt);
+  const analysis::StandardForm sf =
+      analysis::standardForm(ps, ps.slew_begin, ps.slew_begin + ps.slew_duration, true, opt);
   double worst = 0, scale = 0;
   for (int k = 0; k <= 20; ++k) {
     const double th = ps.slew_begin + ps.slew_duration * k / 20.0;
@@ -102,7 +105,8 @@ TEST_P(AnalysisButeninStandardForm, ForcingIsTheExactEquationsAtTheOffsetForALin
   // Thesis eq. (5.13) (order 0): the error is that of sin(alpha) ~ sin(alpha0 + s theta),
   // at most Dalpha/(2 pi) in the angle. Measured 0.8 % (Case 5) to 3.5 % (Case 6) of the
   // largest forcing over the slew; bound 5 %.
-  const analysis::StandardForm sf0 = analysis::standardForm(ps, ps.slew_begin, ps.slew_begin + ps.slew_duration, true);
+  const analysis::StandardForm sf0 =
+      analysis::standardForm(ps, ps.slew_begin, ps.slew_begin + ps.slew_duration, true);
   double worst0 = 0;
   for (int k = 0; k <= 20; ++k) {
     const double th = ps.slew_begin + ps.slew_duration * k / 20.0;
@@ -117,11 +121,14 @@ TEST_P(AnalysisButeninStandardForm, OffsetZeroesTheAveragedGravitationalMoment) 
   const auto p = analysis::chapter5Case(GetParam());
   const model::Spacecraft sc(analysis::planarSlewDescription(p));
   const PlanarSlew ps(sc);
-  const analysis::StandardForm sf = analysis::standardForm(ps, ps.slew_begin, ps.slew_begin + ps.slew_duration, true);
-  EXPECT_NEAR(ps.averagedPitchMoment(sf.psi0, sf.avg_sin, sf.avg_cos, sf.avg_sin2, sf.avg_cos2), 0.0, 1e-14);
+  const analysis::StandardForm sf =
+      analysis::standardForm(ps, ps.slew_begin, ps.slew_begin + ps.slew_duration, true);
+  EXPECT_NEAR(ps.averagedPitchMoment(sf.psi0, sf.avg_sin, sf.avg_cos, sf.avg_sin2, sf.avg_cos2),
+              0.0, 1e-14);
   // After the slew (5.8 with alpha_f) psi0 is the rigid-beam equilibrium: the general
   // model's pitch force vanishes there with the beam undeformed.
-  const analysis::StandardForm post = analysis::standardForm(ps, ps.slew_begin + ps.slew_duration, INFINITY, false);
+  const analysis::StandardForm post =
+      analysis::standardForm(ps, ps.slew_begin + ps.slew_duration, INFINITY, false);
   dynamics::State s;
   s.theta = ps.slew_begin + ps.slew_duration + 1 * kDeg;
   s.q = Eigen::VectorXd::Zero(sc.dof());
@@ -135,7 +142,9 @@ INSTANTIATE_TEST_SUITE_P(Chapter5, AnalysisButeninStandardForm, ::testing::Range
 
 // ---- refusal of anything that is not the planar single-beam slew -------------------
 
-model::SpacecraftDescription base() { return analysis::planarSlewDescription(analysis::chapter5Case(1)); }
+model::SpacecraftDescription base() {
+  return analysis::planarSlewDescription(analysis::chapter5Case(1));
+}
 
 void expectRefused(const model::SpacecraftDescription& d, const std::string& words) {
   try {
@@ -148,7 +157,9 @@ void expectRefused(const model::SpacecraftDescription& d, const std::string& wor
 }
 
 TEST(AnalysisButeninValidation, AcceptsTheChapter5Cases) {
-  for (int k = 1; k <= 8; ++k) EXPECT_NO_THROW(PlanarSlew(model::Spacecraft(analysis::planarSlewDescription(analysis::chapter5Case(k)))));
+  for (int k = 1; k <= 8; ++k)
+    EXPECT_NO_THROW(
+        PlanarSlew(model::Spacecraft(analysis::planarSlewDescription(analysis::chapter5Case(k)))));
   EXPECT_THROW(analysis::chapter5Case(9), InputError);
 }
 
@@ -189,7 +200,8 @@ TEST(AnalysisButeninValidation, RefusesOtherConfigurations) {
   d.gravity_gradient = false;
   expectRefused(d, "gravity");
   d = base();
-  d.body.reference_orientation = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  d.body.reference_orientation =
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   expectRefused(d, "reference orientation");
 }
 

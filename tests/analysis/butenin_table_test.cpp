@@ -1,10 +1,11 @@
 // The dsdsa-butenin table: dsdsa-sim's first columns, readable by io::readTable, the
 // rows being the solution at the sampled true anomalies.
+#include "analysis/butenin_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include "analysis/butenin_table.hpp"
 #include "dsdsa_error.hpp"
 #include "io/table.hpp"
 
@@ -24,7 +25,8 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
   analysis::writeButeninTable(sol, s0, run, {"dsdsa-butenin test"}, out);
   const io::Table t = io::readTable(out, "table");
   // dsdsa-sim's first columns (io::simColumns): theta, orbit, time, yaw, roll, pitch, mode.
-  const std::vector<std::string> first = {"theta_deg", "orbit", "t_min", "yaw_deg", "roll_deg", "pitch_deg", "u1_x1_m"};
+  const std::vector<std::string> first = {"theta_deg", "orbit",     "t_min",  "yaw_deg",
+                                          "roll_deg",  "pitch_deg", "u1_x1_m"};
   ASSERT_GE(t.columns.size(), first.size());
   for (size_t i = 0; i < first.size(); ++i) EXPECT_EQ(t.columns[i], first[i]);
   ASSERT_EQ(t.rows.size(), 61u);
@@ -36,8 +38,8 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
     EXPECT_EQ(r[4], 0.0);
     EXPECT_NEAR(r[5], x[0] / kDeg, 1e-9);  // 12 significant digits in the table
     EXPECT_NEAR(r[6], x[1], 1e-12);
-    EXPECT_NEAR(r[1], r[0] / 360.0, 1e-12);           // circular orbit: orbit = theta / 360 deg
-    EXPECT_NEAR(r[2], r[1] * 5400.0 / 60.0, 1e-9);    // period 90 min
+    EXPECT_NEAR(r[1], r[0] / 360.0, 1e-12);         // circular orbit: orbit = theta / 360 deg
+    EXPECT_NEAR(r[2], r[1] * 5400.0 / 60.0, 1e-9);  // period 90 min
   }
   EXPECT_NEAR(t.rows.front()[5], 5.7, 1e-9);  // Case 2: psi(0) = 5.7 deg
   EXPECT_NEAR(t.rows.back()[8], 30.0, 1e-9);  // alpha after the slew

@@ -85,7 +85,8 @@ TEST(AnalysisButeninThesis, PrintedInitialDeflectionIsTheTipDeflectionOverTheLen
   EXPECT_NEAR(tip.vibration.shape * tip.vibration.amplitude_begin, -std::abs(thesis_vib), 3e-4);
   const auto half = solve(2).phases().front();
   EXPECT_GT(std::abs(half.pitch.amplitude_begin - thesis_Ap), 5e-3);
-  EXPECT_GT(std::abs(half.vibration.shape * half.vibration.amplitude_begin + std::abs(thesis_vib)), 5e-3);
+  EXPECT_GT(std::abs(half.vibration.shape * half.vibration.amplitude_begin + std::abs(thesis_vib)),
+            5e-3);
 }
 
 }  // namespace

@@ -10,9 +10,11 @@ using namespace dsdsa;
 
 TEST(AnalysisButeninDataFiles, EachFileIsItsChapter5Case) {
   for (int k = 1; k <= 8; ++k) {
-    const auto f = io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR "/data/ch5/case") + std::to_string(k) + ".toml");
+    const auto f = io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR "/data/ch5/case") +
+                                          std::to_string(k) + ".toml");
     const model::Spacecraft sc(f.description);
-    const auto q = analysis::planarSlewParameters(analysis::PlanarSlew(sc), io::initialState(sc, f));
+    const auto q =
+        analysis::planarSlewParameters(analysis::PlanarSlew(sc), io::initialState(sc, f));
     const auto p = analysis::chapter5Case(k);
     SCOPED_TRACE("Case " + std::to_string(k));
     EXPECT_NEAR(q.eps_m, p.eps_m, 1e-12);

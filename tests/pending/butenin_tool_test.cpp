@@ -32,15 +32,17 @@ class ButeninTool : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
-           ("dsdsa-butenin-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("dsdsa-butenin-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  Result run(const std::string& tool, const std::string& args, const std::string& out = "out") const {
-    const std::string cmd = std::string(DSDSA_BINARY_DIR "/") + tool + " " + args + " >" + path(out) + " 2>" +
-                            path(out + ".err");
+  Result run(const std::string& tool, const std::string& args,
+             const std::string& out = "out") const {
+    const std::string cmd = std::string(DSDSA_BINARY_DIR "/") + tool + " " + args + " >" +
+                            path(out) + " 2>" + path(out + ".err");
     const int rc = std::system(cmd.c_str());
     Result r;
     r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
@@ -53,7 +55,8 @@ class ButeninTool : public ::testing::Test {
 
 /// Max |butenin - sim| of a column over the common samples (same theta grid).
 double maxDiff(const dsdsa::io::Table& a, const dsdsa::io::Table& b, const std::string& col) {
-  const auto x = a.values(col), y = b.values(col), ta = a.values("theta_deg"), tb = b.values("theta_deg");
+  const auto x = a.values(col), y = b.values(col), ta = a.values("theta_deg"),
+             tb = b.values("theta_deg");
   EXPECT_EQ(x.size(), y.size());
   double m = 0;
   for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
@@ -86,7 +89,8 @@ TEST_F(ButeninTool, AgreesWithTheSimulatorOnTheDataFiles) {
     EXPECT_LT(maxDiff(tb, ts, "u1_x1_m"), c.u_m) << "Case " << c.k;
     EXPECT_LT(maxDiff(tb, ts, "t_min"), 1e-9);
     // dsdsa-compare reads both directly.
-    const Result cmp = run("dsdsa-compare", path("s") + " " + path("b") + " --columns pitch_deg,u1_x1_m", "c");
+    const Result cmp =
+        run("dsdsa-compare", path("s") + " " + path("b") + " --columns pitch_deg,u1_x1_m", "c");
     EXPECT_EQ(cmp.status, 0) << cmp.err;
   }
 }
@@ -100,7 +104,8 @@ TEST_F(ButeninTool, MetadataAndCoefficients) {
   EXPECT_NE(b.out.find("--alpha-order 1 --modal-handoff --exact-rates"), std::string::npos);
   const Result c = run("dsdsa-butenin", f + " --coefficients");
   ASSERT_EQ(c.status, 0) << c.err;
-  for (const char* s : {"During slew", "After slew", "psi = ", "u   = ", "psi0 (5.8)", "forcing components"})
+  for (const char* s :
+       {"During slew", "After slew", "psi = ", "u   = ", "psi0 (5.8)", "forcing components"})
     EXPECT_NE(c.out.find(s), std::string::npos) << s;
 }
 
@@ -112,7 +117,8 @@ TEST_F(ButeninTool, RefusesWhatIsNotAPlanarSingleBeamSlew) {
       {data("ch3/config1.toml"), "appendages"},
       {data("ch5/case1.toml") + " --set orbit.eccentricity=0.05", "circular"},
       {data("ch5/case1.toml") + " --set 'appendage[1].modes_y=1'", "in-plane mode"},
-      {data("ch5/case1.toml") + " --set 'appendage[1].y_axis=\"+y0\"'", "beam frame"},  // out of plane
+      {data("ch5/case1.toml") + " --set 'appendage[1].y_axis=\"+y0\"'",
+       "beam frame"},  // out of plane
       {data("ch5/case1.toml") + " --step 0", "step"},
       {data("ch5/no-such-file.toml"), ""},
   };

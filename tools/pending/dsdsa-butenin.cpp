@@ -30,18 +30,23 @@ int run(int argc, char** argv) {
   int order = 0;
   std::vector<std::string> sets;
   app.add_option("FILE", path, "spacecraft file (TOML), or - for stdin")->required();
-  const auto* end_opt = app.add_option("--theta-end", theta_end, "span of true anomaly [deg] (default: the file's)");
+  const auto* end_opt =
+      app.add_option("--theta-end", theta_end, "span of true anomaly [deg] (default: the file's)");
   const auto* step_opt = app.add_option("--step", step, "output step [deg] (default: the file's)");
-  app.add_flag("--coefficients", coefficients,
-               "print the solution term by term (frequencies, phases, amplitudes) instead of the table");
+  app.add_flag(
+      "--coefficients", coefficients,
+      "print the solution term by term (frequencies, phases, amplitudes) instead of the table");
   app.add_option("--alpha-order", order,
                  "Jacobi-Anger order of sin/cos(alpha) about alpha0 + s theta (0: thesis eq. 5.13)")
       ->check(CLI::Range(0, 8));
-  app.add_flag("--modal-handoff", modal,
-               "carry the free modes' amplitudes over the end of the slew (default: the physical state)");
-  app.add_flag("--exact-rates", exact,
-               "match and hand over states with the closed form's own derivative (default: A w cos)");
-  app.add_flag("--refined", refined, "--alpha-order 1 --modal-handoff --exact-rates (docs/butenin.md)");
+  app.add_flag(
+      "--modal-handoff", modal,
+      "carry the free modes' amplitudes over the end of the slew (default: the physical state)");
+  app.add_flag(
+      "--exact-rates", exact,
+      "match and hand over states with the closed form's own derivative (default: A w cos)");
+  app.add_flag("--refined", refined,
+               "--alpha-order 1 --modal-handoff --exact-rates (docs/butenin.md)");
   app.add_option("--set", sets, "override a file key, key=value (TOML value syntax); repeatable");
   app.set_version_flag("--version", std::string(dsdsa::kVersion));
   app.footer(
@@ -76,7 +81,8 @@ int run(int argc, char** argv) {
     if (!file.title.empty()) meta.push_back("title: " + file.title);
     std::ostringstream opts;
     opts << "options: --theta-end " << dsdsa::io::formatCell(r.theta_end_deg) << " --step "
-         << dsdsa::io::formatCell(r.step_deg) << " --alpha-order " << order << (modal ? " --modal-handoff" : "") << (exact ? " --exact-rates" : "")
+         << dsdsa::io::formatCell(r.step_deg) << " --alpha-order " << order
+         << (modal ? " --modal-handoff" : "") << (exact ? " --exact-rates" : "")
          << (coefficients ? " --coefficients" : "");
     for (const auto& s : sets) opts << " --set " << s;
     meta.push_back(opts.str());
