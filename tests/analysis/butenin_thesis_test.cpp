@@ -90,3 +90,22 @@ TEST(AnalysisButeninThesis, PrintedInitialDeflectionIsTheTipDeflectionOverTheLen
 }
 
 }  // namespace
+
+namespace {
+
+TEST(AnalysisButeninThesisComments, PitchHardlyMovesTheBeamWhileTheBeamModulatesPitch) {
+  // Thesis Section 5.4: "pitch motion has very little effect on the appendage vibration;
+  // the appendage vibration significantly modulates the pitch response at the appendage
+  // frequency". In mode shapes: u/l per rad of the pitch mode (measured 1.2e-5 to 6.8e-4)
+  // against rad of pitch per u/l of the vibration mode (0.105 to 0.40).
+  for (int k = 1; k <= 8; ++k) {
+    const auto s = solve(k);
+    const double l = s.problem().l;
+    for (const auto& ph : s.phases()) {
+      EXPECT_LT(std::abs(ph.pitch.shape / l), 1e-3) << "Case " << k;
+      EXPECT_GT(std::abs(ph.vibration.shape * l), 0.05) << "Case " << k;
+    }
+  }
+}
+
+}  // namespace
