@@ -15,8 +15,8 @@ set title (note eq "" ? title : title . "\n" . note)
 set xlabel sprintf("tip deflection %g x %s [m]", scale, xcol)
 set ylabel sprintf("tip deflection %g x %s [m]", scale, ycol)
 set grid
-set size ratio -1
-set key top right
+
+set key outside bottom center horizontal
 set format x "%.3g"
 set format y "%.3g"
 plot in using (scale * column(xcol)):(scale * column(ycol)) with lines lw 1 lc rgb "#1f4e9c" title "tip path", \

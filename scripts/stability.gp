@@ -9,8 +9,15 @@ set terminal pngcairo noenhanced size 1400, 650 font "Sans,11"
 set output out
 set datafile separator "\t"
 set key autotitle columnhead
-if (!exists("xlabel")) { xlabel = system(sprintf("grep -v '^#' '%s' | head -1 | cut -f1", in)) }
-if (!exists("ylabel")) { ylabel = system(sprintf("grep -v '^#' '%s' | head -1 | cut -f2", in)) }
+if (!exists("xlabel")) { xlabel = system(sprintf("awk -F'\t' '!/^#/ {print $1; exit}' '%s'", in)) }
+if (!exists("ylabel")) { ylabel = system(sprintf("awk -F'\t' '!/^#/ {print $2; exit}' '%s'", in)) }
+withunit(k) = (strlen(k) > 5 && k[strlen(k)-3:strlen(k)] eq "kgm2") ? k . " [kg m^2]" : \
+              (strlen(k) > 2 && k[strlen(k)-1:strlen(k)] eq "_m") ? k . " [m]" : k
+xlabel = withunit(xlabel)
+ylabel = withunit(ylabel)
+stats in using 7 nooutput
+cbmax = (abs(STATS_min) > abs(STATS_max)) ? abs(STATS_min) : abs(STATS_max)
+if (cbmax == 0) cbmax = 1
 set multiplot layout 1, 2 title title
 set xlabel xlabel
 set ylabel ylabel
@@ -23,7 +30,7 @@ plot in using (column(3) == 0 ? column(1) : NaN):2 with points pt 5 ps 1.2 lc rg
      in using ((column(3) != 0 && column(5) == 0 && column(6) == 0) ? column(1) : NaN):2 with points pt 5 ps 1.2 lc rgb "#c0392b" title "unstable"
 set title "smallest eigenvalue of K (min_k_eigenvalue)"
 set palette defined (-1 "#c0392b", 0 "white", 1 "#2a9d2a")
-set cbrange [*:*]
+set cbrange [-cbmax:cbmax]
 set key off
 plot in using 1:2:(column(3) != 0 ? column(7) : NaN) with points pt 5 ps 1.2 palette notitle
 unset multiplot
