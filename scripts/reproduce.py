@@ -204,7 +204,8 @@ def tsv_path(ctx, run, suffix=".tsv"):
 
 
 def sim_command(ctx, run, args):
-    return [ctx.tool("dsdsa-sim"), os.path.join("data", run + ".toml")] + args + ["--quiet"]
+    # no --quiet: the tool's progress lines (every 10%) tell how far a run got within its budget
+    return [ctx.tool("dsdsa-sim"), os.path.join("data", run + ".toml")] + args
 
 
 def do_run(ctx, run, args, command, outfile):
@@ -225,7 +226,10 @@ def do_run(ctx, run, args, command, outfile):
     status["wall_s"] = round(time.monotonic() - t0, 2)
     os.replace(tmp, outfile)
     with open(outfile + ".stderr") as se:
-        status["stderr"] = se.read().strip()[-600:]
+        err = se.read()
+    done = re.findall(r"^dsdsa-sim: (\d+)%$", err, re.M)
+    status["progress_pct"] = int(done[-1]) if done else 0
+    status["stderr"] = "\n".join(l for l in err.splitlines() if not re.match(r"^dsdsa-sim: \d+%$", l))[-600:]
     json.dump(status, open(outfile + ".status.json", "w"), indent=1)
     log("done  %s: %s in %.1f s" % (run, "budget exceeded" if status.get("timed_out") else "exit %s" % status["exit"],
                                      status["wall_s"]))
@@ -496,8 +500,9 @@ def write_index(ctx, figures):
             for p in info["pngs"]:
                 body.append("<p><img src='%s' alt='%s'></p>" % (html.escape(p), html.escape(p)))
             if status.get("timed_out"):
-                state = "<span class='bad'>not finished within the budget of %g s (rows are only written at the end); " \
-                        "the figure is not made</span>" % status["budget_s"]
+                state = "<span class='bad'>not finished within the budget of %g s (at least %d%% of the span done; " \
+                        "rows are only written at the end): the figure is not made</span>" % (
+                            status["budget_s"], status.get("progress_pct", 0))
             elif status.get("exit") == 0:
                 state = "ran to theta = %s deg in %s s" % (fmt(m.get("theta_end_deg")), status.get("wall_s"))
             elif status.get("exit") == 3:
