@@ -29,21 +29,22 @@ sanitize: deps
 	@cmake --build $(BUILD)-sanitize -j $(JOBS)
 	@cd $(BUILD)-sanitize && ctest --output-on-failure -j $(JOBS)
 
-# The thesis figures: run every data file (make -j over a generated build/reproduce.mk) and
+# The thesis figures: run every data file (make -j over a generated out/reproduce.mk) and
 # write figures/ch4..ch6/*.png and figures/index.html (scripts/reproduce.py). Tools not yet
 # in the tree (dsdsa-equilibria, dsdsa-butenin) are skipped and their figures marked so.
 # REPRODUCE_SET=quick (or make reproduce-quick): one figure per chapter, short spans.
 REPRODUCE_SET    ?= full
+PYTHON           ?= python3
 REPRODUCE_TOOLS   = dsdsa-sim dsdsa-compare $(foreach t,dsdsa-equilibria dsdsa-butenin,$(if $(wildcard tools/$(t).cpp),$(t)))
 
 reproduce-tools: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target $(REPRODUCE_TOOLS)
 
 reproduce: reproduce-tools
-	@python3 scripts/reproduce.py --set $(REPRODUCE_SET) --build $(BUILD) --jobs $(JOBS)
+	@$(PYTHON) scripts/reproduce.py --set $(REPRODUCE_SET) --build $(BUILD) --jobs $(JOBS)
 
 reproduce-quick: reproduce-tools
-	@python3 scripts/reproduce.py --set quick --build $(BUILD) --jobs $(JOBS)
+	@$(PYTHON) scripts/reproduce.py --set quick --build $(BUILD) --jobs $(JOBS)
 
 SOURCES = $(shell git ls-files '*.cpp' '*.hpp')
 

@@ -22,6 +22,7 @@ import re
 import shlex
 import subprocess
 import sys
+import textwrap
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -37,6 +38,23 @@ QUICK = {
     "fig4-02": ["--theta-end", "180"],
     "fig5-02": ["--theta-end", "60", "--step", "0.5"],
     "fig6-26": ["--theta-end", "180", "--rtol", CH6_RTOL, "--atol", CH6_ATOL],
+}
+
+# Runs too slow for the full set's ~10 minutes: the span is shortened (the page says so) unless
+# REPRODUCE_FULL_SPANS=1. Measured on 2 shared cores, rtol 1e-7: the paddles at 1 m vibrate at
+# ~1e5 rad/rad, so an explicit step is stability-limited and a looser rtol does not help.
+SHORT_SPANS = {
+    # deployment from 1 m with the roll disturbance exciting the paddles: ~5 s per deg at the start
+    "ch6/sfu/fig6-08a": 10, "ch6/sfu/fig6-08b": 10, "ch6/sfu/fig6-08c": 10,
+    # Orientation B deployment (paddle vibration excited): ~16 s per deg at the start
+    "ch6/sfu/fig6-09a": 3, "ch6/sfu/fig6-09b": 3,
+    # B with initial roll: more than 60 s for 3 deg
+    "ch6/sfu/fig6-10": 1,
+    # retrieval: cheap at 10 m, stiff as the paddles shorten (1 m at 60 deg)
+    "ch6/sfu/fig6-11": 20, "ch6/sfu/fig6-12b": 40,
+    # slews of the deployed paddles (360 deg files): 30-40 % of the span in 60 s
+    "ch6/sfu/fig6-15": 120, "ch6/sfu/fig6-16": 120, "ch6/sfu/fig6-17": 120, "ch6/sfu/fig6-18": 120,
+    "ch6/sfu/fig6-19a": 120, "ch6/sfu/fig6-19b": 120, "ch6/sfu/fig6-20a": 120, "ch6/sfu/fig6-20b": 120,
 }
 
 # Stability charts (Chapter 4) from dsdsa-equilibria --chart, when the tool is built.
@@ -185,9 +203,29 @@ def run_args(ctx, figures, run):
     for f in figures:
         if f["run"] == run and ctx.set == "quick" and f["id"] in QUICK:
             return list(QUICK[f["id"]])
+    args = []
+    if run in SHORT_SPANS and os.environ.get("REPRODUCE_FULL_SPANS") != "1":
+        args += ["--theta-end", str(SHORT_SPANS[run])]
     if run.startswith("ch6/"):
-        return ["--rtol", CH6_RTOL, "--atol", CH6_ATOL]
-    return []
+        args += ["--rtol", CH6_RTOL, "--atol", CH6_ATOL]
+    return args
+
+
+def file_span(run):
+    """The file's [run] span in deg (theta_end_deg or 360 orbits; default 360)."""
+    span = 360.0
+    try:
+        text = open(os.path.join(ROOT, "data", run + ".toml"), encoding="utf-8").read()
+        sec = text.split("[run]", 1)[1] if "[run]" in text else ""
+        m = re.search(r"^theta_end_deg\s*=\s*([0-9.eE+-]+)", sec, re.M)
+        o = re.search(r"^orbits\s*=\s*([0-9.eE+-]+)", sec, re.M)
+        if m:
+            span = float(m.group(1))
+        elif o:
+            span = 360.0 * float(o.group(1))
+    except (OSError, IndexError):
+        pass
+    return span
 
 
 def span_args(args):
@@ -261,7 +299,17 @@ def column(header, rows, name):
 
 # ---------------------------------------------------------------- plots
 def gnuplot(script, variables, log_to):
-    expr = "; ".join("%s='%s'" % (k, str(v).replace("'", "''")) for k, v in variables.items())
+    def quote(k, v):
+        if k in ("title", "note"):
+            # wrapped to the plot's width: a double-quoted gnuplot string, where \\n is a newline
+            lines = textwrap.wrap(str(v), 110) or [""]
+            esc = [x.replace("\\", "\\\\").replace('"', '\\"') for x in lines]
+            return '%s="%s"' % (k, "\\n".join(esc))
+        return "%s='%s'" % (k, str(v).replace("'", "''"))
+    variables = dict(variables)
+    variables_lines = sum(len(textwrap.wrap(str(variables.get(k, "")), 110)) for k in ("title", "note"))
+    expr = "tlines=%d; " % max(1, variables_lines)
+    expr += "; ".join(quote(k, v) for k, v in variables.items())
     cmd = ["gnuplot", "-e", expr, os.path.join("scripts", script)]
     p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     with open(log_to, "a") as f:
@@ -514,6 +562,9 @@ def write_index(ctx, figures):
             else:
                 state = "<span class='bad'>not run</span>"
             rhs = next((x for x in meta if x.startswith("rhs_evaluations:")), "")
+            if "--theta-end" in status.get("command", "") and ctx.set == "full":
+                state += " <span class='bad'>(span shortened from the file's %g deg for time; " \
+                         "REPRODUCE_FULL_SPANS=1 runs it whole)</span>" % file_span(f["run"])
             body.append("<table><tr><th>file</th><td><code>data/%s.toml</code></td></tr>" % html.escape(f["run"]))
             body.append("<tr><th>run</th><td><code>%s</code><br>%s %s</td></tr>" % (
                 html.escape(status.get("command", "")), state, html.escape(rhs)))

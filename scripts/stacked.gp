@@ -25,8 +25,10 @@ xlab = (x eq "theta_deg") ? "true anomaly theta [deg]" : label(x)
 set grid
 set key off
 set format y "%.3g"
-top = (note eq "") ? 0.94 : 0.91
-set multiplot layout n, 1 title (note eq "" ? title : title . "\n" . note) margins 0.12, 0.97, 0.07, top spacing 0, 0.025
+# room for the title: tlines lines of ~17 px (the number of title and note lines)
+if (!exists("tlines")) tlines = (note eq "") ? 1 : 2
+top = 1.0 - (25.0 + 17.0 * tlines) / height
+set multiplot layout n, 1 title (note eq "" ? title : title . "\n" . note) margins 0.12, 0.97, 0.085, top spacing 0, 0.025
 do for [i = 1:n] {
   c = word(cols, i)
   set ylabel label(c)
