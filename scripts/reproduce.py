@@ -10,7 +10,7 @@ sub-commands `run KEY`, `plot ID` and `index` are what the fragment's rules call
 
 A run that stops (exit 3: divergence, angle limit) keeps its rows up to the stop; they are plotted
 and the index says where it stopped. A run that exceeds its wall-clock budget (REPRODUCE_BUDGET
-seconds, default 300, quick 60) is killed and the figure reported as not made. Neither stops the
+seconds, default 240, quick 60) is killed and the figure reported as not made. Neither stops the
 other runs. Progress goes to stderr. Standard library only.
 """
 import argparse
@@ -55,6 +55,12 @@ SHORT_SPANS = {
     # slews of the deployed paddles (360 deg files): 30-40 % of the span in 60 s
     "ch6/sfu/fig6-15": 120, "ch6/sfu/fig6-16": 120, "ch6/sfu/fig6-17": 120, "ch6/sfu/fig6-18": 120,
     "ch6/sfu/fig6-19a": 120, "ch6/sfu/fig6-19b": 120, "ch6/sfu/fig6-20a": 120, "ch6/sfu/fig6-20b": 120,
+    # deployment with slew: 15 min ones made no 10 % step (36 deg) in 60 s; 2.5 min ones 20-30 %
+    "ch6/sfu/fig6-21a": 30, "ch6/sfu/fig6-22a": 30, "ch6/sfu/fig6-23a": 20, "ch6/sfu/fig6-24a": 20,
+    "ch6/sfu/fig6-25": 20,
+    "ch6/sfu/fig6-21b": 90, "ch6/sfu/fig6-22b": 60, "ch6/sfu/fig6-23b": 60, "ch6/sfu/fig6-24b": 60,
+    # array with a tip deflection over two orbits: 10 % of 720 deg in 20 s
+    "ch6/array/fig6-37b": 360,
 }
 
 # Stability charts (Chapter 4) from dsdsa-equilibria --chart, when the tool is built.
@@ -181,7 +187,7 @@ class Ctx:
         self.build = os.path.abspath(a.build)
         self.out = os.path.abspath(a.out)
         self.figures = os.path.abspath(a.figures)
-        self.budget = float(os.environ.get("REPRODUCE_BUDGET", "60" if a.set == "quick" else "300"))
+        self.budget = float(os.environ.get("REPRODUCE_BUDGET", "60" if a.set == "quick" else "240"))
 
     def tool(self, name):
         return os.path.join(self.build, name)
