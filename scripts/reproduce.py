@@ -311,6 +311,8 @@ def gnuplot(script, variables, log_to):
             lines = textwrap.wrap(str(v), 110) or [""]
             esc = [x.replace("\\", "\\\\").replace('"', '\\"') for x in lines]
             return '%s="%s"' % (k, "\\n".join(esc))
+        if k in ("scale",):
+            return "%s=%s" % (k, float(v))
         return "%s='%s'" % (k, str(v).replace("'", "''"))
     variables = dict(variables)
     variables_lines = sum(len(textwrap.wrap(str(variables.get(k, "")), 110)) for k in ("title", "note"))
@@ -358,7 +360,7 @@ def do_plot(ctx, f, caption):
     def plot(script, png, **extra):
         v = dict(var, out=png, **extra)
         ok, shown = gnuplot(script, v, logf)
-        if ok and os.path.exists(png):
+        if ok and os.path.exists(png) and os.path.getsize(png) > 0:
             info["pngs"].append(os.path.relpath(png, ctx.figures))
         info["commands"].append(shown)
 
