@@ -1,0 +1,74 @@
+#pragma once
+// Relative equilibria: the stationary points of the equivalent potential V_e of a
+// frozen spacecraft in a circular orbit (thesis Chapter 4), found by a multi-start
+// search (NLopt) over the libration angles, the free appendage rotations and the static
+// modal deflections, refined by Newton steps with the AD Hessian, merged and classified.
+//
+// Charts. The libration angles are singular at roll = +-90 deg (MODEL.md section 1). Every
+// local solve runs in a chart A_s centred on its own start (angles start at zero), and
+// re-charts (A_s := A_s A_B(angles), angles := 0) whenever |cos roll| drops below
+// SearchOptions::singular_cos. A point is finally reported in the description's own
+// chart if it is regular there, else in the chart A_0 P with P the signed permutation
+// nearest to it (so the 8 equilibria of a rigid body with z0 along the local vertical
+// appear with angles near zero in a regular chart).
+#include <Eigen/Dense>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/stability.hpp"
+#include "model/spacecraft.hpp"
+
+namespace dsdsa::analysis {
+
+struct SearchOptions {
+  int starts = 200;        ///< random starts
+  std::uint64_t seed = 1;  ///< of the start generator (std::mt19937_64)
+  /// true: free appendage rotations start uniform in [-pi, pi); false: at their nominal
+  /// (description) values. Modal coordinates always start at zero: the strain energy makes
+  /// V_e convex in them near the undeformed shape, so one static deflection per orientation.
+  bool random_free_angles = true;
+  /// Re-chart when |cos roll| falls below this (60 deg from the singularity's 90).
+  double singular_cos = 0.5;
+};
+
+/// A stationary point of V_e.
+struct Equilibrium {
+  Eigen::Matrix3d chart = Eigen::Matrix3d::Identity();  ///< A_s the angles in q are measured from
+  Eigen::VectorXd q;                                     ///< coordinates in that chart
+  Eigen::Matrix3d orientation;                           ///< A = A_s A_B(q): orbital -> body
+  double potential = 0.0;                                ///< V_e / n^2 [kg m^2]
+  double gradient_norm = 0.0;                            ///< |dV_e/dq| after refinement
+  int hits = 1;                                          ///< starts that converged here
+  StabilityReport stability;                             ///< in the chart above
+};
+
+/// |dV_e/dq| below this times the inertia scale (trace of the system inertia) accepts a
+/// point as stationary. Newton steps reach ~1e-15; the spurious minima of |grad V_e|^2 that
+/// are not stationary have |grad| of order the scale, so 1e-8 separates them with margin.
+inline constexpr double kStationaryRelative = 1e-8;
+/// Two equilibria are the same point when their orientation matrices differ by less than
+/// this (Frobenius), their free angles modulo 2 pi and modal coordinates (m) too.
+inline constexpr double kSamePoint = 1e-6;
+
+/// All the stationary points found from `opt.starts` starts, sorted by V_e, each classified.
+/// `frozen` must describe a circular orbit with nothing prescribed (frozenDescription).
+std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen, const SearchOptions& opt = {});
+
+/// The stationary point reached from q0 (coordinates in the description's own chart):
+/// the nominal equilibrium of a file's initial state. Empty when the local solve fails.
+std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription& frozen, const Eigen::VectorXd& q0,
+                                             const SearchOptions& opt = {});
+
+/// Bryant matrix A_B(yaw, roll, pitch) of eq. 2.1 (orbital -> body).
+Eigen::Matrix3d bryantMatrix(double yaw, double roll, double pitch);
+/// (yaw, roll, pitch) with A_B(angles) = A, roll in [-90, 90] deg.
+Eigen::Vector3d bryantAngles(const Eigen::Matrix3d& A);
+/// The body axes along the orbital axes, e.g. "x0=+X y0=+Z z0=-Y"; an axis not aligned
+/// within 1e-6 is written with '~' (e.g. "x0~+X").
+std::string orientationName(const Eigen::Matrix3d& A);
+/// Orientation matrix from a name as above ("x0=+X y0=+Z z0=-Y"); InputError if malformed.
+Eigen::Matrix3d orientationFromName(const std::string& name);
+
+}  // namespace dsdsa::analysis
