@@ -192,6 +192,7 @@ class Solver {
     const model::Spacecraft* sc;
     bool left = false;
     std::vector<double> where;
+    int evaluations = 0;
   };
 
   static double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
@@ -203,12 +204,12 @@ class Solver {
     }
     const Eigen::Map<const Eigen::VectorXd> q(x.data(), static_cast<Eigen::Index>(x.size()));
     const int n = static_cast<int>(x.size());
-    const Eigen::VectorXd g = gradientAndCurvature(*c.sc, q, Eigen::VectorXd::Zero(n)).gradient;
+    ++c.evaluations;
     const double s2 = c.self->scale_ * c.self->scale_;
-    if (!grad.empty()) {
-      const Eigen::VectorXd Hg = gradientAndCurvature(*c.sc, q, g).hessian_times_v;
-      for (int i = 0; i < n; ++i) grad[i] = 2.0 * Hg[i] / s2;
-    }
+    if (grad.empty()) return potentialGradient(*c.sc, q).squaredNorm() / s2;
+    const Eigen::VectorXd g = potentialGradient(*c.sc, q);
+    const Eigen::VectorXd Hg = gradientAndCurvature(*c.sc, q, g).hessian_times_v;
+    for (int i = 0; i < n; ++i) grad[i] = 2.0 * Hg[i] / s2;
     return g.squaredNorm() / s2;
   }
 
@@ -218,8 +219,10 @@ class Solver {
     nlopt::opt o(nlopt::LD_LBFGS, n);
     Context c{this, &sc, false, {}};
     o.set_min_objective(&Solver::objective, &c);
-    o.set_maxeval(300);
-    o.set_stopval(1e-24);  // |grad| < 1e-12 scale: Newton takes over long before
+    // NLopt brings the point into Newton's basin; Newton converges quadratically from
+    // there. Stop at |grad| < 1e-6 scale, or after 150 evaluations (Newton judges).
+    o.set_maxeval(150);
+    o.set_stopval(1e-12);
     o.set_xtol_rel(1e-12);
     std::vector<double> x(q.data(), q.data() + n);
     double f = 0;
@@ -254,7 +257,7 @@ class Solver {
           q = qn;
           return true;
         }
-        if (gradientAndCurvature(sc, qn, Eigen::VectorXd::Zero(q.size())).gradient.norm() < gn) {
+        if (potentialGradient(sc, qn).norm() < gn) {
           q = qn;
           accepted = true;
           break;

@@ -5,6 +5,7 @@
 
 #include "dsdsa_error.hpp"
 #include "dynamics/energy.hpp"
+#include "dynamics/dual.hpp"
 #include "dynamics/scalar.hpp"
 
 namespace dsdsa::analysis {
@@ -42,58 +43,107 @@ void requireEquilibriumProblem(const model::Spacecraft& sc) {
 
 namespace {
 
-template <int N>
-GradientAndCurvature evaluate(const model::Spacecraft& sc, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  using J = dynamics::Jet<N>;
-  using D = dynamics::Dual<J>;
+// Forward-mode hyper-dual numbers: Dual<Dual<double>> carries a value, two directional
+// derivatives (inner direction u, outer direction w) and the mixed second derivative
+// u^T (d2L) w, exactly (no truncation). One pass costs about ten double evaluations of
+// the Lagrangian, far less than a Jet over every coordinate.
+using HD = dynamics::Dual<dynamics::Dual<double>>;
+using D1 = dynamics::Dual<double>;
+
+/// L at (q, q' = 0) with q and q' seeded by the directions u = (u_q, u_qd), w = (w_q, w_qd).
+HD pass(const model::Spacecraft& sc, const Eigen::VectorXd& q, const Eigen::VectorXd& u_q,
+        const Eigen::VectorXd& u_qd, const Eigen::VectorXd& w_q, const Eigen::VectorXd& w_qd) {
   const int n = sc.dof();
-  std::vector<D> qq(n), qd(n, D(0.0));
-  for (int i = 0; i < n; ++i) qq[i] = D(J(q[i], N, i), J(v[i]));
-  const D theta(J(sc.orbit().initial_true_anomaly_rad), J(0.0));
-  const D L = dynamics::lagrangian(sc, qq, qd, theta);
-  GradientAndCurvature out;
-  out.value = -L.a.value();  // V_e / n^2 = -L(q, 0, theta)
-  out.gradient = -L.a.derivatives().head(n);
-  out.hessian_times_v = -L.b.derivatives().head(n);
-  return out;
+  std::vector<HD> qq(n), qd(n);
+  for (int i = 0; i < n; ++i) {
+    qq[i] = HD(D1(q[i], u_q[i]), D1(w_q[i], 0.0));
+    qd[i] = HD(D1(0.0, u_qd[i]), D1(w_qd[i], 0.0));
+  }
+  const HD theta(sc.orbit().initial_true_anomaly_rad);
+  return dynamics::lagrangian(sc, qq, qd, theta);
+}
+
+void checkSize(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
+  if (q.size() != sc.dof())
+    throw EvaluationError("equivalent potential: q has " + std::to_string(q.size()) + " entries, the spacecraft " +
+                          std::to_string(sc.dof()) + " coordinates");
+  if (!q.allFinite()) throw EvaluationError("equivalent potential: non-finite coordinate");
 }
 
 }  // namespace
 
 GradientAndCurvature gradientAndCurvature(const model::Spacecraft& sc, const Eigen::VectorXd& q,
                                           const Eigen::VectorXd& v) {
+  checkSize(sc, q);
   const int n = sc.dof();
-  if (q.size() != n || v.size() != n)
-    throw EvaluationError("equivalent potential: q has " + std::to_string(q.size()) + " entries, the spacecraft " +
-                          std::to_string(n) + " coordinates");
-  if (!q.allFinite()) throw EvaluationError("equivalent potential: non-finite coordinate");
-  if (n <= 4) return evaluate<4>(sc, q, v);
-  if (n <= 8) return evaluate<8>(sc, q, v);
-  if (n <= 16) return evaluate<16>(sc, q, v);
-  if (n <= 32) return evaluate<32>(sc, q, v);
-  throw InputError("the spacecraft has " + std::to_string(n) +
-                   " degrees of freedom; the equilibrium analysis supports at most 32");
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  GradientAndCurvature out;
+  out.gradient.resize(n);
+  out.hessian_times_v.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const HD L = pass(sc, q, v, z, Eigen::VectorXd::Unit(n, j), z);
+    out.value = -L.a.a;  // V_e / n^2 = -L(q, 0, theta)
+    out.gradient[j] = -L.b.a;
+    out.hessian_times_v[j] = -L.b.b;
+  }
+  return out;
+}
+
+Eigen::VectorXd potentialGradient(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
+  checkSize(sc, q);
+  const int n = sc.dof();
+  Eigen::VectorXd g(n);
+  std::vector<D1> qq(n), qd(n, D1(0.0));
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) qq[i] = D1(q[i], i == j ? 1.0 : 0.0);
+    g[j] = -dynamics::lagrangian(sc, qq, qd, D1(sc.orbit().initial_true_anomaly_rad)).b;
+  }
+  return g;
 }
 
 double equivalentPotential(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
+  checkSize(sc, q);
   const std::vector<double> qq(q.data(), q.data() + q.size()), qd(q.size(), 0.0);
   return -dynamics::lagrangian(sc, qq, qd, sc.orbit().initial_true_anomaly_rad);
 }
 
 PotentialDerivatives potentialDerivatives(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
+  checkSize(sc, q);
   const int n = sc.dof();
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
   PotentialDerivatives out;
+  out.gradient.resize(n);
   out.hessian.resize(n, n);
-  for (int j = 0; j < n; ++j) {
-    const GradientAndCurvature g = gradientAndCurvature(sc, q, Eigen::VectorXd::Unit(n, j));
-    if (j == 0) {
-      out.value = g.value;
-      out.gradient = g.gradient;
+  for (int i = 0; i < n; ++i)
+    for (int j = i; j < n; ++j) {
+      const HD L = pass(sc, q, Eigen::VectorXd::Unit(n, i), z, Eigen::VectorXd::Unit(n, j), z);
+      out.value = -L.a.a;
+      out.gradient[j] = -L.b.a;
+      out.hessian(i, j) = out.hessian(j, i) = -L.b.b;
     }
-    out.hessian.col(j) = g.hessian_times_v;
-  }
-  out.hessian = 0.5 * (out.hessian + out.hessian.transpose()).eval();
   return out;
+}
+
+Linearization linearizeAtRest(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
+  checkSize(sc, q);
+  const int n = sc.dof();
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  Linearization lin;
+  lin.K = potentialDerivatives(sc, q).hessian;
+  lin.M.resize(n, n);
+  Eigen::MatrixXd C(n, n);  // C_ij = d2L / dq'_i dq_j
+  for (int i = 0; i < n; ++i) {
+    const Eigen::VectorXd ei = Eigen::VectorXd::Unit(n, i);
+    for (int j = 0; j < n; ++j) {
+      const Eigen::VectorXd ej = Eigen::VectorXd::Unit(n, j);
+      if (j >= i) lin.M(i, j) = lin.M(j, i) = pass(sc, q, z, ei, z, ej).b.b;
+      C(i, j) = pass(sc, q, z, ei, ej, z).b.b;
+    }
+  }
+  // f = dL/dq - d/dtheta(dL/dq') at q'' = 0; at q' = 0 in a circular orbit with nothing
+  // prescribed, -df/dq' = C - C^T (the gyroscopic matrix; no damping without Q).
+  lin.G = C - C.transpose();
+  return lin;
 }
 
 }  // namespace dsdsa::analysis

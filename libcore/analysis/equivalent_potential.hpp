@@ -9,6 +9,7 @@
 // holds entry by entry.
 #include <Eigen/Dense>
 
+#include "analysis/linearize.hpp"
 #include "model/spacecraft.hpp"
 
 namespace dsdsa::analysis {
@@ -31,14 +32,16 @@ void requireEquilibriumProblem(const model::Spacecraft& sc);
 /// V_e / n^2 [kg m^2] at q (all q' = 0).
 double equivalentPotential(const model::Spacecraft& sc, const Eigen::VectorXd& q);
 
+/// dV_e/dq by n dual-number passes (the cheapest derivative).
+Eigen::VectorXd potentialGradient(const model::Spacecraft& sc, const Eigen::VectorXd& q);
+
 struct PotentialDerivatives {
   double value = 0.0;        ///< V_e / n^2 [kg m^2]
   Eigen::VectorXd gradient;  ///< dV_e/dq
   Eigen::MatrixXd hessian;   ///< d2V_e/dq2 (symmetrised; the stiffness matrix K)
 };
 
-/// Value, gradient and the Hessian-vector product H v in one AD pass (Dual<Jet<N>>
-/// with the dual direction v in q).
+/// Value, gradient and the Hessian-vector product H v (n hyper-dual passes).
 struct GradientAndCurvature {
   double value = 0.0;
   Eigen::VectorXd gradient;
@@ -47,7 +50,12 @@ struct GradientAndCurvature {
 GradientAndCurvature gradientAndCurvature(const model::Spacecraft& sc, const Eigen::VectorXd& q,
                                           const Eigen::VectorXd& v);
 
-/// Value, gradient and Hessian (one AD pass per coordinate: column j = H e_j).
+/// Value, gradient and Hessian by forward-mode hyper-dual numbers (Dual<Dual<double>>
+/// over the Lagrangian template of dynamics/energy.hpp): n (n + 1) / 2 passes, exact.
 PotentialDerivatives potentialDerivatives(const model::Spacecraft& sc, const Eigen::VectorXd& q);
+
+/// M q'' + G q' + K q = 0 about q at rest by the same AD: M = d2L/dq'2, G = C - C^T with
+/// C = d2L/dq'dq, K = Hessian of V_e. Needs a circular orbit with nothing prescribed.
+Linearization linearizeAtRest(const model::Spacecraft& sc, const Eigen::VectorXd& q);
 
 }  // namespace dsdsa::analysis

@@ -5,7 +5,6 @@
 #include <set>
 
 #include "analysis/equivalent_potential.hpp"
-#include "dynamics/equations.hpp"
 
 namespace dsdsa::analysis {
 
@@ -38,22 +37,7 @@ KVerdict classifyStiffness(const Eigen::VectorXd& ev) {
 StabilityReport analyseStability(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
   const int n = sc.dof();
   StabilityReport r;
-  r.lin.K = potentialDerivatives(sc, q).hessian;
-  dynamics::State s;
-  s.theta = sc.orbit().initial_true_anomaly_rad;
-  s.q = q;
-  s.qd = Eigen::VectorXd::Zero(n);
-  r.lin.M = dynamics::equationsOfMotion(sc, s).M;
-  // f is quadratic in q', so the central difference of its linear part is exact up to
-  // round-off (~eps |f| / h); h = 1e-3 rad per rad keeps that below 1e-12 relative.
-  const double h = 1e-3;
-  r.lin.G.resize(n, n);
-  for (int j = 0; j < n; ++j) {
-    dynamics::State p = s, m = s;
-    p.qd[j] = h;
-    m.qd[j] = -h;
-    r.lin.G.col(j) = -(dynamics::equationsOfMotion(sc, p).f - dynamics::equationsOfMotion(sc, m).f) / (2 * h);
-  }
+  r.lin = linearizeAtRest(sc, q);
 
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(r.lin.K);
   r.k_eigenvalues = es.eigenvalues();

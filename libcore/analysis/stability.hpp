@@ -34,7 +34,7 @@ inline constexpr double kKZeroRelative = 1e-10;
 inline constexpr double kRealPartRelative = 1e-6;
 
 struct StabilityReport {
-  Linearization lin;                  ///< M, G (central differences in q', exact for f quadratic in q'), K (AD)
+  Linearization lin;                  ///< M, G, K by AD (linearizeAtRest)
   Eigen::VectorXd k_eigenvalues;      ///< ascending
   Eigen::MatrixXd k_eigenvectors;     ///< columns
   KVerdict k_verdict = KVerdict::Definite;
@@ -48,7 +48,7 @@ struct StabilityReport {
 };
 
 /// Classifies the relative equilibrium q of a frozen spacecraft in a circular orbit
-/// (q' = 0). K is the AD Hessian of V_e; M from the equations of motion.
+/// (q' = 0). M, G, K by AD (linearizeAtRest).
 StabilityReport analyseStability(const model::Spacecraft& sc, const Eigen::VectorXd& q);
 
 /// The K verdict of a symmetric matrix with the tolerance above.
