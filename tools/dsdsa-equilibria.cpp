@@ -36,12 +36,6 @@ struct Options {
   std::vector<std::string> chart;
 };
 
-std::string joinDoubles(const std::vector<double>& v) {
-  std::string s;
-  for (double x : v) s += (s.empty() ? "" : ",") + dsdsa::io::formatCell(x);
-  return s;
-}
-
 /// The frozen description (profiles at the requested time) and the initial coordinates.
 std::pair<dsdsa::model::SpacecraftDescription, Eigen::VectorXd> problem(const Options& o,
                                                                         const std::vector<std::string>& sets,
