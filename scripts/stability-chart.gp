@@ -1,0 +1,23 @@
+# Stability chart from `dsdsa-equilibria FILE --chart KEY1=... KEY2=...`.
+# Usage: gnuplot -e "in='chart.tsv'; out='chart.png'" scripts/stability-chart.gp
+# Colours: green = stable by K (Liapunov), yellow = only linearly (gyroscopically)
+# stable, red = unstable, grey = no stationary point reached.
+if (!exists("in")) in = 'chart.tsv'
+if (!exists("out")) out = 'chart.png'
+set terminal pngcairo size 800,700 noenhanced
+set output out
+set datafile separator "\t"
+set datafile commentschars "#"
+# The first two column names are the swept keys.
+xkey = system("grep -v '^#' '".in."' | head -1 | cut -f1")
+ykey = system("grep -v '^#' '".in."' | head -1 | cut -f2")
+set xlabel xkey
+set ylabel ykey
+set title "Nominal equilibrium: stable by K (green), linearly only (yellow), unstable (red)"
+set palette defined (0 "grey70", 1 "red", 2 "yellow", 3 "forest-green")
+set cbrange [0:3]
+unset colorbox
+set key off
+# code: 0 not found, 1 unstable, 2 linearly stable only, 3 stable by K
+code(found, k, lin) = found == 0 ? 0 : (k == 1 ? 3 : (lin == 1 ? 2 : 1))
+plot in using 1:2:(code($3, $4, $5)) skip 1 with image
