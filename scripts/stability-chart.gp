@@ -20,4 +20,4 @@ unset colorbox
 set key off
 # code: 0 not found, 1 unstable, 2 linearly stable only, 3 stable by K
 code(found, k, lin) = found == 0 ? 0 : (k == 1 ? 3 : (lin == 1 ? 2 : 1))
-plot in using 1:2:(code($3, $4, $5)) skip 1 with image
+plot "< grep -v '^#' '".in."' | tail -n +2" using 1:2:(code($3, $4, $5)) with image
