@@ -1,7 +1,8 @@
 # Stability chart from `dsdsa-equilibria FILE --chart KEY1=... KEY2=...`.
 # Usage: gnuplot -e "in='chart.tsv'; out='chart.png'" scripts/stability-chart.gp
 # Colours: green = stable by K (Liapunov), yellow = only linearly (gyroscopically)
-# stable, red = unstable, grey = no stationary point reached.
+# stable, red = unstable, grey = no stationary point reached, white = values rejected
+# (e.g. principal moments violating the triangle inequality).
 if (!exists("in")) in = 'chart.tsv'
 if (!exists("out")) out = 'chart.png'
 set terminal pngcairo size 800,700 noenhanced
@@ -14,10 +15,10 @@ ykey = system("grep -v '^#' '".in."' | head -1 | cut -f2")
 set xlabel xkey
 set ylabel ykey
 set title "Nominal equilibrium: stable by K (green), linearly only (yellow), unstable (red)"
-set palette defined (0 "grey70", 1 "red", 2 "yellow", 3 "forest-green")
-set cbrange [0:3]
+set palette defined (-1 "white", 0 "grey70", 1 "red", 2 "yellow", 3 "forest-green")
+set cbrange [-1:3]
 unset colorbox
 set key off
-# code: 0 not found, 1 unstable, 2 linearly stable only, 3 stable by K
-code(found, k, lin) = found == 0 ? 0 : (k == 1 ? 3 : (lin == 1 ? 2 : 1))
-plot "< grep -v '^#' '".in."' | tail -n +2" using 1:2:(code($3, $4, $5)) with image
+# code: -1 rejected, 0 not found, 1 unstable, 2 linearly stable only, 3 stable by K
+code(valid, found, k, lin) = valid == 0 ? -1 : (found == 0 ? 0 : (k == 1 ? 3 : (lin == 1 ? 2 : 1)))
+plot "< grep -v '^#' '".in."' | tail -n +2" using 1:2:(code($3, $4, $5, $6)) with image

@@ -166,19 +166,24 @@ int runChart(const Options& o, std::ostream& out) {
   meta.push_back("stability chart: the file's nominal equilibrium (initial state refined to the nearest stationary "
                  "point) at each grid point, " + std::to_string(pts.size()) + " points, " +
                  dsdsa::io::formatCell(secs) + " s");
-  meta.push_back("k_stable: 1 when K is positive definite; linear_stable: 1 when all eigenvalues of the linearized "
-                 "system are imaginary; found: 0 when no stationary point was reached (other cells empty)");
+  int invalid = 0;
+  for (const an::ChartPoint& p : pts)
+    if (!p.valid && invalid++ == 0) meta.push_back("first rejected grid point: " + p.invalid_reason);
+  meta.push_back("valid: 0 when the file with these values is rejected (" + std::to_string(invalid) +
+                 " points); k_stable: 1 when K is positive definite; linear_stable: 1 when all eigenvalues of "
+                 "the linearized system are imaginary; found: 0 when no stationary point was reached");
   dsdsa::io::TableWriter w(out, meta,
-                           {a.key, b.key, "found", "k_stable", "linear_stable", "min_k_eigenvalue", "orientation_drift"});
+                           {a.key, b.key, "valid", "found", "k_stable", "linear_stable", "min_k_eigenvalue",
+                            "orientation_drift"});
   for (const an::ChartPoint& p : pts) {
     const double nan = std::nan("");
-    if (!p.found) {
-      w.row({p.a, p.b, 0.0, nan, nan, nan, nan});
+    if (!p.valid || !p.found) {
+      w.row({p.a, p.b, p.valid ? 1.0 : 0.0, 0.0, nan, nan, nan, nan});
       continue;
     }
     // How far the nominal equilibrium moved from the nominal orientation (Frobenius norm).
     const Eigen::Matrix3d A0 = p.equilibrium.orientation;
-    w.row({p.a, p.b, 1.0, p.k_verdict == an::KVerdict::Definite ? 1.0 : 0.0,
+    w.row({p.a, p.b, 1.0, 1.0, p.k_verdict == an::KVerdict::Definite ? 1.0 : 0.0,
            p.linear_verdict == an::LinearVerdict::Stable ? 1.0 : 0.0, p.min_k_eigenvalue,
            (A0 - f.description.body.reference_orientation).norm()});
   }

@@ -1,5 +1,6 @@
 #include "analysis/chart.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -44,8 +45,16 @@ std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b, c
       ChartPoint p;
       p.a = va;
       p.b = vb;
-      const auto [desc, q0] = problem(va, vb);
-      const std::optional<Equilibrium> e = refineEquilibrium(desc, q0, opt);
+      std::optional<Equilibrium> e;
+      try {
+        const auto [desc, q0] = problem(va, vb);
+        e = refineEquilibrium(desc, q0, opt);
+      } catch (const InputError& err) {
+        p.valid = false;
+        p.invalid_reason = err.what();
+        out.push_back(p);
+        continue;
+      }
       if (e) {
         p.found = true;
         p.k_verdict = e->stability.k_verdict;
@@ -55,6 +64,8 @@ std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b, c
       }
       out.push_back(p);
     }
+  const bool any_valid = std::any_of(out.begin(), out.end(), [](const ChartPoint& p) { return p.valid; });
+  if (!out.empty() && !any_valid) throw InputError(out.front().invalid_reason);
   return out;
 }
 

@@ -25,6 +25,8 @@ ChartAxis parseChartAxis(const std::string& spec);
 
 struct ChartPoint {
   double a = 0.0, b = 0.0;
+  bool valid = true;    ///< false: the problem was rejected (InputError), e.g. not a physical body
+  std::string invalid_reason;
   bool found = false;  ///< the local solve reached a stationary point
   KVerdict k_verdict = KVerdict::Indefinite;
   LinearVerdict linear_verdict = LinearVerdict::Unstable;
@@ -36,7 +38,9 @@ struct ChartPoint {
 using NominalProblem =
     std::function<std::pair<model::SpacecraftDescription, Eigen::VectorXd>(double a, double b)>;
 
-/// Row-major over a (outer) and b (inner). Exceptions from `problem` propagate.
+/// Row-major over a (outer) and b (inner). An InputError from `problem` at a grid point
+/// marks that point invalid (a swept body may violate the triangle inequality); if every
+/// point is invalid the first error is rethrown. Other exceptions propagate.
 std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b, const NominalProblem& problem,
                                        const SearchOptions& opt = {});
 

@@ -162,6 +162,7 @@ TEST_F(EquilibriaTool, ChartOfOrientationA) {
   int stable = 0;
   for (const auto& row : t.rows) {
     const double j2 = std::stod(row.at("central_body.j2_kgm2")), j3 = std::stod(row.at("central_body.j3_kgm2"));
+    EXPECT_EQ(row.at("valid"), "1");
     EXPECT_EQ(row.at("found"), "1");
     EXPECT_EQ(row.at("k_stable"), j3 > j2 ? "1" : "0") << j2 << " " << j3;
     EXPECT_LT(std::stod(row.at("orientation_drift")), 1e-9);  // (a) stays the equilibrium
