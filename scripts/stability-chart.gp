@@ -10,8 +10,8 @@ set output out
 set datafile separator "\t"
 set datafile commentschars "#"
 # The first two column names are the swept keys.
-xkey = system("grep -v '^#' '".in."' | head -1 | cut -f1")
-ykey = system("grep -v '^#' '".in."' | head -1 | cut -f2")
+xkey = system("awk -F'\t' '!/^#/ {print $1; exit}' '".in."'")
+ykey = system("awk -F'\t' '!/^#/ {print $2; exit}' '".in."'")
 set xlabel xkey
 set ylabel ykey
 set title "Nominal equilibrium: stable by K (green), linearly only (yellow), unstable (red)"
@@ -21,4 +21,6 @@ unset colorbox
 set key off
 # code: -1 rejected, 0 not found, 1 unstable, 2 linearly stable only, 3 stable by K
 code(valid, found, k, lin) = valid == 0 ? -1 : (found == 0 ? 0 : (k == 1 ? 3 : (lin == 1 ? 2 : 1)))
-plot "< grep -v '^#' '".in."' | tail -n +2" using 1:2:(code($3, $4, $5, $6)) with image
+# Rows after the header; empty cells (no value) become -9 so that every grid point stays.
+rows = "< awk -F'\t' 'BEGIN {OFS = \"\\t\"} /^#/ {next} !h {h = 1; next} {for (i = 1; i <= NF; i++) if ($i == \"\") $i = -9; print}' '".in."'"
+plot rows using 1:2:(code($3, $4, $5, $6)) with image
