@@ -106,13 +106,14 @@ class Solver {
   const std::vector<int>& freeAngles() const { return free_; }
   double scale() const { return scale_; }
 
-  /// NLopt on |grad V_e|^2, then Newton; re-charting away from the singularity.
-  Local solve(Eigen::Matrix3d chart, Eigen::VectorXd q) const {
-    bool use_nlopt = true;
+  /// NLopt on |grad V_e|^2 (unless newton_only), then Newton; re-charting away from the
+  /// singularity.
+  Local solve(Eigen::Matrix3d chart, Eigen::VectorXd q, bool newton_only = false) const {
+    bool use_nlopt = !newton_only;
     for (int attempt = 0; attempt < kMaxCharts; ++attempt) {
       const model::Spacecraft sc(withChart(d_, chart));
       bool left = use_nlopt ? minimiseGradientNorm(sc, q) : false;
-      use_nlopt = left;
+      use_nlopt = left && !newton_only;
       if (!left) left = newton(sc, q, kNewtonSteps);
       if (left) {
         chart = chart * bryantMatrix(q[0], q[1], q[2]);
@@ -192,7 +193,6 @@ class Solver {
     const model::Spacecraft* sc;
     bool left = false;
     std::vector<double> where;
-    int evaluations = 0;
   };
 
   static double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
@@ -204,7 +204,6 @@ class Solver {
     }
     const Eigen::Map<const Eigen::VectorXd> q(x.data(), static_cast<Eigen::Index>(x.size()));
     const int n = static_cast<int>(x.size());
-    ++c.evaluations;
     const double s2 = c.self->scale_ * c.self->scale_;
     if (grad.empty()) return potentialGradient(*c.sc, q).squaredNorm() / s2;
     const Eigen::VectorXd g = potentialGradient(*c.sc, q);
@@ -327,7 +326,10 @@ std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription&
   if (q0.size() != solver.probe().dof())
     throw InputError("initial state has " + std::to_string(q0.size()) + " coordinates, the spacecraft " +
                      std::to_string(solver.probe().dof()));
-  const Local l = solver.solve(frozen.body.reference_orientation, q0);
+  // Newton alone first: from near a stationary point it converges to that one (NLopt on
+  // |grad|^2 may slide to another); the full solve only if Newton fails.
+  Local l = solver.solve(frozen.body.reference_orientation, q0, true);
+  if (!solver.stationary(l)) l = solver.solve(frozen.body.reference_orientation, q0);
   if (!solver.stationary(l)) return std::nullopt;
   const Local f = solver.finalize(l);
   if (!solver.stationary(f)) return std::nullopt;

@@ -57,7 +57,9 @@ inline constexpr double kSamePoint = 1e-6;
 std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen, const SearchOptions& opt = {});
 
 /// The stationary point reached from q0 (coordinates in the description's own chart):
-/// the nominal equilibrium of a file's initial state. Empty when the local solve fails.
+/// the nominal equilibrium of a file's initial state. Newton steps first (they converge
+/// to the nearby stationary point), the NLopt + Newton solve if they fail. Empty when
+/// neither reaches a stationary point.
 std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription& frozen, const Eigen::VectorXd& q0,
                                              const SearchOptions& opt = {});
 
