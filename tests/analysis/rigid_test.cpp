@@ -28,6 +28,9 @@ TEST(AnalysisRigid, AllTwentyFourEquilibriaAndTheLagrangeOnesStable) {
     for (int o = 0; o < 3; ++o)
       for (int i = 0; i < 3; ++i) Jo[o] += J[i] * A(i, o) * A(i, o);
     const bool lagrange = Jo[0] == J[0] && Jo[2] == J[2];  // minor along LV, major along ON
+    // V_e / n^2 = V_g / n^2 - T0 / n^2 = 1/2 (3 J_XX - tr J) - 1/2 J_ZZ (MacCullagh; the
+    // orbital rate about Z).
+    EXPECT_NEAR(e.potential, 0.5 * (3 * Jo[0] - (J[0] + J[1] + J[2])) - 0.5 * Jo[2], 1e-12 * 1500);
     const bool k_stable = e.stability.k_verdict == analysis::KVerdict::Definite;
     EXPECT_EQ(k_stable, lagrange) << analysis::orientationName(A);
     stable += k_stable;
