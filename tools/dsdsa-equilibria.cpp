@@ -12,7 +12,6 @@
 #include "analysis/chart.hpp"
 #include "analysis/equilibria.hpp"
 #include "analysis/equivalent_potential.hpp"
-#include "analysis/heap.hpp"
 #include "dsdsa/version.hpp"
 #include "dsdsa_error.hpp"
 #include "io/spacecraft_file.hpp"
@@ -220,7 +219,6 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  dsdsa::analysis::retainHeapPages();
   std::ostringstream out;  // nothing reaches stdout unless the whole run succeeds
   try {
     if (o.starts < 1) throw InputError("--starts must be at least 1, got " + std::to_string(o.starts));
