@@ -200,9 +200,9 @@ int main(int argc, char** argv) {
       "the verdict of the linearized gyroscopic system, the unstable coordinates and the natural\n"
       "frequencies in cycles per orbit. With --chart, a stability chart over two file keys instead.\n\n"
       "Examples:\n"
-      "  dsdsa-equilibria data/ch3/test-config-1.toml --starts 400\n"
-      "  dsdsa-equilibria data/ch3/test-config-1.toml --chart central_body.j2_kgm2=400:900:26 \\\n"
-      "      central_body.j3_kgm2=400:900:26 > chart.tsv && gnuplot -e \"in='chart.tsv'\" scripts/stability-chart.gp"};
+      "  dsdsa-equilibria data/ch4/orientation-a-stable.toml --free-start nominal --starts 300\n"
+      "  dsdsa-equilibria data/ch4/orientation-a-stable.toml --chart central_body.j2_kgm2=400:900:26 \\\n"
+      "      central_body.j3_kgm2=400:900:26 > chart.tsv && gnuplot -e \"in='chart.tsv'; out='chart.png'\" scripts/stability-chart.gp"};
   app.add_option("FILE", o.file, "spacecraft file, or - for standard input")->required();
   app.add_option("--at-minute", o.at_minute, "freeze every prescribed quantity at this time [min] (default 0)");
   app.add_option("--starts", o.starts, "random starts of the search (default 200)");
