@@ -2,6 +2,7 @@
 // spans) into a scratch directory: every figure a real PNG, index.html referencing each, every
 // run having gone to its end.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <cstdint>
@@ -34,7 +35,8 @@ struct Quick {
 const Quick& runQuick() {
   static Quick q = [] {
     Quick r;
-    r.dir = fs::path(::testing::TempDir()) / "dsdsa-reproduce-quick";
+    // ctest runs each test in its own process, possibly at once: one directory each.
+    r.dir = fs::path(::testing::TempDir()) / ("dsdsa-reproduce-quick-" + std::to_string(::getpid()));
     fs::remove_all(r.dir);
     fs::create_directories(r.dir);
     const std::string cmd = std::string("cd '") + DSDSA_SOURCE_DIR + "' && python3 scripts/reproduce.py --set quick --build '" +
