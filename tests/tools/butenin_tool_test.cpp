@@ -1,6 +1,8 @@
 // dsdsa-butenin end to end: the built binary on the Chapter 5 data files, against
 // dsdsa-sim on the same files, and its refusals.
 #include <gtest/gtest.h>
+
+#include "tool_helpers.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -16,15 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using Result = dsdsa::testing::ToolResult;
+using dsdsa::testing::slurp;
 
 std::string data(const std::string& name) { return std::string(DSDSA_SOURCE_DIR "/data/") + name; }
 

@@ -1,5 +1,7 @@
 // dsdsa-compare end to end: the built binary on small files in a temp directory.
 #include <gtest/gtest.h>
+
+#include "tool_helpers.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -13,15 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using Result = dsdsa::testing::ToolResult;
+using dsdsa::testing::slurp;
 
 class CompareTool : public ::testing::Test {
  protected:

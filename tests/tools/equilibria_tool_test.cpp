@@ -1,5 +1,7 @@
 // dsdsa-equilibria end to end: the built binary on small spacecraft files (issue 5).
 #include <gtest/gtest.h>
+
+#include "tool_helpers.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -15,15 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using Result = dsdsa::testing::ToolResult;
+using dsdsa::testing::slurp;
 
 std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> cells;

@@ -2,6 +2,8 @@
 // spans) into a scratch directory: every figure a real PNG, index.html referencing each, every
 // run having gone to its end.
 #include <gtest/gtest.h>
+
+#include "tool_helpers.hpp"
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -16,10 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using dsdsa::testing::slurp;
 
 // The eight bytes every PNG file starts with (PNG specification, section 5.2).
 const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);

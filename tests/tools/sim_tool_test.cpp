@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim_tool_helpers.hpp"
+#include "tool_helpers.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Running the built dsdsa-sim from tests and reading its table.
+// Running the built tools from tests and reading their output (shared by the tool tests).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
