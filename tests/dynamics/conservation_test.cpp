@@ -1,6 +1,7 @@
 // Conservation laws through long integrations (issue 3, tests 1 and 2).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "dynamics/integrate.hpp"
@@ -71,16 +72,22 @@ TEST(DynamicsJacobi, TestConfig1FreePlates) {
   EXPECT_LT(jacobiDrift(testing::testConfig1(), s0, 3, dynamics::Method::Dopri5), kJacobiTol);
 }
 
-TEST(DynamicsJacobi, SfuFlexiblePaddles) {
+double sfuJacobiDrift(double orbits) {
   model::SpacecraftDescription d = testing::sfu('B');
   const model::Spacecraft sc(d);
   const State s0 = initialState(sc, {{"yaw", 2 * kDeg}, {"roll", 3 * kDeg}, {"pitch", 5 * kDeg},
                                      {"u1_x1", 0.05}, {"u2_x1", -0.02}});
-  // The paddles vibrate at ~1000 rad per rad of true anomaly: 3 orbits at rtol 1e-12 take
-  // ~2e6 right-hand sides (~6 min here), too long for CI; CI runs a quarter orbit
-  // (~750 vibration periods). The 3-orbit figure is measured outside CI (issue note).
-  constexpr double kSfuOrbits = 0.25;
-  EXPECT_LT(jacobiDrift(d, s0, kSfuOrbits, dynamics::Method::Rkf78), kJacobiTol);
+  return jacobiDrift(d, s0, orbits, dynamics::Method::Rkf78);
+}
+
+// The paddles vibrate at ~1000 rad per rad of true anomaly: 3 orbits at rtol 1e-12 take
+// ~2.2e6 right-hand sides (12 min on this machine), too long for CI, which runs a quarter
+// orbit (~750 vibration periods); the full 3 orbits run with DSDSA_LONG_TESTS=1.
+TEST(DynamicsJacobi, SfuFlexiblePaddles) { EXPECT_LT(sfuJacobiDrift(0.25), kJacobiTol); }
+
+TEST(DynamicsJacobi, SfuFlexiblePaddlesThreeOrbits) {
+  if (std::getenv("DSDSA_LONG_TESTS") == nullptr) GTEST_SKIP() << "long test: set DSDSA_LONG_TESTS=1";
+  EXPECT_LT(sfuJacobiDrift(3.0), kJacobiTol);
 }
 
 TEST(DynamicsJacobi, ShuttleBeamTiltedTwoModesEachWay) {

@@ -144,9 +144,11 @@ const std::string kRigidPaddles =
     " --set 'appendage[1].plate_modes=[]' --set 'appendage[2].plate_modes=[]'";
 
 TEST(SfuOrientationA, StableForASmallRollDisturbance) {
-  // Figure 6-8(a)'s disturbance (roll 1 deg), paddles fully deployed and held.
+  // Figure 6-8(a)'s disturbance (roll 1 deg), paddles fully deployed and held, flexible:
+  // the roll couples into the out-of-plane paddle vibration (~1000 rad per rad of theta;
+  // ~8e5 right-hand sides, under a minute).
   const auto r = runSim(
-      "data/ch6/sfu/fig6-08a.toml --orbits 2 --step 5 --rtol 1e-7 --quiet" + kRigidPaddles +
+      "data/ch6/sfu/fig6-08a.toml --orbits 2 --step 5 --rtol 1e-7 --quiet"
       " --set appendage[1].deployment.from_m=10 --set appendage[2].deployment.from_m=10"
       " --set appendage[1].deployment.failed=true --set appendage[2].deployment.failed=true");
   ASSERT_EQ(r.status, 0) << r.err;
