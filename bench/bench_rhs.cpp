@@ -38,17 +38,27 @@ void runRhs(benchmark::State& state, const model::SpacecraftDescription& d) {
   const dynamics::State s = someState(sc);
   for (auto _ : state) benchmark::DoNotOptimize(dynamics::accelerations(sc, s));
   state.counters["dof"] = sc.dof();
-  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_RhsSfu(benchmark::State& st) { runRhs(st, testing::sfu('B')); }
 void BM_RhsShuttle(benchmark::State& st) { runRhs(st, testing::shuttle(30 * testing::kDeg)); }
-void BM_RhsSynthetic(benchmark::State& st) { runRhs(st, synthetic(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)))); }
+void BM_RhsSynthetic(benchmark::State& st) {
+  runRhs(st, synthetic(static_cast<int>(st.range(0)), static_cast<int>(st.range(1))));
+}
 
 BENCHMARK(BM_RhsSfu)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RhsShuttle)->Unit(benchmark::kMicrosecond);
 // Growth with appendages (1 mode each way) and with modes (one appendage).
-BENCHMARK(BM_RhsSynthetic)->Args({1, 1})->Args({2, 1})->Args({5, 1})->Args({10, 1})->Args({1, 4})->Args({1, 8})
-    ->Args({10, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RhsSynthetic)
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({5, 1})
+    ->Args({10, 1})
+    ->Args({1, 4})
+    ->Args({1, 8})
+    ->Args({10, 2})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

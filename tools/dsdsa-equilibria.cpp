@@ -36,9 +36,8 @@ struct Options {
 };
 
 /// The frozen description (profiles at the requested time) and the initial coordinates.
-std::pair<dsdsa::model::SpacecraftDescription, Eigen::VectorXd> problem(const Options& o,
-                                                                        const std::vector<std::string>& sets,
-                                                                        dsdsa::io::SpacecraftFile* file_out) {
+std::pair<dsdsa::model::SpacecraftDescription, Eigen::VectorXd> problem(
+    const Options& o, const std::vector<std::string>& sets, dsdsa::io::SpacecraftFile* file_out) {
   const dsdsa::io::SpacecraftFile f = dsdsa::io::loadSpacecraftFile(o.file, sets);
   const dsdsa::model::Spacecraft sc(f.description);  // validates
   const dsdsa::dynamics::State s0 = dsdsa::io::initialState(sc, f);
@@ -58,7 +57,8 @@ std::vector<std::string> metadata(const Options& o, const dsdsa::io::SpacecraftF
   for (const std::string& c : o.chart) opts << " --chart " << c;
   m.push_back(opts.str());
   m.push_back("frozen at t = " + dsdsa::io::formatCell(o.at_minute) +
-              " min: every prescribed slew and length held at its value then; circular orbit, all rates zero");
+              " min: every prescribed slew and length held at its value then; circular orbit, all "
+              "rates zero");
   return m;
 }
 
@@ -82,14 +82,24 @@ int runSearch(const Options& o, std::ostream& out) {
     k_stable += e.stability.k_verdict == an::KVerdict::Definite;
     lin_stable += e.stability.linear_verdict == an::LinearVerdict::Stable;
   }
-  meta.push_back("equilibria: " + std::to_string(eq.size()) + " from " + std::to_string(o.starts) + " starts (" +
-                 std::to_string(k_stable) + " stable by K, " + std::to_string(lin_stable) +
-                 " linearly stable), search " + dsdsa::io::formatCell(secs) + " s");
-  meta.push_back("orientation: the body axes along the orbital axes (X local vertical, Y along-track, Z orbit normal)");
-  meta.push_back("chart: reference orientation A_s the angles are measured from (A = A_s A_B(yaw, roll, pitch))");
-  meta.push_back("Ve_kgm2 = (V - T0)/n^2; k_eig*: eigenvalues of K = Hessian of Ve; freq*_cpo: cycles per orbit");
-  meta.push_back("k_verdict: stable (K positive definite, Liapunov; sufficient) | indefinite | semidefinite");
-  meta.push_back("linear_verdict: eigenvalues of M q'' + G q' + K q = 0: stable (all imaginary) | unstable | marginal");
+  meta.push_back("equilibria: " + std::to_string(eq.size()) + " from " + std::to_string(o.starts) +
+                 " starts (" + std::to_string(k_stable) + " stable by K, " +
+                 std::to_string(lin_stable) + " linearly stable), search " +
+                 dsdsa::io::formatCell(secs) + " s");
+  meta.push_back(
+      "orientation: the body axes along the orbital axes (X local vertical, Y along-track, Z orbit "
+      "normal)");
+  meta.push_back(
+      "chart: reference orientation A_s the angles are measured from (A = A_s A_B(yaw, roll, "
+      "pitch))");
+  meta.push_back(
+      "Ve_kgm2 = (V - T0)/n^2; k_eig*: eigenvalues of K = Hessian of Ve; freq*_cpo: cycles per "
+      "orbit");
+  meta.push_back(
+      "k_verdict: stable (K positive definite, Liapunov; sufficient) | indefinite | semidefinite");
+  meta.push_back(
+      "linear_verdict: eigenvalues of M q'' + G q' + K q = 0: stable (all imaginary) | unstable | "
+      "marginal");
 
   std::vector<std::string> cols = {"index", "orientation", "chart"};
   for (int i = 0; i < n; ++i) {
@@ -99,7 +109,8 @@ int runSearch(const Options& o, std::ostream& out) {
   cols.push_back("Ve_kgm2");
   cols.push_back("grad_norm");
   for (int i = 0; i < n; ++i) cols.push_back("k_eig" + std::to_string(i + 1));
-  cols.insert(cols.end(), {"k_verdict", "linear_verdict", "max_re_per_rad", "unstable_coordinates"});
+  cols.insert(cols.end(),
+              {"k_verdict", "linear_verdict", "max_re_per_rad", "unstable_coordinates"});
   for (int i = 0; i < n; ++i) cols.push_back("freq" + std::to_string(i + 1) + "_cpo");
   cols.push_back("hits");
 
@@ -110,7 +121,8 @@ int runSearch(const Options& o, std::ostream& out) {
   for (const an::Equilibrium& e : eq) {
     ++index;
     const an::StabilityReport& r = e.stability;
-    if (o.stable_only && r.k_verdict != an::KVerdict::Definite && r.linear_verdict != an::LinearVerdict::Stable)
+    if (o.stable_only && r.k_verdict != an::KVerdict::Definite &&
+        r.linear_verdict != an::LinearVerdict::Stable)
       continue;
     std::vector<std::string> cells = {std::to_string(index), an::orientationName(e.orientation),
                                       an::orientationName(e.chart)};
@@ -125,10 +137,13 @@ int runSearch(const Options& o, std::ostream& out) {
     cells.push_back(an::name(r.linear_verdict));
     cells.push_back(dsdsa::io::formatCell(r.max_real_part));
     std::string unstable;
-    for (const std::string& u : r.unstable_coordinates) unstable += (unstable.empty() ? "" : ",") + u;
+    for (const std::string& u : r.unstable_coordinates)
+      unstable += (unstable.empty() ? "" : ",") + u;
     cells.push_back(unstable.empty() ? "-" : unstable);
     for (int i = 0; i < n; ++i)
-      cells.push_back(i < static_cast<int>(r.frequencies_cpo.size()) ? dsdsa::io::formatCell(r.frequencies_cpo[i]) : "");
+      cells.push_back(i < static_cast<int>(r.frequencies_cpo.size())
+                          ? dsdsa::io::formatCell(r.frequencies_cpo[i])
+                          : "");
     cells.push_back(std::to_string(e.hits));
     for (size_t i = 0; i < cells.size(); ++i) out << (i ? "\t" : "") << cells[i];
     out << "\n";
@@ -141,7 +156,8 @@ std::string formatValue(double v) {
   s.precision(17);
   s << v;
   std::string t = s.str();
-  if (t.find_first_of(".eE") == std::string::npos && t.find("inf") == std::string::npos) t += ".0";  // TOML float
+  if (t.find_first_of(".eE") == std::string::npos && t.find("inf") == std::string::npos)
+    t += ".0";  // TOML float
   return t;
 }
 
@@ -162,18 +178,22 @@ int runChart(const Options& o, std::ostream& out) {
   const std::vector<an::ChartPoint> pts = an::stabilityChart(a, b, build, so);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<std::string> meta = metadata(o, f);
-  meta.push_back("stability chart: the file's nominal equilibrium (initial state refined to the nearest stationary "
-                 "point) at each grid point, " + std::to_string(pts.size()) + " points, " +
-                 dsdsa::io::formatCell(secs) + " s");
+  meta.push_back(
+      "stability chart: the file's nominal equilibrium (initial state refined to the nearest "
+      "stationary "
+      "point) at each grid point, " +
+      std::to_string(pts.size()) + " points, " + dsdsa::io::formatCell(secs) + " s");
   int invalid = 0;
   for (const an::ChartPoint& p : pts)
-    if (!p.valid && invalid++ == 0) meta.push_back("first rejected grid point: " + p.invalid_reason);
-  meta.push_back("valid: 0 when the file with these values is rejected (" + std::to_string(invalid) +
-                 " points); k_stable: 1 when K is positive definite; linear_stable: 1 when all eigenvalues of "
-                 "the linearized system are imaginary; found: 0 when no stationary point was reached");
+    if (!p.valid && invalid++ == 0)
+      meta.push_back("first rejected grid point: " + p.invalid_reason);
+  meta.push_back(
+      "valid: 0 when the file with these values is rejected (" + std::to_string(invalid) +
+      " points); k_stable: 1 when K is positive definite; linear_stable: 1 when all eigenvalues of "
+      "the linearized system are imaginary; found: 0 when no stationary point was reached");
   dsdsa::io::TableWriter w(out, meta,
-                           {a.key, b.key, "valid", "found", "k_stable", "linear_stable", "min_k_eigenvalue",
-                            "orientation_drift"});
+                           {a.key, b.key, "valid", "found", "k_stable", "linear_stable",
+                            "min_k_eigenvalue", "orientation_drift"});
   for (const an::ChartPoint& p : pts) {
     const double nan = std::nan("");
     if (!p.valid || !p.found) {
@@ -194,23 +214,34 @@ int runChart(const Options& o, std::ostream& out) {
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{
-      "dsdsa-equilibria: relative equilibria of a spacecraft in a circular orbit (stationary points of the\n"
-      "equivalent potential V_e = V - T0 with all rates zero and every maneuver frozen at --at-minute),\n"
-      "each with the eigenvalues of its stiffness matrix K, the Liapunov verdict (K positive definite),\n"
+      "dsdsa-equilibria: relative equilibria of a spacecraft in a circular orbit (stationary "
+      "points of the\n"
+      "equivalent potential V_e = V - T0 with all rates zero and every maneuver frozen at "
+      "--at-minute),\n"
+      "each with the eigenvalues of its stiffness matrix K, the Liapunov verdict (K positive "
+      "definite),\n"
       "the verdict of the linearized gyroscopic system, the unstable coordinates and the natural\n"
-      "frequencies in cycles per orbit. With --chart, a stability chart over two file keys instead.\n\n"
+      "frequencies in cycles per orbit. With --chart, a stability chart over two file keys "
+      "instead.\n\n"
       "Examples:\n"
       "  dsdsa-equilibria data/ch4/orientation-a-stable.toml --free-start nominal --starts 300\n"
-      "  dsdsa-equilibria data/ch4/orientation-a-stable.toml --chart central_body.j2_kgm2=400:900:26 \\\n"
-      "      central_body.j3_kgm2=400:900:26 > chart.tsv && gnuplot -e \"in='chart.tsv'; out='chart.png'\" scripts/stability-chart.gp"};
+      "  dsdsa-equilibria data/ch4/orientation-a-stable.toml --chart "
+      "central_body.j2_kgm2=400:900:26 \\\n"
+      "      central_body.j3_kgm2=400:900:26 > chart.tsv && gnuplot -e \"in='chart.tsv'; "
+      "out='chart.png'\" scripts/stability-chart.gp"};
   app.add_option("FILE", o.file, "spacecraft file, or - for standard input")->required();
-  app.add_option("--at-minute", o.at_minute, "freeze every prescribed quantity at this time [min] (default 0)");
+  app.add_option("--at-minute", o.at_minute,
+                 "freeze every prescribed quantity at this time [min] (default 0)");
   app.add_option("--starts", o.starts, "random starts of the search (default 200)");
   auto* all = app.add_flag("--all", o.all, "list every equilibrium found (default)");
-  app.add_flag("--stable-only", o.stable_only, "list only equilibria stable by K or linearly stable")->excludes(all);
-  app.add_option("--set", o.sets, "override a file key, TOML syntax (repeatable): --set orbit.period_min=100");
+  app.add_flag("--stable-only", o.stable_only,
+               "list only equilibria stable by K or linearly stable")
+      ->excludes(all);
+  app.add_option("--set", o.sets,
+                 "override a file key, TOML syntax (repeatable): --set orbit.period_min=100");
   app.add_option("--seed", o.seed, "seed of the random starts (default 1)");
-  app.add_option("--free-start", o.free_start, "free appendage rotations start random (default) or nominal")
+  app.add_option("--free-start", o.free_start,
+                 "free appendage rotations start random (default) or nominal")
       ->check(CLI::IsMember({"random", "nominal"}));
   app.add_option("--chart", o.chart, "stability chart: KEY1=FROM:TO:N KEY2=FROM:TO:M")->expected(2);
   try {
@@ -221,7 +252,8 @@ int main(int argc, char** argv) {
   }
   std::ostringstream out;  // nothing reaches stdout unless the whole run succeeds
   try {
-    if (o.starts < 1) throw InputError("--starts must be at least 1, got " + std::to_string(o.starts));
+    if (o.starts < 1)
+      throw InputError("--starts must be at least 1, got " + std::to_string(o.starts));
     if (!std::isfinite(o.at_minute) || o.at_minute < 0)
       throw InputError("--at-minute must be a finite time >= 0 [min]");
     const int rc = o.chart.empty() ? runSearch(o, out) : runChart(o, out);

@@ -10,12 +10,14 @@ namespace dsdsa::analysis {
 
 std::vector<double> ChartAxis::values() const {
   std::vector<double> v;
-  for (int i = 0; i < count; ++i) v.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+  for (int i = 0; i < count; ++i)
+    v.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
   return v;
 }
 
 ChartAxis parseChartAxis(const std::string& spec) {
-  const std::string expect = "--chart '" + spec + "': expected KEY=FROM:TO:COUNT, e.g. central_body.j1_kgm2=400:900:26";
+  const std::string expect =
+      "--chart '" + spec + "': expected KEY=FROM:TO:COUNT, e.g. central_body.j1_kgm2=400:900:26";
   const size_t eq = spec.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError(expect);
   ChartAxis ax;
@@ -26,19 +28,21 @@ ChartAxis parseChartAxis(const std::string& spec) {
   auto number = [&](const std::string& s) {
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v)) throw InputError(expect + " ('" + s + "' is not a number)");
+    if (s.empty() || *end != '\0' || !std::isfinite(v))
+      throw InputError(expect + " ('" + s + "' is not a number)");
     return v;
   };
   ax.from = number(rest.substr(0, c1));
   ax.to = number(rest.substr(c1 + 1, c2 - c1 - 1));
   const double n = number(rest.substr(c2 + 1));
-  if (n < 1 || n > 10000 || n != std::floor(n)) throw InputError(expect + " (COUNT must be an integer in [1, 10000])");
+  if (n < 1 || n > 10000 || n != std::floor(n))
+    throw InputError(expect + " (COUNT must be an integer in [1, 10000])");
   ax.count = static_cast<int>(n);
   return ax;
 }
 
-std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b, const NominalProblem& problem,
-                                       const SearchOptions& opt) {
+std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b,
+                                       const NominalProblem& problem, const SearchOptions& opt) {
   std::vector<ChartPoint> out;
   for (double va : a.values())
     for (double vb : b.values()) {
@@ -64,7 +68,8 @@ std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b, c
       }
       out.push_back(p);
     }
-  const bool any_valid = std::any_of(out.begin(), out.end(), [](const ChartPoint& p) { return p.valid; });
+  const bool any_valid =
+      std::any_of(out.begin(), out.end(), [](const ChartPoint& p) { return p.valid; });
   if (!out.empty() && !any_valid) throw InputError(out.front().invalid_reason);
   return out;
 }

@@ -25,7 +25,7 @@ ChartAxis parseChartAxis(const std::string& spec);
 
 struct ChartPoint {
   double a = 0.0, b = 0.0;
-  bool valid = true;    ///< false: the problem was rejected (InputError), e.g. not a physical body
+  bool valid = true;  ///< false: the problem was rejected (InputError), e.g. not a physical body
   std::string invalid_reason;
   bool found = false;  ///< the local solve reached a stationary point
   KVerdict k_verdict = KVerdict::Indefinite;
@@ -41,7 +41,8 @@ using NominalProblem =
 /// Row-major over a (outer) and b (inner). An InputError from `problem` at a grid point
 /// marks that point invalid (a swept body may violate the triangle inequality); if every
 /// point is invalid the first error is rethrown. Other exceptions propagate.
-std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b, const NominalProblem& problem,
+std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b,
+                                       const NominalProblem& problem,
                                        const SearchOptions& opt = {});
 
 }  // namespace dsdsa::analysis

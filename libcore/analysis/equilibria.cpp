@@ -13,8 +13,8 @@ namespace dsdsa::analysis {
 
 Eigen::Matrix3d bryantMatrix(double a, double b, double c) {
   // Eq. 2.1 (MODEL.md section 1): yaw a about X, roll b about the new y, pitch c about z.
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c),
-               sc = std::sin(c);
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
+               cc = std::cos(c), sc = std::sin(c);
   Eigen::Matrix3d A;
   A << cb * cc, ca * sc + sa * sb * cc, sa * sc - ca * sb * cc,  //
       -cb * sc, ca * cc - sa * sb * sc, sa * cc + ca * sb * sc,  //
@@ -37,8 +37,8 @@ std::string orientationName(const Eigen::Matrix3d& A) {
     int j = 0;
     A.row(i).cwiseAbs().maxCoeff(&j);
     const double c = A(i, j);
-    out += std::string(i ? " " : "") + kBody[i] + (std::abs(c) > 1.0 - kAligned ? "=" : "~") + (c > 0 ? "+" : "-") +
-           kOrbit[j];
+    out += std::string(i ? " " : "") + kBody[i] + (std::abs(c) > 1.0 - kAligned ? "=" : "~") +
+           (c > 0 ? "+" : "-") + kOrbit[j];
   }
   return out;
 }
@@ -247,7 +247,8 @@ class Solver {
       const Eigen::VectorXd lam = es.eigenvalues();
       const double lmax = lam.cwiseAbs().maxCoeff();
       Eigen::VectorXd c = es.eigenvectors().transpose() * D.gradient;
-      for (int i = 0; i < lam.size(); ++i) c[i] = std::abs(lam[i]) > 1e-12 * lmax ? c[i] / lam[i] : 0.0;
+      for (int i = 0; i < lam.size(); ++i)
+        c[i] = std::abs(lam[i]) > 1e-12 * lmax ? c[i] / lam[i] : 0.0;
       const Eigen::VectorXd dq = -(es.eigenvectors() * c);
       bool accepted = false;
       for (double t = 1.0; t > 1e-3; t *= 0.5) {
@@ -283,8 +284,10 @@ Eigen::Matrix3d randomRotation(std::mt19937_64& rng) {
 
 }  // namespace
 
-std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen, const SearchOptions& opt) {
-  if (opt.starts < 1) throw InputError("starts must be at least 1, got " + std::to_string(opt.starts));
+std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen,
+                                        const SearchOptions& opt) {
+  if (opt.starts < 1)
+    throw InputError("starts must be at least 1, got " + std::to_string(opt.starts));
   const Solver solver(frozen, opt);
   const int n = solver.probe().dof();
   std::mt19937_64 rng(opt.seed);
@@ -302,13 +305,15 @@ std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& froz
       for (size_t i = 0; i < frozen.appendages.size(); ++i)
         for (int k = 0; k < 3; ++k)
           if (frozen.appendages[i].slew[k].mode == model::AxisMode::Free)
-            q[solver.probe().layout().appendages[i].slew_index[k]] = frozen.appendages[i].slew[k].profile.value0;
+            q[solver.probe().layout().appendages[i].slew_index[k]] =
+                frozen.appendages[i].slew[k].profile.value0;
     }
     const Local l = solver.solve(chart, q);
     if (!solver.stationary(l)) continue;
     const Local f = solver.finalize(l);
     if (!solver.stationary(f)) continue;
-    auto it = std::find_if(found.begin(), found.end(), [&](const Equilibrium& e) { return solver.same(e, f); });
+    auto it = std::find_if(found.begin(), found.end(),
+                           [&](const Equilibrium& e) { return solver.same(e, f); });
     if (it != found.end()) {
       ++it->hits;
       continue;
@@ -320,12 +325,12 @@ std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& froz
   return found;
 }
 
-std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription& frozen, const Eigen::VectorXd& q0,
-                                             const SearchOptions& opt) {
+std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription& frozen,
+                                             const Eigen::VectorXd& q0, const SearchOptions& opt) {
   const Solver solver(frozen, opt);
   if (q0.size() != solver.probe().dof())
-    throw InputError("initial state has " + std::to_string(q0.size()) + " coordinates, the spacecraft " +
-                     std::to_string(solver.probe().dof()));
+    throw InputError("initial state has " + std::to_string(q0.size()) +
+                     " coordinates, the spacecraft " + std::to_string(solver.probe().dof()));
   // Newton alone first: from near a stationary point it converges to that one (NLopt on
   // |grad|^2 may slide to another); the full solve only if Newton fails.
   Local l = solver.solve(frozen.body.reference_orientation, q0, true);

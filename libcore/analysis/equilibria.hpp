@@ -36,12 +36,12 @@ struct SearchOptions {
 /// A stationary point of V_e.
 struct Equilibrium {
   Eigen::Matrix3d chart = Eigen::Matrix3d::Identity();  ///< A_s the angles in q are measured from
-  Eigen::VectorXd q;                                     ///< coordinates in that chart
-  Eigen::Matrix3d orientation;                           ///< A = A_s A_B(q): orbital -> body
-  double potential = 0.0;                                ///< V_e / n^2 [kg m^2]
-  double gradient_norm = 0.0;                            ///< |dV_e/dq| after refinement
-  int hits = 1;                                          ///< starts that converged here
-  StabilityReport stability;                             ///< in the chart above
+  Eigen::VectorXd q;                                    ///< coordinates in that chart
+  Eigen::Matrix3d orientation;                          ///< A = A_s A_B(q): orbital -> body
+  double potential = 0.0;                               ///< V_e / n^2 [kg m^2]
+  double gradient_norm = 0.0;                           ///< |dV_e/dq| after refinement
+  int hits = 1;                                         ///< starts that converged here
+  StabilityReport stability;                            ///< in the chart above
 };
 
 /// |dV_e/dq| below this times the inertia scale (trace of the system inertia) accepts a
@@ -54,13 +54,15 @@ inline constexpr double kSamePoint = 1e-6;
 
 /// All the stationary points found from `opt.starts` starts, sorted by V_e, each classified.
 /// `frozen` must describe a circular orbit with nothing prescribed (frozenDescription).
-std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen, const SearchOptions& opt = {});
+std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen,
+                                        const SearchOptions& opt = {});
 
 /// The stationary point reached from q0 (coordinates in the description's own chart):
 /// the nominal equilibrium of a file's initial state. Newton steps first (they converge
 /// to the nearby stationary point), the NLopt + Newton solve if they fail. Empty when
 /// neither reaches a stationary point.
-std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription& frozen, const Eigen::VectorXd& q0,
+std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription& frozen,
+                                             const Eigen::VectorXd& q0,
                                              const SearchOptions& opt = {});
 
 /// Bryant matrix A_B(yaw, roll, pitch) of eq. 2.1 (orbital -> body).

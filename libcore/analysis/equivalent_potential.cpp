@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "dsdsa_error.hpp"
-#include "dynamics/energy.hpp"
 #include "dynamics/dual.hpp"
+#include "dynamics/energy.hpp"
 #include "dynamics/scalar.hpp"
 
 namespace dsdsa::analysis {
@@ -27,7 +27,8 @@ model::SpacecraftDescription frozenDescription(const model::SpacecraftDescriptio
   return f;
 }
 
-model::SpacecraftDescription withChart(const model::SpacecraftDescription& d, const Eigen::Matrix3d& chart) {
+model::SpacecraftDescription withChart(const model::SpacecraftDescription& d,
+                                       const Eigen::Matrix3d& chart) {
   model::SpacecraftDescription c = d;
   c.body.reference_orientation = chart;
   return c;
@@ -38,7 +39,8 @@ void requireEquilibriumProblem(const model::Spacecraft& sc) {
     throw InputError("relative equilibria need a circular orbit: orbit eccentricity is " +
                      std::to_string(sc.orbit().eccentricity) + ", expected 0");
   if (sc.hasPrescribedMotion())
-    throw InputError("relative equilibria need every prescribed quantity frozen (frozenDescription)");
+    throw InputError(
+        "relative equilibria need every prescribed quantity frozen (frozenDescription)");
 }
 
 namespace {
@@ -65,8 +67,8 @@ HD pass(const model::Spacecraft& sc, const Eigen::VectorXd& q, const Eigen::Vect
 
 void checkSize(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
   if (q.size() != sc.dof())
-    throw EvaluationError("equivalent potential: q has " + std::to_string(q.size()) + " entries, the spacecraft " +
-                          std::to_string(sc.dof()) + " coordinates");
+    throw EvaluationError("equivalent potential: q has " + std::to_string(q.size()) +
+                          " entries, the spacecraft " + std::to_string(sc.dof()) + " coordinates");
   if (!q.allFinite()) throw EvaluationError("equivalent potential: non-finite coordinate");
 }
 

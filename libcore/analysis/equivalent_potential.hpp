@@ -23,7 +23,8 @@ model::SpacecraftDescription frozenDescription(const model::SpacecraftDescriptio
 
 /// The same description with the central body's reference orientation (the chart the
 /// libration angles are measured in, A = A_s A_B) set to `chart`.
-model::SpacecraftDescription withChart(const model::SpacecraftDescription& d, const Eigen::Matrix3d& chart);
+model::SpacecraftDescription withChart(const model::SpacecraftDescription& d,
+                                       const Eigen::Matrix3d& chart);
 
 /// Throws InputError unless the orbit is circular and nothing is prescribed to move
 /// (relative equilibria exist only then; freeze the description first).

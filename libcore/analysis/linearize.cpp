@@ -16,7 +16,8 @@ Linearization linearize(const model::Spacecraft& sc, const dynamics::State& s, d
       vp[j] += h;
       vm[j] -= h;
       const Eigen::VectorXd df =
-          (dynamics::equationsOfMotion(sc, plus).f - dynamics::equationsOfMotion(sc, minus).f) / (2 * h);
+          (dynamics::equationsOfMotion(sc, plus).f - dynamics::equationsOfMotion(sc, minus).f) /
+          (2 * h);
       (which == 0 ? lin.K : lin.G).col(j) = -df;
     }
   }

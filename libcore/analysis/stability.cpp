@@ -10,18 +10,24 @@ namespace dsdsa::analysis {
 
 std::string name(KVerdict v) {
   switch (v) {
-    case KVerdict::Definite: return "stable";
-    case KVerdict::Indefinite: return "indefinite";
-    case KVerdict::Semidefinite: return "semidefinite";
+    case KVerdict::Definite:
+      return "stable";
+    case KVerdict::Indefinite:
+      return "indefinite";
+    case KVerdict::Semidefinite:
+      return "semidefinite";
   }
   return "?";
 }
 
 std::string name(LinearVerdict v) {
   switch (v) {
-    case LinearVerdict::Stable: return "stable";
-    case LinearVerdict::Unstable: return "unstable";
-    case LinearVerdict::Marginal: return "marginal";
+    case LinearVerdict::Stable:
+      return "stable";
+    case LinearVerdict::Unstable:
+      return "unstable";
+    case LinearVerdict::Marginal:
+      return "marginal";
   }
   return "?";
 }

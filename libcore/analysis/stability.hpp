@@ -34,13 +34,13 @@ inline constexpr double kKZeroRelative = 1e-10;
 inline constexpr double kRealPartRelative = 1e-6;
 
 struct StabilityReport {
-  Linearization lin;                  ///< M, G, K by AD (linearizeAtRest)
-  Eigen::VectorXd k_eigenvalues;      ///< ascending
-  Eigen::MatrixXd k_eigenvectors;     ///< columns
+  Linearization lin;               ///< M, G, K by AD (linearizeAtRest)
+  Eigen::VectorXd k_eigenvalues;   ///< ascending
+  Eigen::MatrixXd k_eigenvectors;  ///< columns
   KVerdict k_verdict = KVerdict::Definite;
-  Eigen::VectorXcd eigenvalues;       ///< of the first-order form, per rad of true anomaly
+  Eigen::VectorXcd eigenvalues;  ///< of the first-order form, per rad of true anomaly
   LinearVerdict linear_verdict = LinearVerdict::Stable;
-  double max_real_part = 0.0;         ///< largest Re s (growth per rad of true anomaly)
+  double max_real_part = 0.0;           ///< largest Re s (growth per rad of true anomaly)
   std::vector<double> frequencies_cpo;  ///< natural frequencies [cycles per orbit], ascending
   /// For each negative eigenvalue of K, the dominant coordinates of its eigenvector
   /// (components >= half the largest), joined by '+'.

@@ -14,15 +14,32 @@ struct Dual {
   Dual(double v) : a(v), b(0.0) {}  // NOLINT: implicit from constants, like a scalar
   Dual(const T& v, const T& d) : a(v), b(d) {}
 
-  Dual& operator+=(const Dual& o) { a += o.a; b += o.b; return *this; }
-  Dual& operator-=(const Dual& o) { a -= o.a; b -= o.b; return *this; }
-  Dual& operator*=(const Dual& o) { b = b * o.a + a * o.b; a *= o.a; return *this; }
-  Dual& operator/=(const Dual& o) { *this = *this / o; return *this; }
+  Dual& operator+=(const Dual& o) {
+    a += o.a;
+    b += o.b;
+    return *this;
+  }
+  Dual& operator-=(const Dual& o) {
+    a -= o.a;
+    b -= o.b;
+    return *this;
+  }
+  Dual& operator*=(const Dual& o) {
+    b = b * o.a + a * o.b;
+    a *= o.a;
+    return *this;
+  }
+  Dual& operator/=(const Dual& o) {
+    *this = *this / o;
+    return *this;
+  }
   Dual operator-() const { return Dual(-a, -b); }
 
   friend Dual operator+(const Dual& x, const Dual& y) { return Dual(x.a + y.a, x.b + y.b); }
   friend Dual operator-(const Dual& x, const Dual& y) { return Dual(x.a - y.a, x.b - y.b); }
-  friend Dual operator*(const Dual& x, const Dual& y) { return Dual(x.a * y.a, x.a * y.b + x.b * y.a); }
+  friend Dual operator*(const Dual& x, const Dual& y) {
+    return Dual(x.a * y.a, x.a * y.b + x.b * y.a);
+  }
   friend Dual operator/(const Dual& x, const Dual& y) {
     const T inv = 1.0 / y.a;
     const T q = x.a * inv;
@@ -41,13 +58,13 @@ struct Dual {
   }
 
   friend Dual sin(const Dual& x) {
-    using std::sin;
     using std::cos;
+    using std::sin;
     return Dual(sin(x.a), cos(x.a) * x.b);
   }
   friend Dual cos(const Dual& x) {
-    using std::sin;
     using std::cos;
+    using std::sin;
     return Dual(cos(x.a), -sin(x.a) * x.b);
   }
   friend Dual sqrt(const Dual& x) {

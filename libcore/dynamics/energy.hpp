@@ -29,7 +29,8 @@ struct EnergySums {
 template <class S>
 S kineticTilde(const model::Spacecraft& sc, const SystemSample<S>& s, const EnergySums<S>& sums) {
   const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
-  const S t = J0[0] * (s.omega.x * s.omega.x) + J0[1] * (s.omega.y * s.omega.y) + J0[2] * (s.omega.z * s.omega.z);
+  const S t = J0[0] * (s.omega.x * s.omega.x) + J0[1] * (s.omega.y * s.omega.y) +
+              J0[2] * (s.omega.z * s.omega.z);
   return t + sums.kinetic - dot(sums.m_vel, sums.m_vel) / sc.totalMass_kg();
 }
 
@@ -39,7 +40,8 @@ template <class S>
 S gravityShape(const model::Spacecraft& sc, const EnergySums<S>& sums) {
   const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
   const V3<S>& e = sums.e_R;
-  const S g = 3.0 * (J0[0] * (e.x * e.x) + J0[1] * (e.y * e.y) + J0[2] * (e.z * e.z)) - (J0[0] + J0[1] + J0[2]);
+  const S g = 3.0 * (J0[0] * (e.x * e.x) + J0[1] * (e.y * e.y) + J0[2] * (e.z * e.z)) -
+              (J0[0] + J0[1] + J0[2]);
   const S ec = dot(e, sums.m_pos);
   return g + sums.gravity - (dot(sums.m_pos, sums.m_pos) - 3.0 * (ec * ec)) / sc.totalMass_kg();
 }

@@ -18,7 +18,11 @@ struct EquationsVisitor {
   EnergySums<D> sums;
   int n;
   Eigen::MatrixXd M, Gsum, G;
-  explicit EquationsVisitor(int dof) : n(dof), M(Eigen::MatrixXd::Zero(dof, dof)), Gsum(Eigen::MatrixXd::Zero(3, dof)), G(3, dof) {}
+  explicit EquationsVisitor(int dof)
+      : n(dof),
+        M(Eigen::MatrixXd::Zero(dof, dof)),
+        Gsum(Eigen::MatrixXd::Zero(3, dof)),
+        G(3, dof) {}
   void frame(const SystemSample<D>& s) { sums.frame(s); }
   void point(const D& m, const V3<D>& pos, const V3<D>& vel) {
     sums.point(m, pos, vel);
@@ -78,8 +82,8 @@ Equations computeEquations(const model::Spacecraft& sc, const State& st, model::
 Equations equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime) {
   const int n = sc.dof();
   if (s.q.size() != n || s.qd.size() != n)
-    throw EvaluationError("state has " + std::to_string(s.q.size()) + " coordinates, the spacecraft " +
-                          std::to_string(n));
+    throw EvaluationError("state has " + std::to_string(s.q.size()) +
+                          " coordinates, the spacecraft " + std::to_string(n));
   checkRegular(s.q[1], s.q.data(), s.qd.data(), n);
   const int need = 2 * n;
   if (need <= 8) return computeEquations<8>(sc, s, regime);

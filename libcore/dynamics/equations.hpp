@@ -22,17 +22,16 @@ struct Equations {
 };
 
 /// M, f, the momenta and L at a state. `regime` picks the piece of piecewise prescribed
-/// profiles (default: the piece containing the state's time; see model::Regime). Throws EvaluationError at the Bryant singularity.
-Equations equationsOfMotion(const model::Spacecraft& sc, const State& s,
-                            model::Regime regime = {});
+/// profiles (default: the piece containing the state's time; see model::Regime). Throws
+/// EvaluationError at the Bryant singularity.
+Equations equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime = {});
 
 /// q'' = M^-1 f.
 Eigen::VectorXd accelerations(const model::Spacecraft& sc, const State& s,
                               model::Regime regime = {});
 
 /// The Lagrangian in double precision (the second route for tests).
-double lagrangianValue(const model::Spacecraft& sc, const State& s,
-                       model::Regime regime = {});
+double lagrangianValue(const model::Spacecraft& sc, const State& s, model::Regime regime = {});
 
 /// Jacobi integral H = q' . dL/dq' - L = T2 - T0 + V (normalised; constant in a circular
 /// orbit with nothing prescribed and Q = 0).

@@ -76,8 +76,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
     res.samples.push_back(s);
     if (on_sample) on_sample(s);
     for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(s.q[k]))
-        throw Diverged{"non-finite libration angle " + where(theta)};
+      if (!std::isfinite(s.q[k])) throw Diverged{"non-finite libration angle " + where(theta)};
     if (opt.angle_limit_rad > 0)
       for (int k = 0; k < 3; ++k)
         if (std::abs(s.q[k]) > opt.angle_limit_rad) {
@@ -130,10 +129,12 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
       };
       const double dt0 = std::max(1e-9, std::min(1e-3, (b - a) / 10.0));
       if (opt.method == Method::Dopri5) {
-        auto stepper = odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
+        auto stepper =
+            odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
         odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
       } else {
-        auto stepper = odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
+        auto stepper =
+            odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
         odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
       }
       if (j + 2 < bounds.size()) {  // crossing a break point
@@ -147,10 +148,11 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
     res.stop_reason = d.reason;
   } catch (const EvaluationError& e) {
     res.stopped = true;
-    res.stop_reason = std::string(e.what()) + " (last sample at theta = " +
-                      std::to_string(res.samples.empty() ? initial.theta * 180.0 / M_PI
-                                                         : res.samples.back().theta * 180.0 / M_PI) +
-                      " deg)";
+    res.stop_reason =
+        std::string(e.what()) + " (last sample at theta = " +
+        std::to_string(res.samples.empty() ? initial.theta * 180.0 / M_PI
+                                           : res.samples.back().theta * 180.0 / M_PI) +
+        " deg)";
   }
   return res;
 }

@@ -6,7 +6,8 @@ void checkRegular(double roll_rad, const double* q, const double* qd, int n) {
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(q[i]) || !std::isfinite(qd[i])) {
       std::ostringstream os;
-      os << "non-finite coordinate or rate at index " << i << " (q = " << q[i] << ", q' = " << qd[i] << ")";
+      os << "non-finite coordinate or rate at index " << i << " (q = " << q[i] << ", q' = " << qd[i]
+         << ")";
       throw EvaluationError(os.str());
     }
   if (std::abs(std::cos(roll_rad)) < kBryantSingularCos) {

@@ -20,9 +20,9 @@ inline constexpr double kBryantSingularCos = 1e-6;
 
 template <class S>
 struct MassPoint {
-  S mass;      ///< [kg]
-  V3<S> pos;   ///< position from o0 [m], body frame
-  V3<S> vel;   ///< inertial velocity relative to o0 / theta_dot [m/rad], body frame
+  S mass;     ///< [kg]
+  V3<S> pos;  ///< position from o0 [m], body frame
+  V3<S> vel;  ///< inertial velocity relative to o0 / theta_dot [m/rad], body frame
 };
 
 /// The spacecraft at one (q, q', theta): what the energies are made of, but for the
@@ -30,11 +30,11 @@ struct MassPoint {
 /// right-hand-side path).
 template <class S>
 struct SystemSample {
-  M3<S> A;                 ///< orbital -> body components (A = A_s A_B, eq. 2.1)
-  V3<S> omega;             ///< inertial angular velocity of the body / theta_dot, body frame
-  S strain_energy{0.0};    ///< [J]
-  S nu{1.0};               ///< theta_dot / n
-  S time_s{0.0};           ///< time since the start of the run [s]
+  M3<S> A;               ///< orbital -> body components (A = A_s A_B, eq. 2.1)
+  V3<S> omega;           ///< inertial angular velocity of the body / theta_dot, body frame
+  S strain_energy{0.0};  ///< [J]
+  S nu{1.0};             ///< theta_dot / n
+  S time_s{0.0};         ///< time since the start of the run [s]
 };
 
 /// Value and theta-rate of one appendage's slew angles and deployed length.
@@ -127,8 +127,8 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
     // relative to the body, in appendage components.
     const M3<S> C = toScalar<S>(a.nominal_orientation) *
                     transpose(bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2]));
-    const V3<S> w_rel = bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1],
-                                   mo.alpha_rate[2]);
+    const V3<S> w_rel =
+        bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1], mo.alpha_rate[2]);
     const V3<S> hinge = toScalar<S>(a.hinge_body_m);
 
     auto addPoint = [&](const S& mass, const V3<S>& r, const V3<S>& r_rate) {

@@ -12,7 +12,8 @@ double trueAnomalyAt(double e, double n, double t_s) {
     E -= dE;
     if (std::abs(dE) < 1e-15) break;
   }
-  const double th = 2.0 * std::atan2(std::sqrt(1.0 + e) * std::sin(E / 2.0), std::sqrt(1.0 - e) * std::cos(E / 2.0));
+  const double th = 2.0 * std::atan2(std::sqrt(1.0 + e) * std::sin(E / 2.0),
+                                     std::sqrt(1.0 - e) * std::cos(E / 2.0));
   return th + 2.0 * M_PI * k;
 }
 

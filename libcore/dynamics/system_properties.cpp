@@ -67,7 +67,8 @@ Eigen::Vector3d tipDeflection_appendage(const model::Spacecraft& sc, const State
   const model::AppendageTables& t = sc.tables(i);
   const model::AppendageCoordinates& c = sc.layout().appendages.at(i);
   Eigen::Vector3d d = Eigen::Vector3d::Zero();
-  for (int m = 0; m < c.modal_count; ++m) d[t.mode_axis[m]] += t.tip_shape[m] * s.q[c.modal_offset + m];
+  for (int m = 0; m < c.modal_count; ++m)
+    d[t.mode_axis[m]] += t.tip_shape[m] * s.q[c.modal_offset + m];
   return d;
 }
 

@@ -15,7 +15,12 @@ struct V3 {
   friend V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
   friend V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
   friend V3 operator*(const S& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
-  V3& operator+=(const V3& b) { x += b.x; y += b.y; z += b.z; return *this; }
+  V3& operator+=(const V3& b) {
+    x += b.x;
+    y += b.y;
+    z += b.z;
+    return *this;
+  }
 };
 
 template <class S>
@@ -42,7 +47,8 @@ struct M3 {
 
 template <class S>
 V3<S> operator*(const M3<S>& A, const V3<S>& v) {
-  return {A(0, 0) * v.x + A(0, 1) * v.y + A(0, 2) * v.z, A(1, 0) * v.x + A(1, 1) * v.y + A(1, 2) * v.z,
+  return {A(0, 0) * v.x + A(0, 1) * v.y + A(0, 2) * v.z,
+          A(1, 0) * v.x + A(1, 1) * v.y + A(1, 2) * v.z,
           A(2, 0) * v.x + A(2, 1) * v.y + A(2, 2) * v.z};
 }
 template <class S>

@@ -54,7 +54,7 @@ AppendageTables buildAppendageTables(const Appendage& a) {
     across_order = k_max == 0 ? 2 : (k_max == 1 ? 3 : modes::quadratureOrderFor(k_max));
   }
   const modes::QuadratureRule across = plate && !rigid_across ? modes::gaussLegendre(across_order)
-                                                                : modes::QuadratureRule{{0.5}, {1.0}};
+                                                              : modes::QuadratureRule{{0.5}, {1.0}};
 
   // The diamond has a kink at mid-length: integrate each half with its own rule.
   std::vector<std::pair<double, double>> xi_nodes;  // (xi, weight)
@@ -63,7 +63,8 @@ AppendageTables buildAppendageTables(const Appendage& a) {
       for (size_t i = 0; i < along.nodes.size(); ++i)
         xi_nodes.push_back({0.5 * (half + along.nodes[i]), 0.5 * along.weights[i]});
   } else {
-    for (size_t i = 0; i < along.nodes.size(); ++i) xi_nodes.push_back({along.nodes[i], along.weights[i]});
+    for (size_t i = 0; i < along.nodes.size(); ++i)
+      xi_nodes.push_back({along.nodes[i], along.weights[i]});
   }
   // Area (mass) normalisation: int_0^1 halfWidthFraction.
   const double area_norm = plate && a.planform == Planform::Diamond ? 0.5 : 1.0;
@@ -95,7 +96,8 @@ AppendageTables buildAppendageTables(const Appendage& a) {
       const double eta = plate ? (y + d_max) / two_d : 0.0;  // mode coordinate across the width
       t.xi.push_back(xi);
       t.y_m.push_back(y);
-      t.mass_frac.push_back(w_xi * across.weights[e] * halfWidthFraction(a.planform, xi) / area_norm);
+      t.mass_frac.push_back(w_xi * across.weights[e] * halfWidthFraction(a.planform, xi) /
+                            area_norm);
       // Uniform across [-half, half]: second moment half^2 / 3 per unit mass.
       if (rigid_across) t.width_moment_deployed_m2 += t.mass_frac.back() * half * half / 3.0;
       // Shapes and second derivatives at this point.
@@ -129,8 +131,9 @@ AppendageTables buildAppendageTables(const Appendage& a) {
             const auto& B = sv[n];
             // w_zz = w_xixi / l^2, w_yy = w_etaeta / (2d)^2, w_zy = w_xieta / (l 2d).
             t.K_l3(m, n) += w * A.w_xixi * B.w_xixi;
-            t.K_l1(m, n) += w * (nu * (A.w_xixi * B.w_etaeta + A.w_etaeta * B.w_xixi) +
-                                 2.0 * (1.0 - nu) * A.w_xieta * B.w_xieta) /
+            t.K_l1(m, n) += w *
+                            (nu * (A.w_xixi * B.w_etaeta + A.w_etaeta * B.w_xixi) +
+                             2.0 * (1.0 - nu) * A.w_xieta * B.w_xieta) /
                             (two_d * two_d);
             t.K_lm1(m, n) += w * A.w_etaeta * B.w_etaeta / std::pow(two_d, 4);
           }

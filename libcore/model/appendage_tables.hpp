@@ -14,12 +14,12 @@ namespace dsdsa::model {
 struct AppendageTables {
   // Deployed material, one entry per quadrature point. Position in the appendage frame:
   // r = [sum_m shape(p, m) u_m along x_i or y_i, y_m[p], l xi[p]].
-  std::vector<double> xi;         ///< z_i / l
-  std::vector<double> y_m;        ///< y_i [m] (0 for a beam)
-  std::vector<double> mass_frac;  ///< fraction of the deployed mass; sums to 1
-  Eigen::MatrixXd shape;          ///< points x modes: mode shape value
-  Eigen::MatrixXd shape_xi;       ///< points x modes: d shape / d xi
-  std::vector<int> mode_axis;     ///< per mode: 0 deflects along x_i, 1 along y_i
+  std::vector<double> xi;               ///< z_i / l
+  std::vector<double> y_m;              ///< y_i [m] (0 for a beam)
+  std::vector<double> mass_frac;        ///< fraction of the deployed mass; sums to 1
+  Eigen::MatrixXd shape;                ///< points x modes: mode shape value
+  Eigen::MatrixXd shape_xi;             ///< points x modes: d shape / d xi
+  std::vector<int> mode_axis;           ///< per mode: 0 deflects along x_i, 1 along y_i
   std::vector<std::string> mode_names;  ///< "x1", "y2", plate (j, k > 0): "x1w2"
   // Stowed mass at the hinge (a point for a beam, spread along the edge for a plate).
   std::vector<double> stowed_y_m;

@@ -15,7 +15,7 @@ namespace dsdsa::model {
 struct CentralBody {
   double mass_kg = 0.0;
   Eigen::Vector3d J_body_kgm2 = Eigen::Vector3d::Zero();  ///< J01, J02, J03 about x0, y0, z0
-  double length_m = 0.0;                                   ///< size (informational)
+  double length_m = 0.0;                                  ///< size (informational)
   /// A_s: reference orientation (orbital -> body components); libration angles are
   /// measured from it, A = A_s A_B(yaw, roll, pitch) (MODEL.md section 1 [choice]).
   Eigen::Matrix3d reference_orientation = Eigen::Matrix3d::Identity();
@@ -44,21 +44,21 @@ struct PlateMode {
 struct Appendage {
   std::string name;
   AppendageKind kind = AppendageKind::Beam;
-  double mass_kg = 0.0;    ///< whole appendage, stowed and deployed [kg]
-  double length_m = 0.0;   ///< full (fully deployed) length [m]
-  double width_m = 0.0;    ///< plate: full width 2d (at its widest) [m]
+  double mass_kg = 0.0;   ///< whole appendage, stowed and deployed [kg]
+  double length_m = 0.0;  ///< full (fully deployed) length [m]
+  double width_m = 0.0;   ///< plate: full width 2d (at its widest) [m]
   Planform planform = Planform::Rectangle;
-  double ei_x_nm2 = 0.0;   ///< beam: bending rigidity for deflection along x_i [N m^2]
-  double ei_y_nm2 = 0.0;   ///< beam: bending rigidity for deflection along y_i [N m^2]
-  double d_nm = 0.0;       ///< plate: flexural rigidity D [N m]
-  double poisson = 0.3;    ///< plate: Poisson's ratio
+  double ei_x_nm2 = 0.0;  ///< beam: bending rigidity for deflection along x_i [N m^2]
+  double ei_y_nm2 = 0.0;  ///< beam: bending rigidity for deflection along y_i [N m^2]
+  double d_nm = 0.0;      ///< plate: flexural rigidity D [N m]
+  double poisson = 0.3;   ///< plate: Poisson's ratio
   Eigen::Vector3d hinge_body_m = Eigen::Vector3d::Zero();  ///< L_i in the body frame
   /// C_i0: nominal appendage frame -> body frame components (r_B = C_i0 r_i).
   Eigen::Matrix3d nominal_orientation = Eigen::Matrix3d::Identity();
-  int modes_x = 0;  ///< beam: cantilever modes 1..modes_x along x_i
-  int modes_y = 0;  ///< beam: cantilever modes 1..modes_y along y_i
-  std::vector<PlateMode> plate_modes;  ///< plate: deflection along x_i
-  std::array<SlewAxis, 3> slew;        ///< alpha_1..3 about x_i, y_i, z_i (Bryant x-y-z)
+  int modes_x = 0;                          ///< beam: cantilever modes 1..modes_x along x_i
+  int modes_y = 0;                          ///< beam: cantilever modes 1..modes_y along y_i
+  std::vector<PlateMode> plate_modes;       ///< plate: deflection along x_i
+  std::array<SlewAxis, 3> slew;             ///< alpha_1..3 about x_i, y_i, z_i (Bryant x-y-z)
   Profile length = Profile::constant(0.0);  ///< deployed length l(t) [m]
 };
 
@@ -70,8 +70,8 @@ struct Orbit {
 
 /// Generalized forces [N m for angles, N for modal coordinates] at physical time, the
 /// thesis' GENFOR hook: (theta, q, dq/dtheta) -> Q.
-using GeneralizedForce =
-    std::function<Eigen::VectorXd(double theta, const Eigen::VectorXd& q, const Eigen::VectorXd& qd)>;
+using GeneralizedForce = std::function<Eigen::VectorXd(double theta, const Eigen::VectorXd& q,
+                                                       const Eigen::VectorXd& qd)>;
 
 struct SpacecraftDescription {
   CentralBody body;

@@ -22,11 +22,13 @@ std::string num(double v) {
 }
 
 void requirePositive(const std::string& what, double v, const std::string& unit) {
-  if (!(v > 0.0) || !std::isfinite(v)) fail(what, num(v) + " " + unit + " is not allowed (must be > 0)");
+  if (!(v > 0.0) || !std::isfinite(v))
+    fail(what, num(v) + " " + unit + " is not allowed (must be > 0)");
 }
 
 void requireNonNegative(const std::string& what, double v, const std::string& unit) {
-  if (!(v >= 0.0) || !std::isfinite(v)) fail(what, num(v) + " " + unit + " is not allowed (must be >= 0)");
+  if (!(v >= 0.0) || !std::isfinite(v))
+    fail(what, num(v) + " " + unit + " is not allowed (must be >= 0)");
 }
 
 void requireRotation(const std::string& what, const Eigen::Matrix3d& C) {
@@ -34,7 +36,8 @@ void requireRotation(const std::string& what, const Eigen::Matrix3d& C) {
   const double err = (C * C.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (err > kOrthonormalTol)
     fail(what, "is not orthonormal (|C C^T - I| = " + num(err) + ", allowed <= 1e-9)");
-  if (C.determinant() < 0) fail(what, "is a reflection (det = -1); a rotation is required (det = +1)");
+  if (C.determinant() < 0)
+    fail(what, "is a reflection (det = -1); a rotation is required (det = +1)");
 }
 
 void validateBody(const CentralBody& b) {
@@ -45,8 +48,10 @@ void validateBody(const CentralBody& b) {
   for (int i = 0; i < 3; ++i) {
     const double others = J[(i + 1) % 3] + J[(i + 2) % 3];
     if (J[i] > others * (1.0 + 1e-12))
-      fail(names[i], num(J[i]) + " kg m^2 violates the triangle inequality of principal moments (must be <= " +
-                         num(others) + ", the sum of the other two)");
+      fail(names[i],
+           num(J[i]) +
+               " kg m^2 violates the triangle inequality of principal moments (must be <= " +
+               num(others) + ", the sum of the other two)");
   }
   requireNonNegative("central_body.length_m", b.length_m, "m");
   requireRotation("central_body.reference_orientation", b.reference_orientation);
@@ -88,14 +93,18 @@ void validateAppendage(const Appendage& a, const std::string& p) {
   // Deployed length: positive, never beyond the full length.
   const Profile& L = a.length;
   L.validate(p + ".deployment");
-  if (L.kind == ProfileKind::Rotation) fail(p + ".deployment", "a length cannot follow a rotation profile");
+  if (L.kind == ProfileKind::Rotation)
+    fail(p + ".deployment", "a length cannot follow a rotation profile");
   if (!(L.minValue(0) > 0.0))
-    fail(p + ".deployment", "deployed length " + num(L.minValue(0)) + " m is not allowed (must be > 0)");
+    fail(p + ".deployment",
+         "deployed length " + num(L.minValue(0)) + " m is not allowed (must be > 0)");
   if (L.maxValue(0) > a.length_m * (1.0 + 1e-12))
-    fail(p + ".deployment", "deployed length " + num(L.maxValue(0)) +
-                                " m is beyond the full length (allowed <= length_m = " + num(a.length_m) + " m)");
+    fail(p + ".deployment",
+         "deployed length " + num(L.maxValue(0)) +
+             " m is beyond the full length (allowed <= length_m = " + num(a.length_m) + " m)");
   if (plate && a.planform == Planform::Diamond && !L.isConstant())
-    fail(p + ".deployment", "deployment of a diamond planform is not modelled (use a constant length)");
+    fail(p + ".deployment",
+         "deployment of a diamond planform is not modelled (use a constant length)");
 
   const char* axis[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
@@ -114,7 +123,8 @@ void validate(const SpacecraftDescription& d) {
   for (size_t i = 0; i < d.appendages.size(); ++i)
     validateAppendage(d.appendages[i], "appendage[" + std::to_string(i + 1) + "]");
   const double e = d.orbit.eccentricity;
-  if (!(e >= 0.0 && e < 1.0)) fail("orbit.eccentricity", num(e) + " is not allowed (must be in [0, 1))");
+  if (!(e >= 0.0 && e < 1.0))
+    fail("orbit.eccentricity", num(e) + " is not allowed (must be in [0, 1))");
   requirePositive("orbit.period_min", d.orbit.period_s / 60.0, "min");
   if (!std::isfinite(d.orbit.initial_true_anomaly_rad))
     fail("orbit.true_anomaly_deg", "must be finite");

@@ -54,7 +54,8 @@ struct Config1 {
 // with the larger-weight axis swapped, so k_p = -Ip, -4 Ip, -3 Ip < 0: never stable.
 Eigen::MatrixXd expectedK(const Config1& c, const Eigen::Matrix3d& A) {
   const double Ip = c.m * c.d * c.d / 3, Iw = c.m * c.l * c.l / 12, D = c.L + c.l / 2;
-  const Eigen::Vector3d Jsys(c.J01 + 2 * Ip, c.J02 + 2 * (Iw + c.m * D * D), c.J03 + 2 * (Iw + Ip + c.m * D * D));
+  const Eigen::Vector3d Jsys(c.J01 + 2 * Ip, c.J02 + 2 * (Iw + c.m * D * D),
+                             c.J03 + 2 * (Iw + Ip + c.m * D * D));
   const Eigen::Vector3d Jplate(Ip, Iw, Iw + Ip);  // central moments about x0, y0, z0
   auto aboutOrbital = [&](const Eigen::Vector3d& Jb) {
     Eigen::Vector3d Jo = Eigen::Vector3d::Zero();
@@ -76,8 +77,8 @@ Eigen::MatrixXd expectedK(const Config1& c, const Eigen::Matrix3d& A) {
   return K;
 }
 
-analysis::StabilityReport atOrientation(const model::SpacecraftDescription& d, const Eigen::Matrix3d& A,
-                                        double* grad_norm) {
+analysis::StabilityReport atOrientation(const model::SpacecraftDescription& d,
+                                        const Eigen::Matrix3d& A, double* grad_norm) {
   const model::Spacecraft sc(analysis::withChart(d, A));
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(5);
   *grad_norm = analysis::potentialDerivatives(sc, q).gradient.norm();
@@ -90,10 +91,13 @@ TEST(AnalysisTestConfig1, RandomParametersAgreeWithHandDerivedConditions) {
   int stable_count[6] = {0}, tried = 0;
   for (int trial = 0; trial < 80; ++trial) {
     const Config1 c{J(rng), J(rng), J(rng), m(rng), l(rng), dd(rng), L(rng)};
-    if (c.J01 > c.J02 + c.J03 || c.J02 > c.J01 + c.J03 || c.J03 > c.J01 + c.J02) continue;  // not a body
-    const model::SpacecraftDescription d = testing::testConfig1(c.J01, c.J02, c.J03, c.m, c.l, c.d, c.L);
+    if (c.J01 > c.J02 + c.J03 || c.J02 > c.J01 + c.J03 || c.J03 > c.J01 + c.J02)
+      continue;  // not a body
+    const model::SpacecraftDescription d =
+        testing::testConfig1(c.J01, c.J02, c.J03, c.m, c.l, c.d, c.L);
     const double Ip = c.m * c.d * c.d / 3, Iw = c.m * c.l * c.l / 12, D = c.L + c.l / 2;
-    const double J1 = c.J01 + 2 * Ip, J2 = c.J02 + 2 * (Iw + c.m * D * D), J3 = c.J03 + 2 * (Iw + Ip + c.m * D * D);
+    const double J1 = c.J01 + 2 * Ip, J2 = c.J02 + 2 * (Iw + c.m * D * D),
+                 J3 = c.J03 + 2 * (Iw + Ip + c.m * D * D);
     const bool conditions[6] = {J3 - J2 > 2 * Ip && J3 > J1 && J2 > J1, false,
                                 J3 > J1 && J3 - J2 > 2 * Ip && J1 > J2, false,
                                 J1 > J3 && J1 > J2 && J3 - J2 > 2 * Ip, false};
@@ -107,13 +111,16 @@ TEST(AnalysisTestConfig1, RandomParametersAgreeWithHandDerivedConditions) {
       // The AD Hessian against the hand-derived K (the plate inertia is integrated by
       // quadrature: exact for these polynomial moments up to round-off).
       const Eigen::MatrixXd Kx = expectedK(c, A);
-      EXPECT_LT((r.lin.K - Kx).cwiseAbs().maxCoeff(), 1e-9 * scale) << kSix[k] << "\n" << r.lin.K << "\n\n" << Kx;
+      EXPECT_LT((r.lin.K - Kx).cwiseAbs().maxCoeff(), 1e-9 * scale) << kSix[k] << "\n"
+                                                                    << r.lin.K << "\n\n"
+                                                                    << Kx;
       const bool stable = r.k_verdict == analysis::KVerdict::Definite;
       EXPECT_EQ(stable, conditions[k]) << "(" << char('a' + k) << ") " << kSix[k];
       stable_count[k] += stable;
       if (k % 2 == 1) {  // (b), (d), (f): a plate coordinate is among the unstable ones
         bool plate = false;
-        for (const std::string& s : r.unstable_coordinates) plate |= s.find("alpha") != std::string::npos;
+        for (const std::string& s : r.unstable_coordinates)
+          plate |= s.find("alpha") != std::string::npos;
         EXPECT_TRUE(plate) << kSix[k];
       }
     }
@@ -131,22 +138,26 @@ TEST(AnalysisTestConfig1, SearchFindsTheSixOrientations) {
   opt.starts = 250;
   opt.random_free_angles = false;  // plates start at alpha = 0, the thesis' six
   const Config1 c{500, 600, 700, 20, 3, 0.5, 1};
-  const model::SpacecraftDescription d = testing::testConfig1(c.J01, c.J02, c.J03, c.m, c.l, c.d, c.L);
+  const model::SpacecraftDescription d =
+      testing::testConfig1(c.J01, c.J02, c.J03, c.m, c.l, c.d, c.L);
   const std::vector<analysis::Equilibrium> eq = analysis::findEquilibria(d, opt);
   std::cerr << "Test Config 1 search: " << eq.size() << " equilibria in "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+            << " s\n";
   for (int k = 0; k < 6; ++k) {
     const Eigen::Matrix3d A = analysis::orientationFromName(kSix[k]);
     const analysis::Equilibrium* hit = nullptr;
     for (const analysis::Equilibrium& e : eq) {
       // plates at 0 or 180 deg (the same plate)
-      const bool plates_nominal = std::abs(std::sin(e.q[3])) < 1e-9 && std::abs(std::sin(e.q[4])) < 1e-9;
+      const bool plates_nominal =
+          std::abs(std::sin(e.q[3])) < 1e-9 && std::abs(std::sin(e.q[4])) < 1e-9;
       if ((e.orientation - A).norm() < 1e-9 && plates_nominal) hit = &e;
     }
     ASSERT_NE(hit, nullptr) << "(" << char('a' + k) << ") " << kSix[k] << " not found";
     // The search's K (in its reporting chart) has the same inertia (signs) as the
     // hand-derived one (congruent matrices, Sylvester).
-    const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(expectedK(c, A)).eigenvalues();
+    const Eigen::VectorXd ev =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(expectedK(c, A)).eigenvalues();
     EXPECT_EQ(hit->stability.k_verdict, analysis::classifyStiffness(ev)) << kSix[k];
     int neg_found = 0, neg_expected = 0;
     for (int i = 0; i < 5; ++i) {
@@ -154,8 +165,9 @@ TEST(AnalysisTestConfig1, SearchFindsTheSixOrientations) {
       neg_expected += ev[i] < 0;
     }
     EXPECT_EQ(neg_found, neg_expected) << kSix[k];
-    std::cerr << "(" << char('a' + k) << ") " << kSix[k] << "  K verdict " << analysis::name(hit->stability.k_verdict)
-              << ", linear " << analysis::name(hit->stability.linear_verdict) << ", K eigenvalues "
+    std::cerr << "(" << char('a' + k) << ") " << kSix[k] << "  K verdict "
+              << analysis::name(hit->stability.k_verdict) << ", linear "
+              << analysis::name(hit->stability.linear_verdict) << ", K eigenvalues "
               << hit->stability.k_eigenvalues.transpose() << "\n";
   }
 }
@@ -163,7 +175,8 @@ TEST(AnalysisTestConfig1, SearchFindsTheSixOrientations) {
 // DeBra-Delp region: moments 0.505, 1, 0.5 (x 1000 kg m^2) about LV, LH, ON.
 TEST(AnalysisDeBraDelp, GyroscopicallyStableWithIndefiniteK) {
   const model::SpacecraftDescription d = testing::rigidBody(505, 1000, 500);
-  const std::optional<analysis::Equilibrium> e = analysis::refineEquilibrium(d, Eigen::VectorXd::Zero(3));
+  const std::optional<analysis::Equilibrium> e =
+      analysis::refineEquilibrium(d, Eigen::VectorXd::Zero(3));
   ASSERT_TRUE(e.has_value());
   EXPECT_LT(e->q.norm(), 1e-12);
   EXPECT_EQ(e->stability.k_verdict, analysis::KVerdict::Indefinite);
@@ -191,9 +204,11 @@ TEST(AnalysisDeBraDelp, GyroscopicallyStableWithIndefiniteK) {
   std::cerr << "DeBra-Delp: max angle over 10 orbits " << worst / kDeg << " deg\n";
   EXPECT_LT(worst, 10 * kDeg);
   // The criterion discriminates: just outside the region (J_Z > J_X, so kr > 0 > ky and one
-  // negative stiffness: kr = 0.02, ky = -0.96) the same start leaves 10 deg, and both verdicts say unstable.
+  // negative stiffness: kr = 0.02, ky = -0.96) the same start leaves 10 deg, and both verdicts say
+  // unstable.
   const model::SpacecraftDescription out = testing::rigidBody(500, 1000, 520);
-  const std::optional<analysis::Equilibrium> eo = analysis::refineEquilibrium(out, Eigen::VectorXd::Zero(3));
+  const std::optional<analysis::Equilibrium> eo =
+      analysis::refineEquilibrium(out, Eigen::VectorXd::Zero(3));
   ASSERT_TRUE(eo.has_value());
   EXPECT_EQ(eo->stability.linear_verdict, analysis::LinearVerdict::Unstable);
   const double worst_unstable = maxAngle(out, 10);

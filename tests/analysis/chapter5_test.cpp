@@ -27,7 +27,8 @@ model::SpacecraftDescription chapter5(bool flexible) {
   b.length_m = 3;
   b.hinge_body_m = {1, 0, 0};
   // z_i along x0, y_i along z0 (the slew axis), so x_i = y0: in-plane deflection.
-  b.nominal_orientation = testing::frameFromAxes(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
+  b.nominal_orientation =
+      testing::frameFromAxes(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
   const double Omega = 2 * M_PI / d.orbit.period_s, k1 = 1.87510407;
   b.ei_x_nm2 = b.ei_y_nm2 = 60.0 * 60.0 * Omega * Omega * b.mass_kg * 27.0 / std::pow(k1, 4);
   b.modes_x = flexible ? 1 : 0;
@@ -64,7 +65,8 @@ void checkCase(bool flexible) {
   ASSERT_TRUE(e->chart.isIdentity(0.0));  // regular: reported in the plain chart
   const Eigen::VectorXd qs = staticSolution(full, theta_after);
   std::cerr << (flexible ? "flexible" : "rigid") << ": pitch " << e->q[2] / kDeg << " deg (static "
-            << qs[2] / kDeg << ")" << (flexible ? ", u " + std::to_string(e->q[3]) + " m" : "") << "\n";
+            << qs[2] / kDeg << ")" << (flexible ? ", u " + std::to_string(e->q[3]) + " m" : "")
+            << "\n";
   // Planar: yaw and roll stay zero; the slewed beam tilts the principal axes in pitch.
   EXPECT_LT(std::abs(e->q[0]) + std::abs(e->q[1]), 1e-10);
   EXPECT_GT(std::abs(e->q[2]), 1 * kDeg);

@@ -1,9 +1,10 @@
 // Stability chart (issue 5): orientation (c) of Test Config 1 swept over J01 and J02,
 // against the conditions derived by hand in chapter4_test.cpp.
+#include "analysis/chart.hpp"
+
 #include <gtest/gtest.h>
 
 #include "../dynamics/fixtures.hpp"
-#include "analysis/chart.hpp"
 #include "analysis/equilibria.hpp"
 
 namespace dsdsa {
@@ -37,7 +38,8 @@ TEST(AnalysisChart, OrientationCAgainstHandDerivedConditions) {
     if (p.b != J03) {
       EXPECT_LT((p.equilibrium.orientation - C).norm(), 1e-9) << p.a << " " << p.b;
     }
-    const double J1 = p.a + 2 * Ip, J2 = p.b + 2 * (Iw + m * D * D), J3 = J03 + 2 * (Iw + Ip + m * D * D);
+    const double J1 = p.a + 2 * Ip, J2 = p.b + 2 * (Iw + m * D * D),
+                 J3 = J03 + 2 * (Iw + Ip + m * D * D);
     const bool expected = J3 > J1 && J3 - J2 > 2 * Ip && J1 > J2;
     EXPECT_EQ(p.k_verdict == analysis::KVerdict::Definite, expected) << p.a << " " << p.b;
     EXPECT_EQ(p.min_k_eigenvalue > 0, expected);

@@ -46,12 +46,14 @@ TEST(AnalysisPotential, HessianMatchesCentralDifferences) {
     EXPECT_NEAR(D.value, analysis::equivalentPotential(sc, q), 1e-12 * std::abs(D.value));
     // Central differences of V_e (double route): error O(h^2 V''''), round-off O(eps V / h^2).
     const double h = 1e-4;
-    const double tol = 1e-5 * D.hessian.cwiseAbs().maxCoeff();  // h^2 = 1e-8 times O(1e3) derivatives
+    const double tol =
+        1e-5 * D.hessian.cwiseAbs().maxCoeff();  // h^2 = 1e-8 times O(1e3) derivatives
     for (int i = 0; i < n; ++i) {
       Eigen::VectorXd qp = q, qm = q;
       qp[i] += h;
       qm[i] -= h;
-      const double gi = (analysis::equivalentPotential(sc, qp) - analysis::equivalentPotential(sc, qm)) / (2 * h);
+      const double gi =
+          (analysis::equivalentPotential(sc, qp) - analysis::equivalentPotential(sc, qm)) / (2 * h);
       EXPECT_NEAR(D.gradient[i], gi, tol) << "gradient " << sc.layout().names[i];
       for (int j = 0; j < n; ++j) {
         auto V = [&](double di, double dj) {
@@ -61,7 +63,8 @@ TEST(AnalysisPotential, HessianMatchesCentralDifferences) {
           return analysis::equivalentPotential(sc, x);
         };
         const double hij = (V(h, h) - V(h, -h) - V(-h, h) + V(-h, -h)) / (4 * h * h);
-        EXPECT_NEAR(D.hessian(i, j), hij, tol) << sc.layout().names[i] << "," << sc.layout().names[j];
+        EXPECT_NEAR(D.hessian(i, j), hij, tol)
+            << sc.layout().names[i] << "," << sc.layout().names[j];
       }
     }
   }
@@ -82,8 +85,10 @@ TEST(AnalysisPotential, StiffnessOfLinearizedEquationsIsHessian) {
   // f at the equilibrium vanishes: the static equations agree with grad V_e = 0.
   EXPECT_LT(dynamics::equationsOfMotion(sc, s).f.norm(), 1e-9 * lin.K.cwiseAbs().maxCoeff());
   const Eigen::MatrixXd& K = e->stability.lin.K;
-  // Central differences with h = 1e-5: truncation h^2 f''' ~ 1e-10, round-off eps f / h ~ 1e-11 (relative).
-  EXPECT_LT((lin.K - K).cwiseAbs().maxCoeff(), 1e-7 * K.cwiseAbs().maxCoeff()) << lin.K << "\n\n" << K;
+  // Central differences with h = 1e-5: truncation h^2 f''' ~ 1e-10, round-off eps f / h ~ 1e-11
+  // (relative).
+  EXPECT_LT((lin.K - K).cwiseAbs().maxCoeff(), 1e-7 * K.cwiseAbs().maxCoeff()) << lin.K << "\n\n"
+                                                                               << K;
   EXPECT_LT((lin.G - e->stability.lin.G).cwiseAbs().maxCoeff(), 1e-7 * lin.G.cwiseAbs().maxCoeff());
 }
 
@@ -109,7 +114,8 @@ TEST(AnalysisPotential, BryantAnglesRoundTripAndMatchTheKinematics) {
     EXPECT_LT((A - dynamics::orbitalToBody(sc, q)).norm(), 1e-14);
     EXPECT_LT((q - analysis::bryantAngles(A)).norm(), 1e-12);
   }
-  EXPECT_EQ(analysis::orientationName(analysis::orientationFromName("x0=+X y0=+Z z0=-Y")), "x0=+X y0=+Z z0=-Y");
+  EXPECT_EQ(analysis::orientationName(analysis::orientationFromName("x0=+X y0=+Z z0=-Y")),
+            "x0=+X y0=+Z z0=-Y");
   EXPECT_THROW(analysis::orientationFromName("x0=+X y0=+X z0=-Y"), InputError);
 }
 

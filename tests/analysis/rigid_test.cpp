@@ -14,9 +14,11 @@ TEST(AnalysisRigid, AllTwentyFourEquilibriaAndTheLagrangeOnesStable) {
   const auto t0 = std::chrono::steady_clock::now();
   analysis::SearchOptions opt;
   opt.starts = 150;
-  const std::vector<analysis::Equilibrium> eq = analysis::findEquilibria(testing::rigidBody(J[0], J[1], J[2]), opt);
+  const std::vector<analysis::Equilibrium> eq =
+      analysis::findEquilibria(testing::rigidBody(J[0], J[1], J[2]), opt);
   std::cerr << "rigid search: "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+            << " s\n";
   ASSERT_EQ(eq.size(), 24u);
   int stable = 0, singular_chart = 0;
   for (const analysis::Equilibrium& e : eq) {
@@ -39,7 +41,8 @@ TEST(AnalysisRigid, AllTwentyFourEquilibriaAndTheLagrangeOnesStable) {
     const double kr = (Jo[2] - Jo[0]) / Jo[1], ky = (Jo[2] - Jo[1]) / Jo[0];
     const double b = 1 + 3 * kr + kr * ky, c = 4 * kr * ky;
     const bool linear = Jo[1] > Jo[0] && b > 0 && c > 0 && b * b > 4 * c;
-    EXPECT_EQ(e.stability.linear_verdict == analysis::LinearVerdict::Stable, linear) << analysis::orientationName(A);
+    EXPECT_EQ(e.stability.linear_verdict == analysis::LinearVerdict::Stable, linear)
+        << analysis::orientationName(A);
     // A regular chart: the reported angles are far from roll = 90 deg.
     EXPECT_GT(std::abs(std::cos(e.q[1])), 0.5);
     // z0 along +-X: roll = +-90 deg in the plain chart; reported in a re-centred chart.

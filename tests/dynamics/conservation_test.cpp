@@ -14,7 +14,8 @@ namespace {
 using dynamics::State;
 using testing::kDeg;
 
-State initialState(const model::Spacecraft& sc, const std::vector<std::pair<std::string, double>>& q,
+State initialState(const model::Spacecraft& sc,
+                   const std::vector<std::pair<std::string, double>>& q,
                    const std::vector<std::pair<std::string, double>>& qd = {}) {
   State s;
   s.q = Eigen::VectorXd::Zero(sc.dof());
@@ -44,13 +45,16 @@ double jacobiDrift(const model::SpacecraftDescription& d, const State& s0, doubl
   opt.rtol = 1e-12;
   opt.atol = 1e-14;
   opt.method = method;
-  const dynamics::IntegrationResult r = dynamics::integrate(sc, s0, samples(2 * M_PI * orbits, 60), opt);
+  const dynamics::IntegrationResult r =
+      dynamics::integrate(sc, s0, samples(2 * M_PI * orbits, 60), opt);
   EXPECT_FALSE(r.stopped) << r.stop_reason;
   EXPECT_EQ(r.samples.size(), 61u);
   const double H0 = dynamics::jacobiIntegral(sc, s0);
   double drift = 0;
-  for (const State& s : r.samples) drift = std::max(drift, std::abs(dynamics::jacobiIntegral(sc, s) - H0) / std::abs(H0));
-  std::cout << "jacobi drift " << drift << " over " << orbits << " orbits, " << r.rhs_evaluations << " evaluations\n";
+  for (const State& s : r.samples)
+    drift = std::max(drift, std::abs(dynamics::jacobiIntegral(sc, s) - H0) / std::abs(H0));
+  std::cout << "jacobi drift " << drift << " over " << orbits << " orbits, " << r.rhs_evaluations
+            << " evaluations\n";
   return drift;
 }
 
@@ -61,22 +65,30 @@ TEST(DynamicsJacobi, RigidBody) {
   const model::Spacecraft sc(testing::rigidBody(300, 500, 700));
   const State s0 = initialState(sc, {{"yaw", 10 * kDeg}, {"roll", -8 * kDeg}, {"pitch", 20 * kDeg}},
                                 {{"roll", 0.05}});
-  EXPECT_LT(jacobiDrift(testing::rigidBody(300, 500, 700), s0, 3, dynamics::Method::Dopri5), kJacobiTol);
+  EXPECT_LT(jacobiDrift(testing::rigidBody(300, 500, 700), s0, 3, dynamics::Method::Dopri5),
+            kJacobiTol);
 }
 
 TEST(DynamicsJacobi, TestConfig1FreePlates) {
   const model::Spacecraft sc(testing::testConfig1());
-  const State s0 = initialState(
-      sc, {{"yaw", 5 * kDeg}, {"roll", 3 * kDeg}, {"pitch", 10 * kDeg}, {"alpha1_z", 20 * kDeg}, {"alpha2_z", -10 * kDeg}},
-      {{"alpha1_z", 0.3}});
+  const State s0 = initialState(sc,
+                                {{"yaw", 5 * kDeg},
+                                 {"roll", 3 * kDeg},
+                                 {"pitch", 10 * kDeg},
+                                 {"alpha1_z", 20 * kDeg},
+                                 {"alpha2_z", -10 * kDeg}},
+                                {{"alpha1_z", 0.3}});
   EXPECT_LT(jacobiDrift(testing::testConfig1(), s0, 3, dynamics::Method::Dopri5), kJacobiTol);
 }
 
 double sfuJacobiDrift(double orbits) {
   model::SpacecraftDescription d = testing::sfu('B');
   const model::Spacecraft sc(d);
-  const State s0 = initialState(sc, {{"yaw", 2 * kDeg}, {"roll", 3 * kDeg}, {"pitch", 5 * kDeg},
-                                     {"u1_x1", 0.05}, {"u2_x1", -0.02}});
+  const State s0 = initialState(sc, {{"yaw", 2 * kDeg},
+                                     {"roll", 3 * kDeg},
+                                     {"pitch", 5 * kDeg},
+                                     {"u1_x1", 0.05},
+                                     {"u2_x1", -0.02}});
   return jacobiDrift(d, s0, orbits, dynamics::Method::Rkf78);
 }
 
@@ -86,15 +98,20 @@ double sfuJacobiDrift(double orbits) {
 TEST(DynamicsJacobi, SfuFlexiblePaddles) { EXPECT_LT(sfuJacobiDrift(0.25), kJacobiTol); }
 
 TEST(DynamicsJacobi, SfuFlexiblePaddlesThreeOrbits) {
-  if (std::getenv("DSDSA_LONG_TESTS") == nullptr) GTEST_SKIP() << "long test: set DSDSA_LONG_TESTS=1";
+  if (std::getenv("DSDSA_LONG_TESTS") == nullptr)
+    GTEST_SKIP() << "long test: set DSDSA_LONG_TESTS=1";
   EXPECT_LT(sfuJacobiDrift(3.0), kJacobiTol);
 }
 
 TEST(DynamicsJacobi, ShuttleBeamTiltedTwoModesEachWay) {
   model::SpacecraftDescription d = testing::shuttle(30 * kDeg, 0.0);
   const model::Spacecraft sc(d);
-  const State s0 = initialState(sc, {{"roll", 2 * kDeg}, {"pitch", 3 * kDeg}, {"u1_x1", 0.2}, {"u1_y1", 0.1},
-                                     {"u1_x2", 0.02}, {"u1_y2", -0.01}});
+  const State s0 = initialState(sc, {{"roll", 2 * kDeg},
+                                     {"pitch", 3 * kDeg},
+                                     {"u1_x1", 0.2},
+                                     {"u1_y1", 0.1},
+                                     {"u1_x2", 0.02},
+                                     {"u1_y2", -0.01}});
   EXPECT_LT(jacobiDrift(d, s0, 3, dynamics::Method::Rkf78), kJacobiTol);
 }
 
@@ -112,7 +129,8 @@ double momentumDrift(model::SpacecraftDescription d, const State& s0, double the
   const Eigen::Vector3d h0 = dynamics::angularMomentum_inertial(sc, s0);
   double drift = 0;
   for (const State& s : r.samples)
-    drift = std::max(drift, (dynamics::angularMomentum_inertial(sc, s) - h0).cwiseAbs().maxCoeff() / h0.norm());
+    drift = std::max(
+        drift, (dynamics::angularMomentum_inertial(sc, s) - h0).cwiseAbs().maxCoeff() / h0.norm());
   std::cout << "momentum drift " << drift << ", " << r.rhs_evaluations << " evaluations\n";
   return drift;
 }

@@ -1,11 +1,12 @@
 // The equations of motion against closed forms and an independent route (issue 3,
 // tests 3 to 6 and 8).
+#include "dynamics/equations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "analysis/linearize.hpp"
-#include "dynamics/equations.hpp"
 #include "fixtures.hpp"
 
 namespace dsdsa {
@@ -85,7 +86,8 @@ TEST(DynamicsLinear, TestConfig1AboutOrientationA) {
   ASSERT_EQ(sc.dof(), 5);
   const analysis::Linearization lin = analysis::linearize(sc, rest(sc));
   const double Ip = m * d * d / 3, Iw = m * l * l / 12, D = L + l / 2;
-  const double J1 = J01 + 2 * Ip, J2 = J02 + 2 * (Iw + m * D * D), J3 = J03 + 2 * (Iw + Ip + m * D * D);
+  const double J1 = J01 + 2 * Ip, J2 = J02 + 2 * (Iw + m * D * D),
+               J3 = J03 + 2 * (Iw + Ip + m * D * D);
   Eigen::MatrixXd M(5, 5), G = Eigen::MatrixXd::Zero(5, 5), K = Eigen::MatrixXd::Zero(5, 5);
   M << J1, 0, 0, Ip, Ip, 0, J2, 0, 0, 0, 0, 0, J3, 0, 0, Ip, 0, 0, Ip, 0, Ip, 0, 0, 0, Ip;
   G(0, 1) = J3 - J1 - J2;
@@ -131,7 +133,9 @@ FdEquations equationsByFiniteDifferences(const model::Spacecraft& sc, const Stat
     for (int i = 0; i < n; ++i) p[i] = (L(shifted(x, 1, i, 1.0)) - L(shifted(x, 1, i, -1.0))) / 2.0;
     return p;
   };
-  auto stencil = [](auto&& g, double h) { return (-g(2 * h) + 8 * g(h) - 8 * g(-h) + g(-2 * h)) / (12 * h); };
+  auto stencil = [](auto&& g, double h) {
+    return (-g(2 * h) + 8 * g(h) - 8 * g(-h) + g(-2 * h)) / (12 * h);
+  };
   const double h = 1e-3;
   Eigen::MatrixXd M(n, n);
   Eigen::VectorXd dLdq(n);
@@ -146,7 +150,8 @@ FdEquations equationsByFiniteDifferences(const model::Spacecraft& sc, const Stat
     x.theta += by;
     return momentum(x);
   };
-  const Eigen::VectorXd dp = (along(-2 * h) - along(2 * h) + 8.0 * (along(h) - along(-h))) / (12 * h);
+  const Eigen::VectorXd dp =
+      (along(-2 * h) - along(2 * h) + 8.0 * (along(h) - along(-h))) / (12 * h);
   return {M, dLdq - dp};
 }
 
@@ -165,10 +170,12 @@ void expectRoutesAgree(const model::SpacecraftDescription& d, double u_scale, do
     const FdEquations fd = equationsByFiniteDifferences(sc, s);
     // 1e-10: round-off of differences of L, which exceeds the entries of M by ~1e3.
     EXPECT_LT((ad.M - fd.M).cwiseAbs().maxCoeff(), 1e-10 * ad.M.cwiseAbs().maxCoeff());
-    EXPECT_LT((ad.f - fd.f).norm(), 1e-9 * ad.f.norm()) << "AD " << ad.f.transpose() << "\nFD " << fd.f.transpose();
+    EXPECT_LT((ad.f - fd.f).norm(), 1e-9 * ad.f.norm())
+        << "AD " << ad.f.transpose() << "\nFD " << fd.f.transpose();
     const Eigen::VectorXd a_ad = ad.M.llt().solve(ad.f), a_fd = fd.M.llt().solve(fd.f);
     const auto mnorm = [&](const Eigen::VectorXd& a) { return std::sqrt(a.dot(ad.M * a)); };
-    EXPECT_LT(mnorm(a_ad - a_fd), 1e-6 * mnorm(a_ad)) << "AD " << a_ad.transpose() << "\nFD " << a_fd.transpose();
+    EXPECT_LT(mnorm(a_ad - a_fd), 1e-6 * mnorm(a_ad))
+        << "AD " << a_ad.transpose() << "\nFD " << a_fd.transpose();
   }
 }
 
@@ -254,11 +261,13 @@ TEST(DynamicsRoutes, PlateWidthMomentEqualsQuadratureAcrossWidth) {
       b.q[map[i]] = a.q[i];
       b.qd[map[i]] = a.qd[i];
     }
-    const dynamics::Equations er = dynamics::equationsOfMotion(sr, a), ew = dynamics::equationsOfMotion(sw, b);
+    const dynamics::Equations er = dynamics::equationsOfMotion(sr, a),
+                              ew = dynamics::equationsOfMotion(sw, b);
     EXPECT_NEAR(er.lagrangian, ew.lagrangian, 1e-12 * std::abs(er.lagrangian));
     for (int i = 0; i < sr.dof(); ++i) {
       EXPECT_NEAR(er.f[i], ew.f[map[i]], 1e-9 * er.f.norm()) << i;
-      for (int j = 0; j < sr.dof(); ++j) EXPECT_NEAR(er.M(i, j), ew.M(map[i], map[j]), 1e-12 * er.M.norm());
+      for (int j = 0; j < sr.dof(); ++j)
+        EXPECT_NEAR(er.M(i, j), ew.M(map[i], map[j]), 1e-12 * er.M.norm());
     }
   }
 }

@@ -10,9 +10,15 @@ namespace dsdsa::testing {
 inline constexpr double kDeg = M_PI / 180.0;
 
 /// Active rotation matrices (as appendage-to-body or frame changes built from axes).
-inline Eigen::Matrix3d rotX(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
-inline Eigen::Matrix3d rotY(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix(); }
-inline Eigen::Matrix3d rotZ(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+inline Eigen::Matrix3d rotX(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+inline Eigen::Matrix3d rotY(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+inline Eigen::Matrix3d rotZ(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
 
 /// Appendage frame with z_i along `z` and y_i along `y` (body components).
 inline Eigen::Matrix3d frameFromAxes(const Eigen::Vector3d& y, const Eigen::Vector3d& z) {
@@ -34,9 +40,9 @@ inline model::SpacecraftDescription rigidBody(double J1, double J2, double J3, d
 
 /// Test Config 1 (Ch. 3): two identical rigid plates along x0 at +-L, width along y0,
 /// each free to rotate about its long axis.
-inline model::SpacecraftDescription testConfig1(double J01 = 500, double J02 = 600, double J03 = 700,
-                                                double m = 20, double l = 3, double d = 0.5,
-                                                double L = 1) {
+inline model::SpacecraftDescription testConfig1(double J01 = 500, double J02 = 600,
+                                                double J03 = 700, double m = 20, double l = 3,
+                                                double d = 0.5, double L = 1) {
   model::SpacecraftDescription s = rigidBody(J01, J02, J03);
   for (int side : {+1, -1}) {
     model::Appendage a;
@@ -46,7 +52,8 @@ inline model::SpacecraftDescription testConfig1(double J01 = 500, double J02 = 6
     a.length_m = l;
     a.width_m = 2 * d;
     a.hinge_body_m = {side * L, 0, 0};
-    a.nominal_orientation = frameFromAxes(Eigen::Vector3d::UnitY(), side * Eigen::Vector3d::UnitX());
+    a.nominal_orientation =
+        frameFromAxes(Eigen::Vector3d::UnitY(), side * Eigen::Vector3d::UnitX());
     a.length = model::Profile::constant(l);
     a.slew[2].mode = model::AxisMode::Free;
     s.appendages.push_back(a);
@@ -63,7 +70,8 @@ inline model::SpacecraftDescription sfu(char orientation = 'A', double length = 
   s.body.J_body_kgm2 = {4250, 9290, 11150};
   s.body.length_m = 5;
   s.orbit.period_s = 90 * 60;
-  const Eigen::Vector3d width = orientation == 'A' ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d width =
+      orientation == 'A' ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
   for (int side : {+1, -1}) {
     model::Appendage a;
     a.name = side > 0 ? "upper" : "lower";

@@ -1,9 +1,10 @@
 // The integrator seam: samples at exactly the requested anomalies, break points.
+#include "dynamics/integrate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "dynamics/integrate.hpp"
 #include "fixtures.hpp"
 
 namespace dsdsa {

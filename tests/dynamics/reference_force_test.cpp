@@ -56,7 +56,9 @@ TEST(DynamicsReference, LagrangianDependsOnlyOnTheOrientation) {
   const State s0 = at(sc, 0, 0, 0);
   EXPECT_NEAR(dynamics::lagrangianValue(sc, s0), dynamics::lagrangianValue(sc_plain, s),
               1e-12 * std::abs(dynamics::lagrangianValue(sc_plain, s)));
-  EXPECT_LT((dynamics::systemInertia_body(sc, s0) - dynamics::systemInertia_body(sc_plain, s)).norm(), 1e-9);
+  EXPECT_LT(
+      (dynamics::systemInertia_body(sc, s0) - dynamics::systemInertia_body(sc_plain, s)).norm(),
+      1e-9);
 }
 
 // The generalized-force hook: a pitch torque tau on a rigid body at rest in its

@@ -32,7 +32,8 @@ constexpr double kZeroTol = 1e-12;  // out-of-plane coordinates stay zero to rou
 // vibration stay zero; pitch is excited (the thesis' Figure 6-6).
 TEST(DynamicsSymmetry, SfuOrientationADeploymentStaysInPlane) {
   model::SpacecraftDescription d = testing::sfu('A');
-  for (model::Appendage& a : d.appendages) a.length = model::Profile::constantRate(6, 10, 0, 4 * 60);
+  for (model::Appendage& a : d.appendages)
+    a.length = model::Profile::constantRate(6, 10, 0, 4 * 60);
   const model::Spacecraft sc(d);
   dynamics::IntegratorOptions opt;
   opt.rtol = 1e-9;
@@ -59,10 +60,12 @@ TEST(DynamicsSymmetry, PlanarSlewExcitesNoOutOfPlaneMotion) {
   a.mass_kg = 0.02;
   a.length_m = 3;
   a.hinge_body_m = {1, 0, 0};
-  a.nominal_orientation = testing::frameFromAxes(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
+  a.nominal_orientation =
+      testing::frameFromAxes(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
   a.modes_x = a.modes_y = 1;  // in-plane (x_i = +y0) and out-of-plane (y_i = +z0)
   const double n = 2 * M_PI / d.orbit.period_s, k1 = 1.87510407;
-  a.ei_x_nm2 = a.ei_y_nm2 = 60.0 * 60.0 * n * n * a.mass_kg * std::pow(a.length_m, 3) / std::pow(k1, 4);
+  a.ei_x_nm2 = a.ei_y_nm2 =
+      60.0 * 60.0 * n * n * a.mass_kg * std::pow(a.length_m, 3) / std::pow(k1, 4);
   a.length = model::Profile::constant(3);
   a.slew[1].mode = model::AxisMode::Prescribed;  // about y_i = z0
   a.slew[1].profile = model::Profile::sinusoidal(0, 30 * kDeg, 0, 10 * kDeg / n);
@@ -120,27 +123,32 @@ TEST(DynamicsKinematics, VelocityIsDerivativeOfParticlePosition) {
     Eigen::Vector3d r_i(0, 0, l_then * xi_then);
     for (int m = 0; m < sc.layout().appendages[0].modal_count; ++m) {
       const int j = tab.mode_names[m][1] - '0';
-      r_i[tab.mode_axis[m]] += modes::cantilever(j, xi_then).f * qq[sc.layout().appendages[0].modal_offset + m];
+      r_i[tab.mode_axis[m]] +=
+          modes::cantilever(j, xi_then).f * qq[sc.layout().appendages[0].modal_offset + m];
     }
     // Body-frame position hinge + C r_i, C from the slew angles at theta + dtheta.
     const auto mo = dynamics::appendageMotion(sc, 0, qq, qd, t_then, 1.0, model::Regime{});
-    const auto C = dynamics::toScalar<double>(a.nominal_orientation) *
-                   dynamics::transpose(dynamics::bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2]));
-    const auto pos_b = dynamics::toScalar<double>(a.hinge_body_m) + C * dynamics::V3<double>{r_i[0], r_i[1], r_i[2]};
+    const auto C =
+        dynamics::toScalar<double>(a.nominal_orientation) *
+        dynamics::transpose(dynamics::bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2]));
+    const auto pos_b = dynamics::toScalar<double>(a.hinge_body_m) +
+                       C * dynamics::V3<double>{r_i[0], r_i[1], r_i[2]};
     // Inertial position relative to o0, in orbital-frame components rotated to inertial.
     const auto A = smp.A;
-    const Eigen::Vector3d orb(dynamics::dot(A.col(0), pos_b), dynamics::dot(A.col(1), pos_b), dynamics::dot(A.col(2), pos_b));
+    const Eigen::Vector3d orb(dynamics::dot(A.col(0), pos_b), dynamics::dot(A.col(1), pos_b),
+                              dynamics::dot(A.col(2), pos_b));
     return Eigen::Vector3d(Eigen::AngleAxisd(theta + dtheta, Eigen::Vector3d::UnitZ()) * orb);
   };
   for (size_t p = 0; p < tab.xi.size(); p += 5) {
     const Eigen::Vector3d fd = (positionOfParticle(h, p) - positionOfParticle(-h, p)) / (2 * h);
     const auto& pt = base_points.points[first + p];
     // Analytic: body-frame velocity per rad of theta -> inertial components.
-    const Eigen::Vector3d orb(dynamics::dot(base.A.col(0), pt.vel), dynamics::dot(base.A.col(1), pt.vel),
+    const Eigen::Vector3d orb(dynamics::dot(base.A.col(0), pt.vel),
+                              dynamics::dot(base.A.col(1), pt.vel),
                               dynamics::dot(base.A.col(2), pt.vel));
     const Eigen::Vector3d analytic = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()) * orb;
-    EXPECT_LT((fd - analytic).norm(), 1e-7 * (1 + analytic.norm())) << "point " << p << "\nfd " << fd.transpose()
-                                                                    << "\nan " << analytic.transpose();
+    EXPECT_LT((fd - analytic).norm(), 1e-7 * (1 + analytic.norm()))
+        << "point " << p << "\nfd " << fd.transpose() << "\nan " << analytic.transpose();
   }
 }
 

@@ -8,7 +8,8 @@
 namespace dsdsa {
 namespace {
 
-void expectRejected(const model::SpacecraftDescription& d, const std::string& key, const std::string& range) {
+void expectRejected(const model::SpacecraftDescription& d, const std::string& key,
+                    const std::string& range) {
   try {
     const model::Spacecraft sc(d);
     ADD_FAILURE() << "accepted; expected an error naming " << key;
@@ -44,7 +45,8 @@ TEST(ModelValidate, TriangleInequalityOfPrincipalMoments) {
 TEST(ModelValidate, DeployedLengthBeyondFullLength) {
   auto d = testing::sfu('A');
   d.appendages[0].length = model::Profile::constantRate(1, 12, 0, 900);
-  expectRejected(d, "appendage[1].deployment", "beyond the full length (allowed <= length_m = 10 m)");
+  expectRejected(d, "appendage[1].deployment",
+                 "beyond the full length (allowed <= length_m = 10 m)");
   d.appendages[0].length = model::Profile::constant(0);
   expectRejected(d, "appendage[1].deployment", "must be > 0");
 }

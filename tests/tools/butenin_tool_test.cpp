@@ -1,8 +1,6 @@
 // dsdsa-butenin end to end: the built binary on the Chapter 5 data files, against
 // dsdsa-sim on the same files, and its refusals.
 #include <gtest/gtest.h>
-
-#include "tool_helpers.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -13,6 +11,7 @@
 #include <string>
 
 #include "io/table.hpp"
+#include "tool_helpers.hpp"
 
 namespace {
 

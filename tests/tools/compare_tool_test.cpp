@@ -1,7 +1,5 @@
 // dsdsa-compare end to end: the built binary on small files in a temp directory.
 #include <gtest/gtest.h>
-
-#include "tool_helpers.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -10,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "tool_helpers.hpp"
 
 namespace {
 

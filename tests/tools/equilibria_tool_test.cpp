@@ -1,7 +1,5 @@
 // dsdsa-equilibria end to end: the built binary on small spacecraft files (issue 5).
 #include <gtest/gtest.h>
-
-#include "tool_helpers.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -12,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "tool_helpers.hpp"
 
 namespace {
 
@@ -62,7 +62,8 @@ class EquilibriaTool : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
-           ("dsdsa-equilibria-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("dsdsa-equilibria-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     write("rigid.toml",
@@ -72,11 +73,13 @@ class EquilibriaTool : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name)) << text;
+  }
 
   Result run(const std::string& args, const std::string& stdin_name = "") const {
-    std::string cmd = std::string(DSDSA_BINARY_DIR "/dsdsa-equilibria ") + args + " >" + path("out") + " 2>" +
-                      path("err");
+    std::string cmd = std::string(DSDSA_BINARY_DIR "/dsdsa-equilibria ") + args + " >" +
+                      path("out") + " 2>" + path("err");
     if (!stdin_name.empty()) cmd += " <" + path(stdin_name);
     const int rc = std::system(cmd.c_str());
     Result r;
@@ -112,8 +115,10 @@ TEST_F(EquilibriaTool, RigidBodyTwentyFourEquilibriaFromStdin) {
       ++stable;
       // Lagrange: minor axis (x0) along the local vertical, major (z0) along the orbit normal.
       const std::string& o = row.at("orientation");
-      EXPECT_TRUE(o.find("x0=+X") != std::string::npos || o.find("x0=-X") != std::string::npos) << o;
-      EXPECT_TRUE(o.find("z0=+Z") != std::string::npos || o.find("z0=-Z") != std::string::npos) << o;
+      EXPECT_TRUE(o.find("x0=+X") != std::string::npos || o.find("x0=-X") != std::string::npos)
+          << o;
+      EXPECT_TRUE(o.find("z0=+Z") != std::string::npos || o.find("z0=-Z") != std::string::npos)
+          << o;
       EXPECT_EQ(row.at("linear_verdict"), "stable");
       EXPECT_EQ(row.at("unstable_coordinates"), "-");
       // pitch frequency sqrt(3 (J2 - J1) / J3) cycles per orbit among the frequencies
@@ -133,8 +138,9 @@ TEST_F(EquilibriaTool, RigidBodyTwentyFourEquilibriaFromStdin) {
 
 TEST_F(EquilibriaTool, BadInputExitsTwoWithNothingOnStdout) {
   for (const std::string& args :
-       {path("rigid.toml") + " --set orbit.eccentricity=0.1", path("rigid.toml") + " --set central_body.j9_kgm2=1.0",
-        path("missing.toml"), path("rigid.toml") + " --starts 0", path("rigid.toml") + " --at-minute -1",
+       {path("rigid.toml") + " --set orbit.eccentricity=0.1",
+        path("rigid.toml") + " --set central_body.j9_kgm2=1.0", path("missing.toml"),
+        path("rigid.toml") + " --starts 0", path("rigid.toml") + " --at-minute -1",
         path("rigid.toml") + " --chart central_body.j1_kgm2=1:2 central_body.j2_kgm2=1:2:2",
         path("rigid.toml") + " --bogus"}) {
     const Result r = run(args);
@@ -148,15 +154,17 @@ TEST_F(EquilibriaTool, BadInputExitsTwoWithNothingOnStdout) {
 // plates, K is positive definite exactly when J03 > J02 (tests/analysis/chapter4_test.cpp,
 // the Schur complement J3* - J2* - 2 Ip = J03 - J02; J2*, J3* > J1* hold on this grid).
 TEST_F(EquilibriaTool, ChartOfOrientationA) {
-  const Result r = run(kData + "ch4/orientation-a-stable.toml --chart central_body.j2_kgm2=560:640:3 "
-                               "central_body.j3_kgm2=580:660:3");
+  const Result r = run(kData +
+                       "ch4/orientation-a-stable.toml --chart central_body.j2_kgm2=560:640:3 "
+                       "central_body.j3_kgm2=580:660:3");
   ASSERT_EQ(r.status, 0) << r.err;
   const Rows t = parse(r.out);
   ASSERT_EQ(t.rows.size(), 9u);
   EXPECT_EQ(t.header[0], "central_body.j2_kgm2");
   int stable = 0;
   for (const auto& row : t.rows) {
-    const double j2 = std::stod(row.at("central_body.j2_kgm2")), j3 = std::stod(row.at("central_body.j3_kgm2"));
+    const double j2 = std::stod(row.at("central_body.j2_kgm2")),
+                 j3 = std::stod(row.at("central_body.j3_kgm2"));
     EXPECT_EQ(row.at("valid"), "1");
     EXPECT_EQ(row.at("found"), "1");
     EXPECT_EQ(row.at("k_stable"), j3 > j2 ? "1" : "0") << j2 << " " << j3;

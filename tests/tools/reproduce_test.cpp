@@ -2,10 +2,8 @@
 // spans) into a scratch directory: every figure a real PNG, index.html referencing each, every
 // run having gone to its end.
 #include <gtest/gtest.h>
-
-#include "tool_helpers.hpp"
-#include <unistd.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -13,6 +11,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "tool_helpers.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,12 +35,15 @@ const Quick& runQuick() {
   static Quick q = [] {
     Quick r;
     // ctest runs each test in its own process, possibly at once: one directory each.
-    r.dir = fs::path(::testing::TempDir()) / ("dsdsa-reproduce-quick-" + std::to_string(::getpid()));
+    r.dir =
+        fs::path(::testing::TempDir()) / ("dsdsa-reproduce-quick-" + std::to_string(::getpid()));
     fs::remove_all(r.dir);
     fs::create_directories(r.dir);
-    const std::string cmd = std::string("cd '") + DSDSA_SOURCE_DIR + "' && python3 scripts/reproduce.py --set quick --build '" +
-                            DSDSA_BINARY_DIR + "' --out '" + (r.dir / "out").string() + "' --figures '" +
-                            (r.dir / "figures").string() + "' --jobs 2 2>'" + (r.dir / "stderr").string() + "'";
+    const std::string cmd = std::string("cd '") + DSDSA_SOURCE_DIR +
+                            "' && python3 scripts/reproduce.py --set quick --build '" +
+                            DSDSA_BINARY_DIR + "' --out '" + (r.dir / "out").string() +
+                            "' --figures '" + (r.dir / "figures").string() + "' --jobs 2 2>'" +
+                            (r.dir / "stderr").string() + "'";
     const int s = std::system(cmd.c_str());
     r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
     return r;
@@ -48,7 +51,8 @@ const Quick& runQuick() {
   return q;
 }
 
-const std::vector<std::string> kQuickFigures = {"ch4/fig4-02.png", "ch5/fig5-02.png", "ch6/fig6-26.png"};
+const std::vector<std::string> kQuickFigures = {"ch4/fig4-02.png", "ch5/fig5-02.png",
+                                                "ch6/fig6-26.png"};
 
 }  // namespace
 
@@ -71,10 +75,13 @@ TEST(Reproduce, IndexReferencesEveryFigureAndRunsWentToTheEnd) {
   const auto& q = runQuick();
   const std::string index = slurp(q.dir / "figures" / "index.html");
   ASSERT_FALSE(index.empty());
-  for (const auto& f : kQuickFigures) EXPECT_NE(index.find("src='" + f + "'"), std::string::npos) << f;
+  for (const auto& f : kQuickFigures)
+    EXPECT_NE(index.find("src='" + f + "'"), std::string::npos) << f;
   // one "ran to theta" per quick figure; no failure, divergence or budget overrun
   std::size_t n = 0;
-  for (auto k = index.find("ran to theta"); k != std::string::npos; k = index.find("ran to theta", k + 1)) ++n;
+  for (auto k = index.find("ran to theta"); k != std::string::npos;
+       k = index.find("ran to theta", k + 1))
+    ++n;
   EXPECT_EQ(n, kQuickFigures.size());
   EXPECT_EQ(index.find("not finished within"), std::string::npos);
   EXPECT_EQ(index.find("failed, exit"), std::string::npos);
