@@ -23,7 +23,10 @@ find_package(GTest REQUIRED)
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
 set(DSDSA_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-restrict)
 if(DSDSA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12's -Wmaybe-uninitialized misfires on std::regex / std::function internals under
+  # the sanitizers' instrumentation; it is kept in the normal build.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
