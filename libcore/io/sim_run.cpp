@@ -10,7 +10,6 @@ namespace dsdsa::io {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr long kMaxRows = 10'000'000;
-constexpr double kSnapRad = 1e-12;  // ~1e4 ulps of 1 rad; printed theta_deg has 12 digits
 }  // namespace
 
 dynamics::Method parseMethod(const std::string& name) {
@@ -56,14 +55,9 @@ SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
                    const std::function<void(double fraction)>& progress) {
   const model::Spacecraft sc(f.description);
   const dynamics::State s0 = initialState(sc, f);
-  std::vector<double> thetas = sampleAnomalies(s0.theta, run);
   // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
-  // = 48 deg) is put exactly on it: dynamics::integrate segfaults when a sample lies 1 ulp
-  // after a break point (a segment whose first two times are 1 ulp apart; reported). The
-  // shift is < 1e-12 rad, far below the printed digits.
-  for (double b : dynamics::breakPointAnomalies(sc))
-    for (double& th : thetas)
-      if (std::abs(th - b) < kSnapRad) th = b;
+  // = 48 deg) is handled by dynamics::integrate, which puts it on the break point.
+  const std::vector<double> thetas = sampleAnomalies(s0.theta, run);
   dynamics::IntegratorOptions opt;
   opt.rtol = run.rtol;
   opt.atol = run.atol;
