@@ -1,5 +1,6 @@
 // Right-hand-side evaluations (M and f by AD, then q'' = M^-1 f) per second for the SFU
-// (5 DOF), the Shuttle beam (7 DOF) and a synthetic 10-appendage spacecraft (~40 DOF).
+// (5 DOF), the Shuttle beam (7 DOF) and a synthetic 10-appendage spacecraft (~40 DOF);
+// the point-by-point reference route for the ratio.
 #include <benchmark/benchmark.h>
 
 #include "../tests/dynamics/fixtures.hpp"
@@ -42,7 +43,19 @@ void runRhs(benchmark::State& state, const model::SpacecraftDescription& d) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+/// The same spacecraft through the point-by-point reference route (M and f only).
+void runPointwise(benchmark::State& state, const model::SpacecraftDescription& d) {
+  const model::Spacecraft sc(d);
+  const dynamics::State s = someState(sc);
+  for (auto _ : state) benchmark::DoNotOptimize(dynamics::equationsOfMotionPointwise(sc, s));
+  state.counters["dof"] = sc.dof();
+}
+
 void BM_RhsSfu(benchmark::State& st) { runRhs(st, testing::sfu('B')); }
+void BM_PointwiseSfu(benchmark::State& st) { runPointwise(st, testing::sfu('B')); }
+void BM_PointwiseShuttle(benchmark::State& st) {
+  runPointwise(st, testing::shuttle(30 * testing::kDeg));
+}
 void BM_RhsShuttle(benchmark::State& st) { runRhs(st, testing::shuttle(30 * testing::kDeg)); }
 void BM_RhsSynthetic(benchmark::State& st) {
   runRhs(st, synthetic(static_cast<int>(st.range(0)), static_cast<int>(st.range(1))));
@@ -50,6 +63,8 @@ void BM_RhsSynthetic(benchmark::State& st) {
 
 BENCHMARK(BM_RhsSfu)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RhsShuttle)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PointwiseSfu)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PointwiseShuttle)->Unit(benchmark::kMicrosecond);
 // Growth with appendages (1 mode each way) and with modes (one appendage).
 BENCHMARK(BM_RhsSynthetic)
     ->Args({1, 1})

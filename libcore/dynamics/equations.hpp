@@ -26,6 +26,11 @@ struct Equations {
 /// EvaluationError at the Bryant singularity.
 Equations equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime = {});
 
+/// The same, point by point over the material (kinematics.hpp) rather than from the
+/// appendage moments (assembled.hpp): the reference route, slower, for tests and benchmarks.
+Equations equationsOfMotionPointwise(const model::Spacecraft& sc, const State& s,
+                                     model::Regime regime = {});
+
 /// q'' = M^-1 f.
 Eigen::VectorXd accelerations(const model::Spacecraft& sc, const State& s,
                               model::Regime regime = {});

@@ -97,43 +97,93 @@ AppendageMotion<S> appendageMotion(const model::Spacecraft& sc, size_t i, const 
 /// non-finite coordinate, so that no NaN leaves the equations.
 void checkRegular(double roll_rad, const double* q, const double* qd, int n);
 
-/// The kinematics of every material point at (q, q', theta) (MODEL.md section 3).
-/// `visit.frame(sample)` is called once A and omega are known, then
-/// `visit.point(mass, pos, vel)` for every material point (stowed and deployed).
-template <class S, class Visitor>
-SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& q,
-                             const std::vector<S>& qd, const S& theta, model::Regime regime,
-                             Visitor& visit) {
-  using std::cos;
+/// The central body at (q, q', theta): A, omega, nu and the time (strain energy 0).
+template <class S>
+SystemSample<S> sampleFrame(const model::Spacecraft& sc, const std::vector<S>& q,
+                            const std::vector<S>& qd, const S& theta) {
   const model::Orbit& o = sc.orbit();
   SystemSample<S> out;
   out.nu = orbitalRateRatio(o.eccentricity, theta);
   out.time_s = runTime(sc, theta);
-  const S dt_dtheta = 1.0 / (sc.meanMotion() * out.nu);
-
   // Central body: A = A_s A_B(yaw, roll, pitch); omega = omega_rel + orbital rate along Z.
   const M3<S> As = toScalar<S>(sc.body().reference_orientation);
   out.A = As * bryantMatrix(q[0], q[1], q[2]);
   out.omega = As * bryantRate(q[1], q[2], qd[0], qd[1], qd[2]) + out.A.col(2);
+  return out;
+}
+
+/// One appendage's frame at (q, q', theta): its motion (slew angles, length), the
+/// rotation C from appendage to body components (r_B = hinge + C r_i, C = C_i0 S(alpha)^T)
+/// and its angular velocity relative to the body, in appendage components.
+template <class S>
+struct AppendageFrame {
+  AppendageMotion<S> motion;
+  M3<S> C;
+  V3<S> w_rel;
+  V3<S> hinge;
+};
+
+template <class S>
+AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                                 const std::vector<S>& qd, const SystemSample<S>& frame,
+                                 model::Regime regime) {
+  const model::Appendage& a = sc.appendages()[i];
+  const S dt_dtheta = 1.0 / (sc.meanMotion() * frame.nu);
+  AppendageFrame<S> f;
+  f.motion = appendageMotion(sc, i, q, qd, frame.time_s, dt_dtheta, regime);
+  const AppendageMotion<S>& mo = f.motion;
+  f.C = toScalar<S>(a.nominal_orientation) *
+        transpose(bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2]));
+  f.w_rel =
+      bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1], mo.alpha_rate[2]);
+  f.hinge = toScalar<S>(a.hinge_body_m);
+  return f;
+}
+
+/// Strain energy of appendage i at deployed length l:
+/// V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u (MODEL.md section 2).
+template <class S>
+S strainEnergy(const model::Spacecraft& sc, size_t i, const std::vector<S>& q, const S& length) {
+  const model::AppendageTables& tab = sc.tables(i);
+  const model::AppendageCoordinates& coords = sc.layout().appendages[i];
+  const int nm = coords.modal_count;
+  const int off = coords.modal_offset;
+  const S inv_l = 1.0 / length;
+  const S c3 = inv_l * inv_l * inv_l;
+  S energy(0.0);
+  for (int m = 0; m < nm; ++m)
+    for (int k = 0; k < nm; ++k) {
+      const double k3 = tab.K_l3(m, k), k1 = tab.K_l1(m, k), km1 = tab.K_lm1(m, k);
+      if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
+      const S stiff = k3 * c3 + k1 * inv_l + km1 * length;
+      energy += 0.5 * stiff * (q[off + m] * q[off + k]);
+    }
+  return energy;
+}
+
+/// The kinematics of every material point at (q, q', theta) (MODEL.md section 3).
+/// `visit.frame(sample)` is called once A and omega are known, then
+/// `visit.point(mass, pos, vel)` for every material point (stowed and deployed).
+/// This is the reference route; the equations of motion use the assembled moments of
+/// assembled.hpp, which must agree with it to round-off.
+template <class S, class Visitor>
+SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& q,
+                             const std::vector<S>& qd, const S& theta, model::Regime regime,
+                             Visitor& visit) {
+  SystemSample<S> out = sampleFrame(sc, q, qd, theta);
   visit.frame(out);
 
   for (size_t i = 0; i < sc.appendages().size(); ++i) {
     const model::Appendage& a = sc.appendages()[i];
     const model::AppendageTables& tab = sc.tables(i);
     const model::AppendageCoordinates& coords = sc.layout().appendages[i];
-    const AppendageMotion<S> mo = appendageMotion(sc, i, q, qd, out.time_s, dt_dtheta, regime);
-
-    // Slewed appendage frame: r_B = C r_i, C = C_i0 S(alpha)^T; its angular velocity
-    // relative to the body, in appendage components.
-    const M3<S> C = toScalar<S>(a.nominal_orientation) *
-                    transpose(bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2]));
-    const V3<S> w_rel =
-        bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1], mo.alpha_rate[2]);
-    const V3<S> hinge = toScalar<S>(a.hinge_body_m);
+    const AppendageFrame<S> af = appendageFrame(sc, i, q, qd, out, regime);
+    const AppendageMotion<S>& mo = af.motion;
+    const M3<S>& C = af.C;
 
     auto addPoint = [&](const S& mass, const V3<S>& r, const V3<S>& r_rate) {
-      const V3<S> pos = hinge + C * r;
-      const V3<S> vel = cross(out.omega, pos) + C * (cross(w_rel, r) + r_rate);
+      const V3<S> pos = af.hinge + C * r;
+      const V3<S> vel = cross(out.omega, pos) + C * (cross(af.w_rel, r) + r_rate);
       visit.point(mass, pos, vel);
     };
 
@@ -171,22 +221,13 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
     if (Iy_dep > 0.0 || Iy_st > 0.0) {
       const S half_moment = 0.5 * (deployed_mass * Iy_dep + stowed_mass * Iy_st);
       const V3<S> b = C.col(1);
-      const V3<S> a_rate = cross(out.omega + C * w_rel, b);
+      const V3<S> a_rate = cross(out.omega + C * af.w_rel, b);
       const V3<S> nb{-b.x, -b.y, -b.z}, na{-a_rate.x, -a_rate.y, -a_rate.z};
       visit.point(half_moment, b, a_rate);
       visit.point(half_moment, nb, na);
     }
 
-    // Strain energy V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u (MODEL.md section 2).
-    const S inv_l = 1.0 / mo.length;
-    const S c3 = inv_l * inv_l * inv_l;
-    for (int m = 0; m < nm; ++m)
-      for (int k = 0; k < nm; ++k) {
-        const double k3 = tab.K_l3(m, k), k1 = tab.K_l1(m, k), km1 = tab.K_lm1(m, k);
-        if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
-        const S stiff = k3 * c3 + k1 * inv_l + km1 * mo.length;
-        out.strain_energy += 0.5 * stiff * (q[off + m] * q[off + k]);
-      }
+    out.strain_energy += strainEnergy(sc, i, q, mo.length);
   }
   return out;
 }

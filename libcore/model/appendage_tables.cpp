@@ -162,6 +162,24 @@ AppendageTables buildAppendageTables(const Appendage& a) {
     const ModeSpec& s = specs[m];
     t.tip_shape(m) = s.k < 0 ? modes::cantilever(s.j, 1.0).f : modes::plate(s.j, s.k, 1.0, 0.5).w;
   }
+
+  // Moments of the material (AppendageTables::gram).
+  Eigen::MatrixXd basis(n_points, 3 + 2 * n_modes);
+  for (int q = 0; q < n_points; ++q) {
+    basis(q, kBasisOne) = 1.0;
+    basis(q, kBasisXi) = t.xi[q];
+    basis(q, kBasisY) = t.y_m[q];
+    for (int m = 0; m < n_modes; ++m) {
+      basis(q, basisShape(m)) = t.shape(q, m);
+      basis(q, basisStretch(n_modes, m)) = t.shape_xi(q, m) * (1.0 - t.xi[q]);
+    }
+  }
+  const Eigen::Map<const Eigen::VectorXd> w(t.mass_frac.data(), n_points);
+  t.gram = basis.transpose() * w.asDiagonal() * basis;
+  for (size_t s = 0; s < t.stowed_y_m.size(); ++s) {
+    t.stowed_y_mean_m += t.stowed_frac[s] * t.stowed_y_m[s];
+    t.stowed_y2_mean_m2 += t.stowed_frac[s] * t.stowed_y_m[s] * t.stowed_y_m[s];
+  }
   return t;
 }
 

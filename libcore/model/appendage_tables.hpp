@@ -34,7 +34,20 @@ struct AppendageTables {
   Eigen::MatrixXd K_l3, K_l1, K_lm1;
   /// Tip value of each mode shape at (xi = 1, y = 0), for tip deflections.
   Eigen::VectorXd tip_shape;
+
+  // The deployed material as moments (for the assembled equations of motion): with the
+  // basis f_0 = 1, f_1 = xi, f_2 = y, f_{3+m} = shape_m, f_{3+nm+m} = shape_xi_m (1 - xi)
+  // over the quadrature points, gram(a, b) = sum_p mass_frac[p] f_a f_b. Every position
+  // and rate component of a deployed point is a combination of the basis.
+  Eigen::MatrixXd gram;
+  double stowed_y_mean_m = 0.0;    ///< sum stowed_frac y
+  double stowed_y2_mean_m2 = 0.0;  ///< sum stowed_frac y^2
 };
+
+/// Basis indices of gram (see AppendageTables::gram).
+inline constexpr int kBasisOne = 0, kBasisXi = 1, kBasisY = 2;
+inline int basisShape(int m) { return 3 + m; }
+inline int basisStretch(int n_modes, int m) { return 3 + n_modes + m; }
 
 AppendageTables buildAppendageTables(const Appendage& a);
 

@@ -1,0 +1,160 @@
+#pragma once
+// The energy sums of energy.hpp assembled from per-appendage moments instead of point by
+// point (MODEL.md section 3). In appendage components a deployed point has position
+// r = [defl_x, y + defl_y, l xi] and rate r' = [defl_x', defl_y', l'], each component a
+// combination of the basis of AppendageTables::gram with coefficients that depend on
+// (q, q', theta) but not on the point. Its inertial velocity relative to o0 is
+// C (v0 + Omega x r + r'), with v0 = C^T (omega x hinge) and Omega = C^T omega + w_rel,
+// so every sum over the material needs only the moments
+//   m = sum m_p, S1 = sum m_p r, S2 = sum m_p r r^T, P1 = sum m_p r', X = sum m_p r x r',
+//   K = sum m_p |r'|^2,
+// which are Gram forms of the coefficients. The cost no longer grows with the number of
+// quadrature points. kinematics.hpp's point route is the reference it must agree with.
+#include <vector>
+
+#include "dynamics/energy.hpp"
+
+namespace dsdsa::dynamics {
+
+/// One term of a combination of the basis functions of AppendageTables::gram.
+template <class S>
+struct BasisTerm {
+  int basis;
+  S coeff;
+};
+
+template <class S>
+using Combination = std::vector<BasisTerm<S>>;
+
+/// sum_a sum_b x_a gram(a, b) y_b.
+template <class S>
+S gramForm(const Eigen::MatrixXd& gram, const Combination<S>& x, const Combination<S>& y) {
+  S sum(0.0);
+  for (const BasisTerm<S>& xa : x) {
+    S row(0.0);
+    for (const BasisTerm<S>& yb : y) row += gram(xa.basis, yb.basis) * yb.coeff;
+    sum += xa.coeff * row;
+  }
+  return sum;
+}
+
+/// sum_a gram(0, a) x_a: the mass-weighted mean of a combination.
+template <class S>
+S gramMean(const Eigen::MatrixXd& gram, const Combination<S>& x) {
+  S sum(0.0);
+  for (const BasisTerm<S>& xa : x) sum += gram(model::kBasisOne, xa.basis) * xa.coeff;
+  return sum;
+}
+
+/// One appendage at (q, q', theta), in appendage components: its frame, the coefficients
+/// of the deployed points' position and rate, and the moments of all its material
+/// (deployed, stowed and the second moment across a rigid plate's width).
+template <class S>
+struct AppendageMoments {
+  const Eigen::MatrixXd* gram = nullptr;  ///< the appendage's AppendageTables::gram
+  AppendageFrame<S> frame;
+  V3<S> v0, Omega;
+  S deployed_mass{0.0}, mass{0.0};
+  Combination<S> r[3], rate[3];
+  V3<S> S1, P1, X;
+  M3<S> S2;
+  S K{0.0};
+};
+
+template <class S>
+AppendageMoments<S> appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                                     const std::vector<S>& qd, const SystemSample<S>& body,
+                                     model::Regime regime) {
+  const model::Appendage& a = sc.appendages()[i];
+  const model::AppendageTables& tab = sc.tables(i);
+  const model::AppendageCoordinates& coords = sc.layout().appendages[i];
+  const Eigen::MatrixXd& G = tab.gram;
+  AppendageMoments<S> am;
+  am.gram = &G;
+  am.frame = appendageFrame(sc, i, q, qd, body, regime);
+  const AppendageFrame<S>& f = am.frame;
+  const M3<S> Ct = transpose(f.C);
+  am.v0 = Ct * cross(body.omega, f.hinge);
+  am.Omega = Ct * body.omega + f.w_rel;
+
+  // Coefficients of the deployed points (kinematics.hpp's sampleSystem, point by point).
+  const int nm = coords.modal_count;
+  const int off = coords.modal_offset;
+  const S stretch = f.motion.length_rate / f.motion.length;
+  am.r[1].push_back({model::kBasisY, S(1.0)});
+  am.r[2].push_back({model::kBasisXi, f.motion.length});
+  am.rate[2].push_back({model::kBasisOne, f.motion.length_rate});
+  for (int m = 0; m < nm; ++m) {
+    const int ax = tab.mode_axis[m];
+    am.r[ax].push_back({model::basisShape(m), q[off + m]});
+    am.rate[ax].push_back({model::basisShape(m), qd[off + m]});
+    am.rate[ax].push_back({model::basisStretch(nm, m), stretch * q[off + m]});
+  }
+
+  const S deployed = S(a.mass_kg / a.length_m) * f.motion.length;
+  const S stowed = a.mass_kg - deployed;
+  am.deployed_mass = deployed;
+  am.mass = S(a.mass_kg);
+  for (int c = 0; c < 3; ++c) {
+    am.S1[c] = deployed * gramMean(G, am.r[c]);
+    am.P1[c] = deployed * gramMean(G, am.rate[c]);
+    for (int d = c; d < 3; ++d) am.S2(c, d) = deployed * gramForm(G, am.r[c], am.r[d]);
+    am.K += deployed * gramForm(G, am.rate[c], am.rate[c]);
+  }
+  for (int c = 0; c < 3; ++c) {
+    const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+    am.X[c] = deployed * (gramForm(G, am.r[c1], am.rate[c2]) - gramForm(G, am.r[c2], am.rate[c1]));
+  }
+  // Stowed material at (0, y_s, 0), at rest in the appendage frame; a rigid plate's spread
+  // across the width as the second moment I_y along y (no first moment, no mass).
+  am.S1.y += stowed * tab.stowed_y_mean_m;
+  am.S2(1, 1) += stowed * tab.stowed_y2_mean_m2 + deployed * tab.width_moment_deployed_m2 +
+                 stowed * tab.width_moment_stowed_m2;
+  for (int c = 0; c < 3; ++c)
+    for (int d = 0; d < c; ++d) am.S2(c, d) = am.S2(d, c);
+  return am;
+}
+
+/// Adds one appendage's moments to the energy sums (body components):
+///   sum m |w|^2 = m |v0|^2 + Omega^T (tr S2 - S2) Omega + K + 2 v0.(Omega x S1 + P1) + 2 Omega.X,
+///   sum m w = C (m v0 + Omega x S1 + P1),  sum m pos = m h + C S1,
+///   sum m (|pos|^2 - 3 (e.pos)^2) with pos = h + C r.
+template <class S>
+void addAppendage(EnergySums<S>& sums, const AppendageMoments<S>& am) {
+  const M3<S>& C = am.frame.C;
+  const V3<S>& h = am.frame.hinge;
+  const M3<S>& S2 = am.S2;
+  const V3<S>& W = am.Omega;
+  const S trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
+  const V3<S> S2W = S2 * W;
+  const V3<S> WxS1 = cross(W, am.S1);
+  sums.kinetic += am.mass * dot(am.v0, am.v0) + (trS2 * dot(W, W) - dot(W, S2W)) + am.K +
+                  2.0 * (dot(am.v0, WxS1 + am.P1) + dot(W, am.X));
+  sums.m_vel += C * (am.mass * am.v0 + WxS1 + am.P1);
+  sums.m_pos += am.mass * h + C * am.S1;
+  const V3<S> ea = transpose(C) * sums.e_R;
+  const S eh = dot(sums.e_R, h);
+  const S r2 = am.mass * dot(h, h) + 2.0 * dot(transpose(C) * h, am.S1) + trS2;
+  const S er2 = am.mass * (eh * eh) + 2.0 * eh * dot(ea, am.S1) + dot(ea, S2 * ea);
+  sums.gravity += r2 - 3.0 * er2;
+}
+
+/// The spacecraft at (q, q', theta) by moments: the sample and the energy sums, as
+/// sampleSystem with EnergySums gives them point by point. `visit(moments)` sees each
+/// appendage's moments (the equations of motion take the mass matrix from them).
+template <class S, class Visitor>
+SystemSample<S> assembleSystem(const model::Spacecraft& sc, const std::vector<S>& q,
+                               const std::vector<S>& qd, const S& theta, model::Regime regime,
+                               EnergySums<S>& sums, Visitor&& visit) {
+  SystemSample<S> out = sampleFrame(sc, q, qd, theta);
+  sums.frame(out);
+  for (size_t i = 0; i < sc.appendages().size(); ++i) {
+    const AppendageMoments<S> am = appendageMoments(sc, i, q, qd, out, regime);
+    addAppendage(sums, am);
+    visit(am);
+    out.strain_energy += strainEnergy(sc, i, q, am.frame.motion.length);
+  }
+  return out;
+}
+
+}  // namespace dsdsa::dynamics
