@@ -38,6 +38,10 @@ add_library(dsdsa_core STATIC ${DSDSA_CORE_SOURCES})
 target_include_directories(dsdsa_core PUBLIC ${CMAKE_SOURCE_DIR}/libcore ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(dsdsa_core PRIVATE ${DSDSA_WARNINGS})
 target_link_libraries(dsdsa_core PUBLIC Eigen3::Eigen Boost::headers NLopt::nlopt tomlplusplus::tomlplusplus)
+# Boost 1.74's uBLAS (Odeint's Rosenbrock stepper) calls std::allocator::construct, removed
+# in C++20: that one translation unit, with a uBLAS-free interface, is C++17.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/libcore/dynamics/stiff_stepper.cpp
+                            PROPERTIES COMPILE_OPTIONS "-std=c++17")
 
 # Tools: tools/<name>.cpp -> executable <name>.
 file(GLOB DSDSA_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.cpp)

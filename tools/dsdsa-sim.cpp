@@ -75,8 +75,10 @@ int run(int argc, char** argv) {
   auto* o_step = app.add_option("--step", step, "output spacing in true anomaly [deg]");
   auto* o_rtol = app.add_option("--rtol", rtol, "relative tolerance of the integrator");
   auto* o_atol = app.add_option("--atol", atol, "absolute tolerance of the integrator");
-  auto* o_meth = app.add_option("--method", method, "dopri5 (dense output) or rkf78")
-                     ->check(CLI::IsMember({"dopri5", "rkf78"}));
+  auto* o_meth =
+      app.add_option("--method", method,
+                     "dopri5 (dense output), rkf78, or rosenbrock4 (stiff: short appendages)")
+          ->check(CLI::IsMember({"dopri5", "rkf78", "rosenbrock4"}));
   auto* o_lim = app.add_option("--angle-limit", angle_limit,
                                "stop when |yaw|, |roll| or |pitch| exceeds DEG (0: no limit)");
   app.add_option("--set", sets, "override a file key before interpretation: key.path=TOML value")

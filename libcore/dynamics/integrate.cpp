@@ -7,6 +7,7 @@
 
 #include "dsdsa_error.hpp"
 #include "dynamics/orbit_time.hpp"
+#include "dynamics/stiff_stepper.hpp"
 
 namespace dsdsa::dynamics {
 namespace {
@@ -71,6 +72,35 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
       dxdt[n + i] = qdd[i];
     }
   };
+  // The stiff stepper integrates the autonomous system of y = (q, q', theta), theta' = 1
+  // (Odeint's Rosenbrock 4 loses its order on a non-autonomous system: measured 5e-8 rad
+  // after 0.4 rad in an elliptic orbit at rtol 1e-9). Its Jacobian: central differences of
+  // q'' with steps 6e-6 max(|y_j|, 1), about eps^(1/3) (counted as evaluations).
+  auto stiff_rhs = [&](const Vec& y, Vec& dydt, double) {
+    const Vec x(y.begin(), y.end() - 1);
+    Vec dx;
+    rhs(x, dx, y.back());
+    dydt.assign(dx.begin(), dx.end());
+    dydt.push_back(1.0);
+  };
+  auto stiff_jacobian = [&](const Vec& y, Vec& J, double, Vec& dfdt) {
+    const int m = 2 * n + 1;  // J is m x m, row-major
+    const State s = toState(y, y.back(), n);
+    std::fill(J.begin(), J.end(), 0.0);
+    std::fill(dfdt.begin(), dfdt.end(), 0.0);
+    for (int i = 0; i < n; ++i) J[i * m + n + i] = 1.0;
+    for (int j = 0; j < m; ++j) {
+      auto shifted = [&](double by) {
+        State p = s;
+        (j == m - 1 ? p.theta : (j < n ? p.q[j] : p.qd[j - n])) += by;
+        return accelerations(sc, p, regime);
+      };
+      const double h = 6e-6 * std::max(std::abs(y[j]), 1.0);
+      const Eigen::VectorXd d = (shifted(h) - shifted(-h)) / (2.0 * h);
+      for (int i = 0; i < n; ++i) J[(n + i) * m + j] = d[i];
+    }
+    res.rhs_evaluations += 2 * m;
+  };
   auto observe = [&](const Vec& x, double theta) {
     State s = toState(x, theta, n);
     res.samples.push_back(s);
@@ -132,10 +162,17 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
         auto stepper =
             odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
         odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
-      } else {
+      } else if (opt.method == Method::Rkf78) {
         auto stepper =
             odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
         odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
+      } else {
+        Vec y = x;
+        y.push_back(a);
+        integrateStiff(
+            {stiff_rhs, stiff_jacobian}, y, times, dt0, opt.atol, opt.rtol,
+            [&](const Vec& ys, double th) { seg_observer(Vec(ys.begin(), ys.end() - 1), th); });
+        x.assign(y.begin(), y.end() - 1);
       }
       if (j + 2 < bounds.size()) {  // crossing a break point
         const model::Regime next = model::Regime::of(runTime_s(sc, 0.5 * (b + bounds[j + 2])));

@@ -11,7 +11,13 @@
 
 namespace dsdsa::dynamics {
 
-enum class Method { Dopri5, Rkf78 };
+/// Dopri5 (dense output) and Rkf78 are explicit. Rosenbrock4 (dense output) is the
+/// L-stable linearly implicit method for stiff runs (short appendages: modal frequencies
+/// 1e5 times the orbital rate); it needs the Jacobian, taken by central differences
+/// (4 dof + 2 evaluations a step) of the autonomous system with theta as a state. Vibration it does
+/// not resolve within the tolerances is damped, not followed: the Jacobi integral of such a run
+/// measures what that costs.
+enum class Method { Dopri5, Rkf78, Rosenbrock4 };
 
 struct IntegratorOptions {
   double rtol = 1e-10;

@@ -15,7 +15,8 @@ constexpr long kMaxRows = 10'000'000;
 dynamics::Method parseMethod(const std::string& name) {
   if (name == "dopri5") return dynamics::Method::Dopri5;
   if (name == "rkf78") return dynamics::Method::Rkf78;
-  throw InputError("method \"" + name + "\" is not one of \"dopri5\", \"rkf78\"");
+  if (name == "rosenbrock4") return dynamics::Method::Rosenbrock4;
+  throw InputError("method \"" + name + "\" is not one of \"dopri5\", \"rkf78\", \"rosenbrock4\"");
 }
 
 std::vector<std::string> simColumns(const model::Spacecraft& sc) {

@@ -363,7 +363,7 @@ RunSettings readRun(const Section& s) {
   r.step_deg = s.number("step_deg", r.step_deg);
   r.rtol = s.number("rtol", r.rtol);
   r.atol = s.number("atol", r.atol);
-  r.method = s.choice("method", {"dopri5", "rkf78"}, r.method);
+  r.method = s.choice("method", {"dopri5", "rkf78", "rosenbrock4"}, r.method);
   r.angle_limit_deg = s.number("angle_limit_deg", r.angle_limit_deg);
   if (!(r.theta_end_deg > 0) || !std::isfinite(r.theta_end_deg))
     s.fail(s.has("orbits") ? "orbits" : "theta_end_deg",

@@ -18,7 +18,7 @@ struct RunSettings {
   double step_deg = 1.0;         ///< output sample spacing
   double rtol = 1e-10;
   double atol = 1e-12;
-  std::string method = "dopri5";  ///< dopri5 | rkf78
+  std::string method = "dopri5";  ///< dopri5 | rkf78 | rosenbrock4
   double angle_limit_deg = 0.0;   ///< stop when a libration angle exceeds this (0: none)
 };
 
