@@ -10,7 +10,7 @@ sub-commands `run KEY`, `plot ID` and `index` are what the fragment's rules call
 
 A run that stops (exit 3: divergence, angle limit) keeps its rows up to the stop; they are plotted
 and the index says where it stopped. A run that exceeds its wall-clock budget (REPRODUCE_BUDGET
-seconds, default 240, quick 60) is killed and the figure reported as not made. Neither stops the
+seconds, default 600, quick 60) is killed and the figure reported as not made. Neither stops the
 other runs. Progress goes to stderr. Standard library only.
 """
 import argparse
@@ -40,28 +40,15 @@ QUICK = {
     "fig6-26": ["--theta-end", "180", "--rtol", CH6_RTOL, "--atol", CH6_ATOL],
 }
 
-# Runs too slow for the full set's ~10 minutes: the span is shortened (the page says so) unless
-# REPRODUCE_FULL_SPANS=1. Measured on 2 shared cores, rtol 1e-7: the paddles at 1 m vibrate at
-# ~1e5 rad/rad, so an explicit step is stability-limited and a looser rtol does not help.
-SHORT_SPANS = {
-    # deployment from 1 m with the roll disturbance exciting the paddles: ~5 s per deg at the start
-    "ch6/sfu/fig6-08a": 10, "ch6/sfu/fig6-08b": 10, "ch6/sfu/fig6-08c": 10,
-    # Orientation B deployment (paddle vibration excited): ~16 s per deg at the start
-    "ch6/sfu/fig6-09a": 3, "ch6/sfu/fig6-09b": 3,
-    # B with initial roll: more than 60 s for 3 deg
-    "ch6/sfu/fig6-10": 1,
-    # retrieval: cheap at 10 m, stiff as the paddles shorten (1 m at 60 deg)
-    "ch6/sfu/fig6-11": 20, "ch6/sfu/fig6-12b": 40,
-    # slews of the deployed paddles (360 deg files): 30-40 % of the span in 60 s
-    "ch6/sfu/fig6-15": 120, "ch6/sfu/fig6-16": 120, "ch6/sfu/fig6-17": 120, "ch6/sfu/fig6-18": 120,
-    "ch6/sfu/fig6-19a": 120, "ch6/sfu/fig6-19b": 120, "ch6/sfu/fig6-20a": 120, "ch6/sfu/fig6-20b": 120,
-    # deployment with slew: 15 min ones made no 10 % step (36 deg) in 60 s; 2.5 min ones 20-30 %
-    "ch6/sfu/fig6-21a": 30, "ch6/sfu/fig6-22a": 30, "ch6/sfu/fig6-23a": 20, "ch6/sfu/fig6-24a": 20,
-    "ch6/sfu/fig6-25": 20,
-    "ch6/sfu/fig6-21b": 90, "ch6/sfu/fig6-22b": 60, "ch6/sfu/fig6-23b": 60, "ch6/sfu/fig6-24b": 60,
-    # array with a tip deflection over two orbits: 10 % of 720 deg in 20 s
-    "ch6/array/fig6-37b": 360,
-}
+# Runs too slow for the full set's ~10 minutes would get a shortened span here (flagged on their
+# pages; REPRODUCE_FULL_SPANS=1 runs them whole). None needs it now (measured on 2 shared cores,
+# rtol 1e-7): every Chapter 6 file runs whole in 4 to 40 s, but for the two retrievals below.
+SHORT_SPANS = {}
+
+# Started first, so that make -j does not leave them for the end: after a retrieval the paddles
+# stay at 1 m, where their first mode is ~1e5 rad/rad and its micron-level vibration (2e-6 m at
+# the tip) is followed cycle by cycle: ~220 s each.
+SLOW_FIRST = ["ch6/sfu/fig6-11", "ch6/sfu/fig6-12b"]
 
 # Stability charts (Chapter 4) from dsdsa-equilibria --chart, when the tool is built.
 CHARTS = [
@@ -187,7 +174,7 @@ class Ctx:
         self.build = os.path.abspath(a.build)
         self.out = os.path.abspath(a.out)
         self.figures = os.path.abspath(a.figures)
-        self.budget = float(os.environ.get("REPRODUCE_BUDGET", "60" if a.set == "quick" else "240"))
+        self.budget = float(os.environ.get("REPRODUCE_BUDGET", "60" if a.set == "quick" else "600"))
 
     def tool(self, name):
         return os.path.join(self.build, name)
@@ -483,7 +470,7 @@ def write_fragment(ctx, figures, script_args):
         if run.startswith("ch5/") and ctx.have("dsdsa-butenin"):
             b = tsv_path(ctx, run, ".butenin.tsv.status.json")
             lines += ["%s:" % b, "\t@$(R) run-butenin %s" % run, ""]
-    for f in figs:
+    for f in sorted(figs, key=lambda f: f["run"] not in SLOW_FIRST):
         png = fig_png(ctx, f) + ".json"
         deps = [tsv_path(ctx, f["run"], ".tsv.status.json")]
         if f["kind"] == "ch5" and ctx.have("dsdsa-butenin"):
