@@ -1,0 +1,98 @@
+#pragma once
+// What the two AD routes to the equations of motion share (equations.cpp: from the
+// appendage moments; equations_pointwise.cpp: point by point, the reference): the AD
+// variables, Lagrange's equations from L and the material part of M, and the choice of
+// the derivative size. Internal to libcore/dynamics.
+#include <string>
+#include <vector>
+
+#include "dsdsa_error.hpp"
+#include "dynamics/equations.hpp"
+#include "dynamics/kinematics.hpp"
+#include "dynamics/scalar.hpp"
+
+namespace dsdsa::dynamics::detail {
+
+/// The AD variables: q with derivative slot i and dual part q', q' with slot n + i, and
+/// theta with dual part 1.
+template <int N>
+struct AdState {
+  std::vector<Dual<Jet<N>>> q, qd;
+  Dual<Jet<N>> theta;
+  AdState(const State& st, int n) : q(n), qd(n) {
+    using J = Jet<N>;
+    using D = Dual<J>;
+    for (int i = 0; i < n; ++i) {
+      q[i] = D(J(st.q[i], N, i), J(st.qd[i]));
+      qd[i] = D(J(st.qd[i], N, n + i), J(0.0));
+    }
+    theta = D(J(st.theta), J(1.0));
+  }
+};
+
+/// d x / dq' (the Jet slots n .. 2n) of an AD scalar.
+template <int N>
+Eigen::VectorXd rateGradient(const Dual<Jet<N>>& x, int n) {
+  return x.a.derivatives().segment(n, n);
+}
+
+/// Lagrange's equations from L and the material part of M (sum over the material of
+/// m G^T G and sum m G, G = d w / dq'): adds the central body's J0 terms and the centre-of-
+/// mass (Koenig) term to M, scales by nu, and adds the generalized forces.
+template <int N>
+Equations finishEquations(const model::Spacecraft& sc, const State& st,
+                          const SystemSample<Dual<Jet<N>>>& s, const Dual<Jet<N>>& L,
+                          Eigen::MatrixXd M, const Eigen::MatrixXd& Gsum) {
+  const int n = sc.dof();
+  Equations eq;
+  eq.lagrangian = L.a.value();
+  eq.momentum = L.a.derivatives().segment(n, n);
+  eq.f = L.a.derivatives().head(n) - L.b.derivatives().segment(n, n);
+
+  const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
+  eq.M = std::move(M);
+  for (int a = 0; a < 3; ++a) {
+    const Eigen::VectorXd g = rateGradient(s.omega[a], n);
+    eq.M.noalias() += J0[a] * g * g.transpose();
+  }
+  eq.M.noalias() -= (1.0 / sc.totalMass_kg()) * Gsum.transpose() * Gsum;
+  eq.M *= s.nu.a.value();
+
+  // Generalized forces: Q_theta / n = Q / (n^2 nu).
+  if (sc.description().generalized_force) {
+    const Eigen::VectorXd Q = sc.description().generalized_force(st.theta, st.q, st.qd);
+    if (Q.size() != n)
+      throw EvaluationError("generalized force hook returned " + std::to_string(Q.size()) +
+                            " components, expected " + std::to_string(n));
+    const double mm = sc.meanMotion();
+    eq.f += Q / (mm * mm * s.nu.a.value());
+  }
+  return eq;
+}
+
+/// Checks the state and picks the derivative size N >= 2 dof of the AD route.
+/// `max_size` bounds the sizes instantiated (the reference route needs fewer).
+template <template <int> class Route, int max_size = 96>
+Equations dispatch(const model::Spacecraft& sc, const State& s, model::Regime regime) {
+  const int n = sc.dof();
+  if (s.q.size() != n || s.qd.size() != n)
+    throw EvaluationError("state has " + std::to_string(s.q.size()) +
+                          " coordinates, the spacecraft " + std::to_string(n));
+  checkRegular(s.q[1], s.q.data(), s.qd.data(), n);
+  const int need = 2 * n;
+  if (need > max_size)
+    throw InputError("the spacecraft has " + std::to_string(n) + " degrees of freedom; at most " +
+                     std::to_string(max_size / 2) + " are supported" +
+                     (max_size < 96 ? " by the point-by-point reference route" : ""));
+  if (need <= 8) return Route<8>::run(sc, s, regime);
+  if (need <= 16) return Route<16>::run(sc, s, regime);
+  if constexpr (max_size <= 32) {
+    return Route<32>::run(sc, s, regime);
+  } else {
+    if (need <= 32) return Route<32>::run(sc, s, regime);
+    if (need <= 64) return Route<64>::run(sc, s, regime);
+    return Route<96>::run(sc, s, regime);
+  }
+}
+
+}  // namespace dsdsa::dynamics::detail
