@@ -32,12 +32,16 @@ THESIS = "/work/shared/seeds/000_802d7acb28881870.txt"
 # a figure needs ~1e-4 relative accuracy, and the stiff paddles make 1e-10 cost ~10x more steps.
 CH6_RTOL = "1e-7"
 CH6_ATOL = "1e-10"
+# ... and Runge-Kutta-Fehlberg 7(8): where the paddles vibrate it needs 2 to 2.6 times fewer
+# evaluations than dopri5 at this tolerance, agreeing to 1e-8 relative in the angles (measured
+# on Figures 6-8(c), 6-11 to 64 deg, 6-28, 6-45(b)).
+CH6_METHOD = "rkf78"
 
 # The reduced set: one figure per chapter, short spans (for the ctest and `make reproduce-quick`).
 QUICK = {
     "fig4-02": ["--theta-end", "180"],
     "fig5-02": ["--theta-end", "60", "--step", "0.5"],
-    "fig6-26": ["--theta-end", "180", "--rtol", CH6_RTOL, "--atol", CH6_ATOL],
+    "fig6-26": ["--theta-end", "180", "--rtol", CH6_RTOL, "--atol", CH6_ATOL, "--method", CH6_METHOD],
 }
 
 # Runs too slow for the full set's ~10 minutes would get a shortened span here (flagged on their
@@ -47,7 +51,7 @@ SHORT_SPANS = {}
 
 # Started first, so that make -j does not leave them for the end: after a retrieval the paddles
 # stay at 1 m, where their first mode is ~1e5 rad/rad and its micron-level vibration (2e-6 m at
-# the tip) is followed cycle by cycle: ~220 s each.
+# the tip) is followed cycle by cycle: ~270 s each with dopri5 in a full make reproduce.
 SLOW_FIRST = ["ch6/sfu/fig6-11", "ch6/sfu/fig6-12b"]
 
 # Stability charts (Chapter 4) from dsdsa-equilibria --chart, when the tool is built.
@@ -200,7 +204,7 @@ def run_args(ctx, figures, run):
     if run in SHORT_SPANS and os.environ.get("REPRODUCE_FULL_SPANS") != "1":
         args += ["--theta-end", str(SHORT_SPANS[run])]
     if run.startswith("ch6/"):
-        args += ["--rtol", CH6_RTOL, "--atol", CH6_ATOL]
+        args += ["--rtol", CH6_RTOL, "--atol", CH6_ATOL, "--method", CH6_METHOD]
     return args
 
 
@@ -507,10 +511,10 @@ def write_index(ctx, figures):
     w("<h1>dsdsa: the thesis figures reproduced (%s set)</h1>" % ctx.set)
     w("<p>Made by <code>scripts/reproduce.py --set %s</code> (<code>make reproduce%s</code>). Each figure: the thesis caption "
       "(from the OCR), the file and the exact command, the numbers measured from the run's table, and the thesis' own "
-      "statement. Chapter 6 runs use rtol %s, atol %s (a figure's accuracy; the tool's default is 1e-10). Pitch offset and "
+      "statement. Chapter 6 runs use rtol %s, atol %s (a figure's accuracy; the tool's default is 1e-10) and %s. Pitch offset and "
       "amplitude are (max+min)/2 and (max-min)/2 of the pitch over the last orbit of the run (the last half when it is "
       "shorter than two orbits). Tip deflection is 2 max|u| of a first mode. Wall-clock budget per run: %g s.</p>"
-      % (ctx.set, "-quick" if ctx.set == "quick" else "", CH6_RTOL, CH6_ATOL, ctx.budget))
+      % (ctx.set, "-quick" if ctx.set == "quick" else "", CH6_RTOL, CH6_ATOL, CH6_METHOD, ctx.budget))
     if not ctx.have("dsdsa-equilibria"):
         w("<p class='na'>Stability charts (Chapter 4): not yet available (dsdsa-equilibria is not built).</p>")
     if not ctx.have("dsdsa-butenin"):
