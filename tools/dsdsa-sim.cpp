@@ -173,6 +173,8 @@ int run(int argc, char** argv) {
       fs::rename(tmp_path, out_path);
       tmp_path.clear();
     }
+    for (const std::string& note : dsdsa::io::samplingNotes(f, r, res))
+      std::cerr << "dsdsa-sim: note: " << note << '\n';
     if (res.stopped) {
       std::cerr << "dsdsa-sim: stopped: " << res.stop_reason << '\n';
       return 3;

@@ -72,6 +72,21 @@ Eigen::Vector3d tipDeflection_appendage(const model::Spacecraft& sc, const State
   return d;
 }
 
+Eigen::VectorXd clampedModalFrequencies(const model::Spacecraft& sc, size_t i, double length_m) {
+  const model::Appendage& a = sc.appendages().at(i);
+  const model::AppendageTables& t = sc.tables(i);
+  const int nm = sc.layout().appendages.at(i).modal_count;
+  const double deployed_mass = a.mass_kg / a.length_m * length_m;
+  Eigen::VectorXd w(nm);
+  for (int m = 0; m < nm; ++m) {
+    const double k =
+        t.K_l3(m, m) / std::pow(length_m, 3) + t.K_l1(m, m) / length_m + t.K_lm1(m, m) * length_m;
+    const int b = model::basisShape(m);
+    w[m] = std::sqrt(k / (deployed_mass * t.gram(b, b)));
+  }
+  return w;
+}
+
 Eigen::Matrix3d orbitalToBody(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
   const M3<double> Ab = bryantMatrix(q[0], q[1], q[2]);
   Eigen::Matrix3d A;

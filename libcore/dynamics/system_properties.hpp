@@ -15,6 +15,12 @@ Eigen::Matrix3d systemInertia_body(const model::Spacecraft& sc, const State& s);
 Eigen::Vector3d angularMomentum_inertial(const model::Spacecraft& sc, const State& s);
 /// Tip deflection of appendage i (at the tip, mid-width), appendage frame [m].
 Eigen::Vector3d tipDeflection_appendage(const model::Spacecraft& sc, const State& s, size_t i);
+/// Natural frequency of each mode of appendage i alone, clamped at the hinge, at deployed
+/// length l: sqrt(K_mm / M_mm) with M_mm = (m l / L) sum_p mass_frac shape_m^2 and K_mm the
+/// strain-energy matrix at l [rad/s]. No coupling, no gravity gradient: an estimate of the
+/// vibration time scale (for the output sampling), exact for a uniform cantilever beam.
+Eigen::VectorXd clampedModalFrequencies(const model::Spacecraft& sc, size_t i, double length_m);
+
 /// Orbital -> body rotation matrix A = A_s A_B (eq. 2.1).
 Eigen::Matrix3d orbitalToBody(const model::Spacecraft& sc, const Eigen::VectorXd& q);
 

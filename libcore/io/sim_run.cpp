@@ -1,10 +1,13 @@
 #include "io/sim_run.hpp"
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "dsdsa_error.hpp"
 #include "dynamics/orbit_time.hpp"
+#include "dynamics/system_properties.hpp"
 
 namespace dsdsa::io {
 namespace {
@@ -111,6 +114,38 @@ SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
                     " (last sample at theta_deg = " + std::to_string(last) + ")";
   }
   return r;
+}
+
+std::vector<std::string> samplingNotes(const SpacecraftFile& f, const RunSettings& run,
+                                       const SimResult& res) {
+  std::vector<std::string> notes;
+  if (res.rows.empty() || run.step_deg <= 0.0) return notes;
+  const model::Spacecraft sc(f.description);
+  const std::vector<double>& last = res.rows.back();
+  const double theta = last[0] * kDeg;
+  // d theta / dt = n nu: a period of w [rad/s] spans 360 n nu / w deg of true anomaly.
+  const double rate = sc.meanMotion() * dynamics::orbitalRateRatio(sc.orbit().eccentricity, theta);
+  for (size_t i = 0; i < sc.appendages().size(); ++i) {
+    const model::AppendageCoordinates& c = sc.layout().appendages[i];
+    if (c.modal_count == 0) continue;
+    const std::string lname = "l" + std::to_string(i + 1) + "_m";
+    double length = sc.appendages()[i].length_m;
+    for (size_t k = 0; k < res.columns.size(); ++k)
+      if (res.columns[k] == lname) length = last[k];
+    const Eigen::VectorXd w = dynamics::clampedModalFrequencies(sc, i, length);
+    for (int m = 0; m < c.modal_count; ++m) {
+      const double period_deg = 360.0 * rate / w[m];
+      if (run.step_deg <= 0.5 * period_deg) continue;
+      std::ostringstream os;
+      os << "the output step " << run.step_deg << " deg is longer than half the period of mode "
+         << sc.layout().names[c.modal_offset + m] << " (appendage " << i + 1 << " \""
+         << sc.appendages()[i].name << "\", " << std::setprecision(3) << period_deg
+         << " deg of true anomaly at l = " << length << " m): that column is aliased; --step "
+         << period_deg / 8.0 << " resolves it";
+      notes.push_back(os.str());
+    }
+  }
+  return notes;
 }
 
 }  // namespace dsdsa::io

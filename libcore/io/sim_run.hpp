@@ -37,6 +37,13 @@ bool jacobiConserved(const model::Spacecraft& sc);
 SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
                    const std::function<void(double fraction)>& progress = {});
 
+/// Warnings on the output sampling of a finished run: for each mode whose period in true
+/// anomaly at the appendage's final deployed length (dynamics::clampedModalFrequencies) is
+/// shorter than twice the output step, the modal column is aliased; the note names the mode,
+/// its period and a step of an eighth of it.
+std::vector<std::string> samplingNotes(const SpacecraftFile& f, const RunSettings& run,
+                                       const SimResult& res);
+
 dynamics::Method parseMethod(const std::string& name);
 
 }  // namespace dsdsa::io
