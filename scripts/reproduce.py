@@ -54,6 +54,12 @@ SHORT_SPANS = {}
 # the tip) is followed cycle by cycle: ~270 s each with dopri5 in a full make reproduce.
 SLOW_FIRST = ["ch6/sfu/fig6-11", "ch6/sfu/fig6-12b"]
 
+# Output steps [deg] fine enough for the modal panels: the first mode of a 10 m SFU paddle has
+# a period of 0.36 deg of true anomaly, the array's 0.335 deg (dsdsa-sim's sampling note);
+# the files' 0.25 to 1 deg steps would alias them. Shorter paddles (a retrieval's 1 m) stay
+# aliased; the page carries dsdsa-sim's note.
+VIBRATION_STEP = {"ch6/sfu/": 0.04, "ch6/array/": 0.04}
+
 # Stability charts (Chapter 4) from dsdsa-equilibria --chart, when the tool is built.
 CHARTS = [
     ("chart-a", "ch4/orientation-a-stable", "central_body.j2_kgm2=300:900:21", "central_body.j3_kgm2=300:900:21",
@@ -205,24 +211,27 @@ def run_args(ctx, figures, run):
         args += ["--theta-end", str(SHORT_SPANS[run])]
     if run.startswith("ch6/"):
         args += ["--rtol", CH6_RTOL, "--atol", CH6_ATOL, "--method", CH6_METHOD]
+    for prefix, step in VIBRATION_STEP.items():
+        if run.startswith(prefix) and file_run_key(run, "step_deg", 1.0) > step:
+            args += ["--step", str(step)]
     return args
+
+
+def file_run_key(run, key, default):
+    """A number of the file's [run] table (default when absent or unreadable)."""
+    try:
+        text = open(os.path.join(ROOT, "data", run + ".toml"), encoding="utf-8").read()
+        sec = text.split("[run]", 1)[1] if "[run]" in text else ""
+        m = re.search(r"^%s\s*=\s*([0-9.eE+-]+)" % re.escape(key), sec, re.M)
+        return float(m.group(1)) if m else default
+    except (OSError, IndexError, ValueError):
+        return default
 
 
 def file_span(run):
     """The file's [run] span in deg (theta_end_deg or 360 orbits; default 360)."""
-    span = 360.0
-    try:
-        text = open(os.path.join(ROOT, "data", run + ".toml"), encoding="utf-8").read()
-        sec = text.split("[run]", 1)[1] if "[run]" in text else ""
-        m = re.search(r"^theta_end_deg\s*=\s*([0-9.eE+-]+)", sec, re.M)
-        o = re.search(r"^orbits\s*=\s*([0-9.eE+-]+)", sec, re.M)
-        if m:
-            span = float(m.group(1))
-        elif o:
-            span = 360.0 * float(o.group(1))
-    except (OSError, IndexError):
-        pass
-    return span
+    end = file_run_key(run, "theta_end_deg", None)
+    return end if end is not None else 360.0 * file_run_key(run, "orbits", 1.0)
 
 
 def span_args(args):
@@ -264,7 +273,7 @@ def do_run(ctx, run, args, command, outfile):
         err = se.read()
     done = re.findall(r"^dsdsa-sim: (\d+)%$", err, re.M)
     status["progress_pct"] = int(done[-1]) if done else 0
-    status["stderr"] = "\n".join(l for l in err.splitlines() if not re.match(r"^dsdsa-sim: \d+%$", l))[-600:]
+    status["stderr"] = "\n".join(l for l in err.splitlines() if not re.match(r"^dsdsa-sim: \d+%$", l))[-1500:]
     json.dump(status, open(outfile + ".status.json", "w"), indent=1)
     log("done  %s: %s in %.1f s" % (run, "budget exceeded" if status.get("timed_out") else "exit %s" % status["exit"],
                                      status["wall_s"]))
@@ -569,7 +578,8 @@ def write_index(ctx, figures):
                 html.escape(status.get("command", "")), state, html.escape(rhs)))
             for c in info["commands"]:
                 body.append("<tr><th>plot</th><td><code>%s</code></td></tr>" % html.escape(c))
-            for n in info["notes"]:
+            for n in info["notes"] + [l[len("dsdsa-sim: note: "):] for l in status.get("stderr", "").splitlines()
+                                      if l.startswith("dsdsa-sim: note: ")]:
                 body.append("<tr><th>note</th><td class='na'>%s</td></tr>" % html.escape(n))
             body.append("<tr><th>measured</th><td>%s</td></tr>" % "<br>".join(html.escape(x) for x in measured_text(m)))
             if info.get("compare"):
