@@ -52,7 +52,7 @@ format:
 	@clang-format -i $(SOURCES)
 
 lint: configure
-	@clang-tidy -p $(BUILD) --quiet $(filter %.cpp,$(SOURCES))
+	@clang-tidy -p $(BUILD) --quiet --extra-arg=-Wno-unknown-warning-option $(filter %.cpp,$(SOURCES))
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-bench $(BUILD)-sanitize

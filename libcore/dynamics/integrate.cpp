@@ -66,7 +66,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
     const State s = toState(x, theta, n);
     const Eigen::VectorXd qdd = accelerations(sc, s, regime);
     ++res.rhs_evaluations;
-    dxdt.resize(2 * n);
+    dxdt.resize(2 * static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
       dxdt[i] = s.qd[i];
       dxdt[n + i] = qdd[i];
@@ -99,7 +99,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
       const Eigen::VectorXd d = (shifted(h) - shifted(-h)) / (2.0 * h);
       for (int i = 0; i < n; ++i) J[(n + i) * m + j] = d[i];
     }
-    res.rhs_evaluations += 2 * m;
+    res.rhs_evaluations += 2L * m;
   };
   auto observe = [&](const Vec& x, double theta) {
     State s = toState(x, theta, n);
