@@ -27,7 +27,7 @@ bench: deps
 sanitize: deps
 	@cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDSDSA_SANITIZE=ON >/dev/null
 	@cmake --build $(BUILD)-sanitize -j $(JOBS)
-	@cd $(BUILD)-sanitize && ctest --output-on-failure -j $(JOBS) --timeout 1800
+	@cd $(BUILD)-sanitize && ctest --output-on-failure -j $(JOBS)
 
 # The thesis figures: run every data file (make -j over a generated out/reproduce.mk) and
 # write figures/ch4..ch6/*.png and figures/index.html (scripts/reproduce.py). Tools not yet

@@ -1,6 +1,12 @@
 include(GoogleTest)
 # One test executable per folder of tests/ (mirroring libcore/), e.g. test_modes.
 set(DSDSA_TEST_SUITES modes model dynamics analysis io tools)
+# Per-test timeout [s]: the sanitizers' instrumentation runs the long integrations ~40x slower.
+if(DSDSA_SANITIZE)
+  set(DSDSA_TEST_TIMEOUT 3600)
+else()
+  set(DSDSA_TEST_TIMEOUT 600)
+endif()
 foreach(suite ${DSDSA_TEST_SUITES})
   file(GLOB suite_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/*.cpp)
   if(suite_sources)
@@ -9,6 +15,6 @@ foreach(suite ${DSDSA_TEST_SUITES})
     target_link_libraries(test_${suite} PRIVATE dsdsa_core GTest::gtest_main)
     target_compile_definitions(test_${suite} PRIVATE
       DSDSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DSDSA_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT})
   endif()
 endforeach()
