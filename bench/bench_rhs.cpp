@@ -10,8 +10,8 @@ namespace {
 
 using namespace dsdsa;
 
-dynamics::State someState(const model::Spacecraft& sc) {
-  dynamics::State s;
+model::State someState(const model::Spacecraft& sc) {
+  model::State s;
   s.theta = 0.3;
   s.q = Eigen::VectorXd::LinSpaced(sc.dof(), -0.1, 0.1);
   s.qd = Eigen::VectorXd::LinSpaced(sc.dof(), 0.05, -0.05);
@@ -36,7 +36,7 @@ model::SpacecraftDescription synthetic(int appendages, int modes_each_way) {
 
 void runRhs(benchmark::State& state, const model::SpacecraftDescription& d) {
   const model::Spacecraft sc(d);
-  const dynamics::State s = someState(sc);
+  const model::State s = someState(sc);
   for (auto _ : state) benchmark::DoNotOptimize(dynamics::accelerations(sc, s));
   state.counters["dof"] = sc.dof();
   state.counters["evals_per_s"] =
@@ -46,7 +46,7 @@ void runRhs(benchmark::State& state, const model::SpacecraftDescription& d) {
 /// The same spacecraft through the point-by-point reference route (M and f only).
 void runPointwise(benchmark::State& state, const model::SpacecraftDescription& d) {
   const model::Spacecraft sc(d);
-  const dynamics::State s = someState(sc);
+  const model::State s = someState(sc);
   for (auto _ : state) benchmark::DoNotOptimize(dynamics::equationsOfMotionPointwise(sc, s));
   state.counters["dof"] = sc.dof();
 }

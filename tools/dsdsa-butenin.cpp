@@ -64,7 +64,7 @@ int run(int argc, char** argv) {
   try {
     const dsdsa::io::SpacecraftFile file = dsdsa::io::loadSpacecraftFile(path, sets);
     const dsdsa::model::Spacecraft sc(file.description);
-    const dsdsa::dynamics::State s0 = dsdsa::io::initialState(sc, file);
+    const dsdsa::model::State s0 = dsdsa::io::initialState(sc, file);
     dsdsa::analysis::ButeninRun r;
     r.theta_end_deg = end_opt->count() ? theta_end : file.run.theta_end_deg;
     r.step_deg = step_opt->count() ? step : file.run.step_deg;

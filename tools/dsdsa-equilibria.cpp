@@ -22,7 +22,6 @@ namespace {
 using dsdsa::InputError;
 namespace an = dsdsa::analysis;
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 struct Options {
   std::string file;
@@ -40,7 +39,7 @@ std::pair<dsdsa::model::SpacecraftDescription, Eigen::VectorXd> problem(
     const Options& o, const std::vector<std::string>& sets, dsdsa::io::SpacecraftFile* file_out) {
   const dsdsa::io::SpacecraftFile f = dsdsa::io::loadSpacecraftFile(o.file, sets);
   const dsdsa::model::Spacecraft sc(f.description);  // validates
-  const dsdsa::dynamics::State s0 = dsdsa::io::initialState(sc, f);
+  const dsdsa::model::State s0 = dsdsa::io::initialState(sc, f);
   if (file_out) *file_out = f;
   return {an::frozenDescription(f.description, o.at_minute * 60.0), s0.q};
 }
@@ -74,7 +73,6 @@ int runSearch(const Options& o, std::ostream& out) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const dsdsa::model::Spacecraft sc(frozen);
   const int n = sc.dof();
-  const std::vector<std::string>& names = sc.layout().names;
 
   std::vector<std::string> meta = metadata(o, f);
   int k_stable = 0, lin_stable = 0;
@@ -102,10 +100,7 @@ int runSearch(const Options& o, std::ostream& out) {
       "marginal");
 
   std::vector<std::string> cols = {"index", "orientation", "chart"};
-  for (int i = 0; i < n; ++i) {
-    const bool angle = i < 3 || names[i].rfind("alpha", 0) == 0;
-    cols.push_back(names[i] + (angle ? "_deg" : "_m"));
-  }
+  for (int i = 0; i < n; ++i) cols.push_back(sc.layout().columnName(i));
   cols.push_back("Ve_kgm2");
   cols.push_back("grad_norm");
   for (int i = 0; i < n; ++i) cols.push_back("k_eig" + std::to_string(i + 1));
@@ -126,10 +121,8 @@ int runSearch(const Options& o, std::ostream& out) {
       continue;
     std::vector<std::string> cells = {std::to_string(index), an::orientationName(e.orientation),
                                       an::orientationName(e.chart)};
-    for (int i = 0; i < n; ++i) {
-      const bool angle = i < 3 || names[i].rfind("alpha", 0) == 0;
-      cells.push_back(dsdsa::io::formatCell(angle ? e.q[i] * kRadToDeg : e.q[i]));
-    }
+    for (int i = 0; i < n; ++i)
+      cells.push_back(dsdsa::io::formatCell(sc.layout().toColumnUnit(i, e.q[i])));
     cells.push_back(dsdsa::io::formatCell(e.potential));
     cells.push_back(dsdsa::io::formatCell(e.gradient_norm));
     for (int i = 0; i < n; ++i) cells.push_back(dsdsa::io::formatCell(r.k_eigenvalues[i]));

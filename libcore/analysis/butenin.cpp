@@ -379,7 +379,7 @@ Eigen::Vector4d PhaseSolution::state(double theta) const {
   return x;
 }
 
-ButeninSolution::ButeninSolution(const model::Spacecraft& sc, const dynamics::State& initial,
+ButeninSolution::ButeninSolution(const model::Spacecraft& sc, const model::State& initial,
                                  const ButeninOptions& opt)
     : problem_(sc) {
   const PlanarSlew& p = problem_;

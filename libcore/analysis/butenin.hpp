@@ -113,7 +113,7 @@ struct PhaseSolution {
 
 class ButeninSolution {
  public:
-  ButeninSolution(const model::Spacecraft& sc, const dynamics::State& initial,
+  ButeninSolution(const model::Spacecraft& sc, const model::State& initial,
                   const ButeninOptions& opt = {});
   const PlanarSlew& problem() const { return problem_; }
   const std::vector<PhaseSolution>& phases() const { return phases_; }

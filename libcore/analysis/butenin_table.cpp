@@ -6,6 +6,7 @@
 
 #include "dsdsa_error.hpp"
 #include "io/table.hpp"
+#include "model/units.hpp"
 
 namespace dsdsa::analysis {
 
@@ -16,7 +17,7 @@ std::vector<std::string> buteninColumns(const PlanarSlew&) {
           "pitch_deg", "u1_x1_m", "u_over_l", "alpha1_y_deg"};
 }
 
-void writeButeninTable(const ButeninSolution& s, const dynamics::State& initial,
+void writeButeninTable(const ButeninSolution& s, const model::State& initial,
                        const ButeninRun& run, const std::vector<std::string>& meta,
                        std::ostream& out) {
   if (!(run.step_deg > 0) || !std::isfinite(run.step_deg))
@@ -34,7 +35,7 @@ void writeButeninTable(const ButeninSolution& s, const dynamics::State& initial,
          << (run.method.vary_parameters ? "on" : "off");
   m.push_back(method.str());
   io::TableWriter w(out, m, buteninColumns(p));
-  const double kDeg = M_PI / 180.0;
+  using model::kDeg;
   const double n = 2 * M_PI / p.period_s;
   // theta0, theta0 + step, ..., theta0 + theta_end, the end included (as dsdsa-sim).
   std::vector<double> dths;

@@ -21,7 +21,7 @@ std::vector<std::string> buteninColumns(const PlanarSlew& p);
 
 /// Writes the '#' metadata lines `meta`, the method, the header and the rows. Throws
 /// InputError for a non-positive step or a negative span.
-void writeButeninTable(const ButeninSolution& s, const dynamics::State& initial,
+void writeButeninTable(const ButeninSolution& s, const model::State& initial,
                        const ButeninRun& run, const std::vector<std::string>& meta,
                        std::ostream& out);
 

@@ -8,24 +8,12 @@
 
 #include "analysis/equivalent_potential.hpp"
 #include "dsdsa_error.hpp"
+#include "model/bryant.hpp"
 
 namespace dsdsa::analysis {
 
-Eigen::Matrix3d bryantMatrix(double a, double b, double c) {
-  // Eq. 2.1 (MODEL.md section 1): yaw a about X, roll b about the new y, pitch c about z.
-  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b),
-               cc = std::cos(c), sc = std::sin(c);
-  Eigen::Matrix3d A;
-  A << cb * cc, ca * sc + sa * sb * cc, sa * sc - ca * sb * cc,  //
-      -cb * sc, ca * cc - sa * sb * sc, sa * cc + ca * sb * sc,  //
-      sb, -sa * cb, ca * cb;
-  return A;
-}
-
-Eigen::Vector3d bryantAngles(const Eigen::Matrix3d& A) {
-  const double sb = std::clamp(A(2, 0), -1.0, 1.0);
-  return {std::atan2(-A(2, 1), A(2, 2)), std::asin(sb), std::atan2(-A(1, 0), A(0, 0))};
-}
+using model::bryantAngles;
+using model::bryantMatrix;
 
 std::string orientationName(const Eigen::Matrix3d& A) {
   static const char* kBody[3] = {"x0", "y0", "z0"};

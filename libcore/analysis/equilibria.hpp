@@ -65,10 +65,6 @@ std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription&
                                              const Eigen::VectorXd& q0,
                                              const SearchOptions& opt = {});
 
-/// Bryant matrix A_B(yaw, roll, pitch) of eq. 2.1 (orbital -> body).
-Eigen::Matrix3d bryantMatrix(double yaw, double roll, double pitch);
-/// (yaw, roll, pitch) with A_B(angles) = A, roll in [-90, 90] deg.
-Eigen::Vector3d bryantAngles(const Eigen::Matrix3d& A);
 /// The body axes along the orbital axes, e.g. "x0=+X y0=+Z z0=-Y"; an axis not aligned
 /// within 1e-6 is written with '~' (e.g. "x0~+X").
 std::string orientationName(const Eigen::Matrix3d& A);

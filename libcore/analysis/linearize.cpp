@@ -2,7 +2,7 @@
 
 namespace dsdsa::analysis {
 
-Linearization linearize(const model::Spacecraft& sc, const dynamics::State& s, double h) {
+Linearization linearize(const model::Spacecraft& sc, const model::State& s, double h) {
   const int n = sc.dof();
   Linearization lin;
   lin.M = dynamics::equationsOfMotion(sc, s).M;
@@ -10,7 +10,7 @@ Linearization linearize(const model::Spacecraft& sc, const dynamics::State& s, d
   lin.K.resize(n, n);
   for (int j = 0; j < n; ++j) {
     for (int which = 0; which < 2; ++which) {
-      dynamics::State plus = s, minus = s;
+      model::State plus = s, minus = s;
       Eigen::VectorXd& vp = which == 0 ? plus.q : plus.qd;
       Eigen::VectorXd& vm = which == 0 ? minus.q : minus.qd;
       vp[j] += h;

@@ -15,7 +15,7 @@ struct Linearization {
 
 /// Central differences of f of the equations of motion in q and q' (step h, relative
 /// to 1 rad or 1 m), at the state's true anomaly.
-Linearization linearize(const model::Spacecraft& sc, const dynamics::State& s, double h = 1e-6);
+Linearization linearize(const model::Spacecraft& sc, const model::State& s, double h = 1e-6);
 
 /// Eigenvalues of the first-order form [[0, I], [-M^-1 K, -M^-1 G]].
 Eigen::VectorXcd linearEigenvalues(const Linearization& lin);

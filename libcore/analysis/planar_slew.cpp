@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dsdsa_error.hpp"
+#include "model/units.hpp"
 #include "model/appendage_tables.hpp"
 #include "modes/mode_shapes.hpp"
 
@@ -12,7 +13,7 @@ namespace dsdsa::analysis {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using model::kDeg;
 /// Tolerance on "this entry is exactly the planar configuration" (orientation matrix
 /// entries, hinge components): round-off of a file's degrees-to-radians conversions.
 constexpr double kGeometryTol = 1e-9;
@@ -91,9 +92,9 @@ model::SpacecraftDescription planarSlewDescription(const PlanarSlewParameters& p
   return d;
 }
 
-dynamics::State planarSlewInitialState(const model::Spacecraft& sc, const PlanarSlewParameters& p) {
+model::State planarSlewInitialState(const model::Spacecraft& sc, const PlanarSlewParameters& p) {
   const PlanarSlew ps(sc);
-  dynamics::State s;
+  model::State s;
   s.theta = sc.orbit().initial_true_anomaly_rad;
   s.q = Eigen::VectorXd::Zero(sc.dof());
   s.qd = Eigen::VectorXd::Zero(sc.dof());
@@ -104,7 +105,7 @@ dynamics::State planarSlewInitialState(const model::Spacecraft& sc, const Planar
   return s;
 }
 
-PlanarSlewParameters planarSlewParameters(const PlanarSlew& p, const dynamics::State& s) {
+PlanarSlewParameters planarSlewParameters(const PlanarSlew& p, const model::State& s) {
   PlanarSlewParameters r;
   r.eps_m = p.m1 / p.m0;
   r.eps_l = p.l / p.L;

@@ -39,13 +39,13 @@ PlanarSlewParameters chapter5Case(int k);
 /// from alpha0 to alpha0 + dalpha over dtheta from the start of the run (theta = 0).
 model::SpacecraftDescription planarSlewDescription(const PlanarSlewParameters& p);
 /// The initial state [yaw roll pitch u1_x1] of a parameter set (u in metres).
-dynamics::State planarSlewInitialState(const model::Spacecraft& sc, const PlanarSlewParameters& p);
+model::State planarSlewInitialState(const model::Spacecraft& sc, const PlanarSlewParameters& p);
 
 class PlanarSlew;
 /// The nondimensional parameters of a spacecraft of the class and an initial state (the
 /// inverse of planarSlewDescription / planarSlewInitialState, for any m0 and L: a data
 /// file must give back its case). r_s from the strain stiffness, the slew in true anomaly.
-PlanarSlewParameters planarSlewParameters(const PlanarSlew& p, const dynamics::State& initial);
+PlanarSlewParameters planarSlewParameters(const PlanarSlew& p, const model::State& initial);
 
 /// Closed-form planar equations E(q, q', q''; theta) = 0 of the class, dimensional
 /// (kg m^2 for pitch, kg m for u; q = [psi, u] in rad and m, primes d/dtheta).

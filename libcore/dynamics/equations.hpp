@@ -5,14 +5,11 @@
 #include <Eigen/Dense>
 
 #include "model/spacecraft.hpp"
+#include "model/state.hpp"
 
 namespace dsdsa::dynamics {
 
-struct State {
-  double theta = 0.0;  ///< true anomaly [rad], not wrapped
-  Eigen::VectorXd q;   ///< [yaw roll pitch | free alphas | modal u] (rad, m)
-  Eigen::VectorXd qd;  ///< dq/dtheta
-};
+using model::State;
 
 struct Equations {
   Eigen::MatrixXd M;         ///< d2L/dq'2, symmetric positive definite

@@ -3,6 +3,8 @@
 // NumTraits this way). Row-major matrices; M * v and M^T * v.
 #include <array>
 
+#include "model/bryant.hpp"
+
 namespace dsdsa::dynamics {
 
 template <class S>
@@ -66,23 +68,12 @@ M3<S> transpose(const M3<S>& A) {
   return T;
 }
 
-/// Bryant x-y-z passive rotation R3(c) R2(b) R1(a): maps components in the original
-/// frame to the rotated one (thesis eq. 2.1 with a, b, c = yaw, roll, pitch).
+/// Bryant x-y-z passive rotation R3(c) R2(b) R1(a) (model/bryant.hpp: thesis eq. 2.1 with
+/// a, b, c = yaw, roll, pitch), for the AD scalar.
 template <class S>
 M3<S> bryantMatrix(const S& a, const S& b, const S& c) {
-  using std::cos;
-  using std::sin;
-  const S ca = cos(a), sa = sin(a), cb = cos(b), sb = sin(b), cc = cos(c), sc = sin(c);
   M3<S> A;
-  A(0, 0) = cb * cc;
-  A(0, 1) = ca * sc + sa * sb * cc;
-  A(0, 2) = sa * sc - ca * sb * cc;
-  A(1, 0) = -cb * sc;
-  A(1, 1) = ca * cc - sa * sb * sc;
-  A(1, 2) = sa * cc + ca * sb * sc;
-  A(2, 0) = sb;
-  A(2, 1) = -sa * cb;
-  A(2, 2) = ca * cb;
+  model::fillBryantMatrix(a, b, c, A);
   return A;
 }
 

@@ -8,10 +8,11 @@
 #include "dsdsa_error.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/system_properties.hpp"
+#include "model/units.hpp"
 
 namespace dsdsa::io {
 namespace {
-constexpr double kDeg = M_PI / 180.0;
+using model::kDeg;
 constexpr long kMaxRows = 10'000'000;
 }  // namespace
 
@@ -24,11 +25,7 @@ dynamics::Method parseMethod(const std::string& name) {
 
 std::vector<std::string> simColumns(const model::Spacecraft& sc) {
   std::vector<std::string> c = {"theta_deg", "orbit", "t_min"};
-  const auto& names = sc.layout().names;
-  for (const auto& n : names) {
-    const bool angle = n == "yaw" || n == "roll" || n == "pitch" || n.rfind("alpha", 0) == 0;
-    c.push_back(n + (angle ? "_deg" : "_m"));
-  }
+  for (int i = 0; i < sc.dof(); ++i) c.push_back(sc.layout().columnName(i));
   for (size_t i = 0; i < sc.appendages().size(); ++i)
     c.push_back("l" + std::to_string(i + 1) + "_m");
   c.push_back("jacobi_rel");
@@ -58,7 +55,7 @@ bool jacobiConserved(const model::Spacecraft& sc) {
 SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
                    const std::function<void(double fraction)>& progress) {
   const model::Spacecraft sc(f.description);
-  const dynamics::State s0 = initialState(sc, f);
+  const model::State s0 = initialState(sc, f);
   // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
   // = 48 deg) is handled by dynamics::integrate, which puts it on the break point.
   const std::vector<double> thetas = sampleAnomalies(s0.theta, run);
@@ -76,7 +73,7 @@ SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
   const double t0 = dynamics::timeSincePerigee(e, n, s0.theta);
   const double span = thetas.back() - thetas.front();
 
-  auto row = [&](const dynamics::State& s) {
+  auto row = [&](const model::State& s) {
     std::vector<double> v;
     v.reserve(r.columns.size());
     const double dth = s.theta - s0.theta;
@@ -84,12 +81,7 @@ SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
     v.push_back(dth / kDeg);
     v.push_back(dth / (2.0 * M_PI));
     v.push_back(t / 60.0);
-    const auto& names = sc.layout().names;
-    for (int i = 0; i < sc.dof(); ++i) {
-      const auto& nm = names[static_cast<size_t>(i)];
-      const bool angle = nm == "yaw" || nm == "roll" || nm == "pitch" || nm.rfind("alpha", 0) == 0;
-      v.push_back(angle ? s.q[i] / kDeg : s.q[i]);
-    }
+    for (int i = 0; i < sc.dof(); ++i) v.push_back(sc.layout().toColumnUnit(i, s.q[i]));
     for (const auto& a : sc.appendages()) v.push_back(a.length.value(t));
     if (r.jacobi_conserved) {
       const double H = dynamics::jacobiIntegral(sc, s);

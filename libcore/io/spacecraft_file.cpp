@@ -14,11 +14,13 @@
 
 #include "dsdsa_error.hpp"
 #include "io/text_distance.hpp"
+#include "model/bryant.hpp"
+#include "model/units.hpp"
 
 namespace dsdsa::io {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using model::kDeg;
 constexpr double kMin = 60.0;
 
 std::string num(double v) {
@@ -210,15 +212,6 @@ Eigen::Vector3d axisVector(const Section& s, std::string_view k, const std::stri
   s.fail(k, "\"" + text + "\" is not an axis (expected " + expect + ")");
 }
 
-/// Bryant x-y-z frame change A(a1, a2, a3) = (Rx(a1) Ry(a2) Rz(a3))^T (MODEL.md eq. 2.1).
-Eigen::Matrix3d bryant(double a1, double a2, double a3) {
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(a1, Eigen::Vector3d::UnitX()) *
-                             Eigen::AngleAxisd(a2, Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(a3, Eigen::Vector3d::UnitZ()))
-                                .toRotationMatrix();
-  return R.transpose();
-}
-
 model::SlewAxis readSlew(const Section& s) {
   const std::string mode = s.choice("mode", {"held", "free", "prescribed"});
   model::SlewAxis ax;
@@ -299,7 +292,7 @@ model::Appendage readAppendage(const Section& s) {
     a.nominal_orientation.col(2) = z;
   } else if (s.has("orientation_deg")) {
     const auto o = s.numbers("orientation_deg", 3);
-    a.nominal_orientation = bryant(o[0] * kDeg, o[1] * kDeg, o[2] * kDeg).transpose();
+    a.nominal_orientation = model::bryantMatrix(o[0] * kDeg, o[1] * kDeg, o[2] * kDeg).transpose();
   } else {
     s.fail("z_axis", "missing (give z_axis and y_axis, or orientation_deg)");
   }
@@ -526,26 +519,23 @@ std::vector<InitialKey> readInitial(const Section& s, SpacecraftFile& f) {
   return keys;
 }
 
-bool isAngle(const std::string& name) {
-  return name == "yaw" || name == "roll" || name == "pitch" || name.rfind("alpha", 0) == 0;
-}
-
 /// Every initial key must name a coordinate of the layout, with the unit of its kind.
 void checkInitialNames(const std::string& source, const std::vector<InitialKey>& keys,
                        const model::CoordinateLayout& layout) {
   std::vector<std::string> valid;
-  for (const auto& n : layout.names) {
-    valid.push_back(n + (isAngle(n) ? "_deg" : "_m"));
-    valid.push_back(n + (isAngle(n) ? "_rate_deg_per_deg" : "_rate_m_per_rad"));
+  for (int i = 0; i < layout.size; ++i) {
+    const std::string& n = layout.names[static_cast<size_t>(i)];
+    valid.push_back(layout.columnName(i));
+    valid.push_back(n + (layout.isAngle(i) ? "_rate_deg_per_deg" : "_rate_m_per_rad"));
   }
   for (const InitialKey& k : keys) {
     if (std::ranges::find(valid, k.key) != valid.end()) continue;
-    const bool known = std::ranges::find(layout.names, k.coordinate) != layout.names.end() &&
-                       k.coordinate != k.key;
+    const int index = layout.indexOf(k.coordinate);
+    const bool known = index >= 0 && k.coordinate != k.key;
     std::string msg = source + ": ";
     if (known) {
       msg += "initial." + k.key + ": '" + k.coordinate + "' is " +
-             (isAngle(k.coordinate) ? "an angle: use _deg (rates _rate_deg_per_deg)"
+             (layout.isAngle(index) ? "an angle: use _deg (rates _rate_deg_per_deg)"
                                     : "a modal coordinate: use _m (rates _rate_m_per_rad)");
     } else {
       msg += "unknown key 'initial." + k.key + "'";
@@ -615,7 +605,7 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
                    "\"] is not a right-handed set of distinct axes (x0 x y0 must be z0)");
     } else if (s.has("reference_deg")) {
       const auto a = s.numbers("reference_deg", 3);
-      d.body.reference_orientation = bryant(a[0] * kDeg, a[1] * kDeg, a[2] * kDeg);
+      d.body.reference_orientation = model::bryantMatrix(a[0] * kDeg, a[1] * kDeg, a[2] * kDeg);
     }
   }
 
@@ -659,8 +649,8 @@ SpacecraftFile loadSpacecraftFile(const std::string& path,
   return parseSpacecraftFile(text, path, overrides);
 }
 
-dynamics::State initialState(const model::Spacecraft& sc, const SpacecraftFile& f) {
-  dynamics::State s;
+model::State initialState(const model::Spacecraft& sc, const SpacecraftFile& f) {
+  model::State s;
   s.theta = sc.orbit().initial_true_anomaly_rad;
   const int n = sc.dof();
   s.q = Eigen::VectorXd::Zero(n);

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "dynamics/equations.hpp"
+#include "model/state.hpp"
 #include "model/spacecraft.hpp"
 
 namespace dsdsa::io {
@@ -49,6 +49,6 @@ std::string fnv1a64Hex(std::string_view text);
 
 /// The initial state in the spacecraft's coordinates; InputError for a name the layout
 /// does not have.
-dynamics::State initialState(const model::Spacecraft& sc, const SpacecraftFile& f);
+model::State initialState(const model::Spacecraft& sc, const SpacecraftFile& f);
 
 }  // namespace dsdsa::io

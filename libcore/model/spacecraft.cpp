@@ -3,12 +3,14 @@
 #include <algorithm>
 
 #include "model/appendage_tables.hpp"
+#include "model/units.hpp"
 
 namespace dsdsa::model {
 
 Spacecraft::Spacecraft(SpacecraftDescription description) : d_(std::move(description)) {
   validate(d_);
   layout_.names = {"yaw", "roll", "pitch"};
+  layout_.kinds.assign(3, CoordinateKind::Angle);
   int next = 3;
   const char* axis_name[3] = {"x", "y", "z"};
   for (size_t i = 0; i < d_.appendages.size(); ++i) {
@@ -17,6 +19,7 @@ Spacecraft::Spacecraft(SpacecraftDescription description) : d_(std::move(descrip
       if (d_.appendages[i].slew[k].mode == AxisMode::Free) {
         c.slew_index[k] = next++;
         layout_.names.push_back("alpha" + std::to_string(i + 1) + "_" + axis_name[k]);
+        layout_.kinds.push_back(CoordinateKind::Angle);
       }
     layout_.appendages.push_back(c);
   }
@@ -26,10 +29,25 @@ Spacecraft::Spacecraft(SpacecraftDescription description) : d_(std::move(descrip
     c.modal_offset = next;
     c.modal_count = static_cast<int>(tables_.back().mode_names.size());
     next += c.modal_count;
-    for (const std::string& m : tables_.back().mode_names)
+    for (const std::string& m : tables_.back().mode_names) {
       layout_.names.push_back("u" + std::to_string(i + 1) + "_" + m);
+      layout_.kinds.push_back(CoordinateKind::Length);
+    }
   }
   layout_.size = next;
+}
+
+std::string CoordinateLayout::columnName(int i) const {
+  return names[static_cast<size_t>(i)] + (isAngle(i) ? "_deg" : "_m");
+}
+
+double CoordinateLayout::toColumnUnit(int i, double value_si) const {
+  return isAngle(i) ? value_si / kDeg : value_si;
+}
+
+int CoordinateLayout::indexOf(const std::string& name) const {
+  const auto it = std::ranges::find(names, name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
 Spacecraft::~Spacecraft() = default;

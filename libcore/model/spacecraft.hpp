@@ -94,10 +94,23 @@ struct AppendageCoordinates {
   int modal_count = 0;
 };
 
+/// What a generalized coordinate measures: an angle [rad] (the libration angles, the free
+/// slews) or a length [m] (the modal coordinates). At the I/O edge angles are in degrees.
+enum class CoordinateKind { Angle, Length };
+
 struct CoordinateLayout {
   int size = 3;
-  std::vector<std::string> names;  ///< "yaw", "roll", "pitch", "alpha1_z", "u1_x1", ...
+  std::vector<std::string> names;     ///< "yaw", "roll", "pitch", "alpha1_z", "u1_x1", ...
+  std::vector<CoordinateKind> kinds;  ///< one per coordinate
   std::vector<AppendageCoordinates> appendages;
+
+  bool isAngle(int i) const { return kinds[static_cast<size_t>(i)] == CoordinateKind::Angle; }
+  /// The coordinate's name with the unit of its kind at the I/O edge: "pitch_deg", "u1_x1_m".
+  std::string columnName(int i) const;
+  /// A value of coordinate i in the unit of its column (deg for angles, m for lengths).
+  double toColumnUnit(int i, double value_si) const;
+  /// The index of a coordinate by name, -1 when the layout has none.
+  int indexOf(const std::string& name) const;
 };
 
 /// A validated spacecraft: the description plus what is derived from it once (the

@@ -19,7 +19,7 @@ using analysis::PlanarSlew;
 constexpr double kRoundOff = 1e-11;
 
 struct Sample {
-  dynamics::State s;
+  model::State s;
   Eigen::Vector3d a;
 };
 

@@ -22,7 +22,7 @@ Errors measure(int k, const analysis::ButeninOptions& opt = {}, double slew_star
   model::SpacecraftDescription d = analysis::planarSlewDescription(p);
   d.appendages[0].slew[1].profile.start_s = slew_start_deg * kDeg / (2 * M_PI / d.orbit.period_s);
   const model::Spacecraft sc(d);
-  const dynamics::State s0 = analysis::planarSlewInitialState(sc, p);
+  const model::State s0 = analysis::planarSlewInitialState(sc, p);
   const analysis::ButeninSolution sol(sc, s0, opt);
   std::vector<double> th;
   for (int i = 0; i <= 300; ++i) th.push_back(i * 0.1 * kDeg);

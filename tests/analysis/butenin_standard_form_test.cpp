@@ -48,7 +48,7 @@ TEST_P(AnalysisButeninStandardForm, FrequenciesAfterTheSlewAreTheLinearizedOnes)
   const double after = ps.slew_begin + ps.slew_duration;
   const analysis::StandardForm sf = analysis::standardForm(ps, after, INFINITY, false);
   // Same configuration: slew over, psi = psi0, u = 0, at rest in the orbital frame.
-  dynamics::State s;
+  model::State s;
   s.theta = after + 1 * kDeg;
   s.q = Eigen::VectorXd::Zero(sc.dof());
   s.qd = Eigen::VectorXd::Zero(sc.dof());
@@ -129,7 +129,7 @@ TEST_P(AnalysisButeninStandardForm, OffsetZeroesTheAveragedGravitationalMoment) 
   // model's pitch force vanishes there with the beam undeformed.
   const analysis::StandardForm post =
       analysis::standardForm(ps, ps.slew_begin + ps.slew_duration, INFINITY, false);
-  dynamics::State s;
+  model::State s;
   s.theta = ps.slew_begin + ps.slew_duration + 1 * kDeg;
   s.q = Eigen::VectorXd::Zero(sc.dof());
   s.qd = Eigen::VectorXd::Zero(sc.dof());
@@ -208,7 +208,7 @@ TEST(AnalysisButeninValidation, RefusesOtherConfigurations) {
 TEST(AnalysisButeninValidation, RefusesOutOfPlaneInitialMotion) {
   const auto p = analysis::chapter5Case(1);
   const model::Spacecraft sc(analysis::planarSlewDescription(p));
-  dynamics::State s = analysis::planarSlewInitialState(sc, p);
+  model::State s = analysis::planarSlewInitialState(sc, p);
   s.q[1] = 0.01;  // roll
   EXPECT_THROW(analysis::ButeninSolution(sc, s), InputError);
 }

@@ -16,7 +16,7 @@ using namespace dsdsa;
 TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows) {
   const auto p = analysis::chapter5Case(2);
   const model::Spacecraft sc(analysis::planarSlewDescription(p));
-  const dynamics::State s0 = analysis::planarSlewInitialState(sc, p);
+  const model::State s0 = analysis::planarSlewInitialState(sc, p);
   const analysis::ButeninSolution sol(sc, s0);
   analysis::ButeninRun run;
   run.theta_end_deg = 30;
@@ -55,7 +55,7 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
 TEST(AnalysisButeninTable, RefusesANonPositiveStep) {
   const auto p = analysis::chapter5Case(1);
   const model::Spacecraft sc(analysis::planarSlewDescription(p));
-  const dynamics::State s0 = analysis::planarSlewInitialState(sc, p);
+  const model::State s0 = analysis::planarSlewInitialState(sc, p);
   const analysis::ButeninSolution sol(sc, s0);
   analysis::ButeninRun run;
   run.step_deg = 0;

@@ -186,7 +186,7 @@ TEST(AnalysisDeBraDelp, GyroscopicallyStableWithIndefiniteK) {
   // Nonlinear check: 0.5 deg in each angle stays within 10 deg for 10 orbits.
   auto maxAngle = [](const model::SpacecraftDescription& desc, double orbits) {
     const model::Spacecraft sc(desc);
-    dynamics::State s0;
+    model::State s0;
     s0.q = Eigen::VectorXd::Constant(3, 0.5 * kDeg);
     s0.qd = Eigen::VectorXd::Zero(3);
     std::vector<double> th;
@@ -197,7 +197,7 @@ TEST(AnalysisDeBraDelp, GyroscopicallyStableWithIndefiniteK) {
     o.angle_limit_rad = 60 * kDeg;
     const dynamics::IntegrationResult r = dynamics::integrate(sc, s0, th, o);
     double worst = 0;
-    for (const dynamics::State& s : r.samples) worst = std::max(worst, s.q.cwiseAbs().maxCoeff());
+    for (const model::State& s : r.samples) worst = std::max(worst, s.q.cwiseAbs().maxCoeff());
     return r.stopped ? INFINITY : worst;
   };
   const double worst = maxAngle(d, 10);

@@ -42,7 +42,7 @@ model::SpacecraftDescription chapter5(bool flexible) {
 /// Newton on f(q, q' = 0, theta) = 0 of the full (unfrozen) equations, Jacobian -K by
 /// central differences (analysis::linearize): the static solution, a second route.
 Eigen::VectorXd staticSolution(const model::Spacecraft& sc, double theta) {
-  dynamics::State s;
+  model::State s;
   s.theta = theta;
   s.q = Eigen::VectorXd::Zero(sc.dof());
   s.qd = Eigen::VectorXd::Zero(sc.dof());
@@ -73,7 +73,7 @@ void checkCase(bool flexible) {
   // Both routes converge to round-off (Newton on an O(1) kg m^2 problem).
   EXPECT_LT((e->q - qs).cwiseAbs().maxCoeff(), 1e-9);
   // The accelerations of the full equations vanish there after the slew.
-  dynamics::State s;
+  model::State s;
   s.theta = theta_after;
   s.q = e->q;
   s.qd = Eigen::VectorXd::Zero(full.dof());

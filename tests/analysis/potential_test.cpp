@@ -8,6 +8,7 @@
 #include "analysis/equilibria.hpp"
 #include "analysis/equivalent_potential.hpp"
 #include "analysis/linearize.hpp"
+#include "model/bryant.hpp"
 #include "dynamics/system_properties.hpp"
 
 namespace dsdsa {
@@ -78,7 +79,7 @@ TEST(AnalysisPotential, StiffnessOfLinearizedEquationsIsHessian) {
       analysis::refineEquilibrium(d, Eigen::VectorXd::Zero(model::Spacecraft(d).dof()));
   ASSERT_TRUE(e.has_value());
   const model::Spacecraft sc(analysis::withChart(d, e->chart));
-  dynamics::State s;
+  model::State s;
   s.q = e->q;
   s.qd = Eigen::VectorXd::Zero(sc.dof());
   const analysis::Linearization lin = analysis::linearize(sc, s, 1e-5);
@@ -110,9 +111,9 @@ TEST(AnalysisPotential, BryantAnglesRoundTripAndMatchTheKinematics) {
   for (int t = 0; t < 20; ++t) {
     Eigen::VectorXd q(3);
     q << u(rng), u(rng) / 2.2, u(rng);
-    const Eigen::Matrix3d A = analysis::bryantMatrix(q[0], q[1], q[2]);
+    const Eigen::Matrix3d A = model::bryantMatrix(q[0], q[1], q[2]);
     EXPECT_LT((A - dynamics::orbitalToBody(sc, q)).norm(), 1e-14);
-    EXPECT_LT((q - analysis::bryantAngles(A)).norm(), 1e-12);
+    EXPECT_LT((q - model::bryantAngles(A)).norm(), 1e-12);
   }
   EXPECT_EQ(analysis::orientationName(analysis::orientationFromName("x0=+X y0=+Z z0=-Y")),
             "x0=+X y0=+Z z0=-Y");

@@ -12,7 +12,7 @@
 namespace dsdsa {
 namespace {
 
-using dynamics::State;
+using model::State;
 using testing::kDeg;
 
 State randomState(const model::Spacecraft& sc, std::mt19937& rng, double u_scale) {

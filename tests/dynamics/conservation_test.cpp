@@ -11,7 +11,7 @@
 namespace dsdsa {
 namespace {
 
-using dynamics::State;
+using model::State;
 using testing::kDeg;
 
 State initialState(const model::Spacecraft& sc,

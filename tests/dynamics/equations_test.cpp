@@ -12,7 +12,7 @@
 namespace dsdsa {
 namespace {
 
-using dynamics::State;
+using model::State;
 using testing::kDeg;
 
 State rest(const model::Spacecraft& sc, double theta = 0.0) {

@@ -10,8 +10,8 @@
 namespace dsdsa {
 namespace {
 
-dynamics::State rest(const model::Spacecraft& sc) {
-  dynamics::State s;
+model::State rest(const model::Spacecraft& sc) {
+  model::State s;
   s.q = Eigen::VectorXd::Zero(sc.dof());
   s.qd = Eigen::VectorXd::Zero(sc.dof());
   return s;
@@ -39,7 +39,7 @@ TEST(DynamicsIntegrate, SamplesAnUlpFromABreakPoint) {
 // first one at the initial state.
 TEST(DynamicsIntegrate, SamplesAtRequestedAnomalies) {
   const model::Spacecraft sc(testing::rigidBody(300, 500, 700, 0.1));
-  dynamics::State s0 = rest(sc);
+  model::State s0 = rest(sc);
   s0.q[2] = 0.1;
   const std::vector<double> thetas{0.0, 0.1, 0.25, 1.0, 2.0};
   const dynamics::IntegrationResult r = dynamics::integrate(sc, s0, thetas, {});
@@ -70,7 +70,7 @@ TEST(DynamicsIntegrate, Rosenbrock4AgreesWithDopri5OnANonStiffRun) {
   auto d = testing::shuttle(20 * testing::kDeg, 0.1);
   d.appendages[0].length = model::Profile::constantRate(30, 33, 0, 2 * 60);
   const model::Spacecraft sc(d);
-  dynamics::State s0 = rest(sc);
+  model::State s0 = rest(sc);
   s0.q[2] = 0.1;
   s0.q[3] = 0.05;  // u1_x1 [m]
   dynamics::IntegratorOptions opt;
@@ -101,7 +101,7 @@ TEST(DynamicsIntegrate, Rosenbrock4FollowsTheLibrationsOfAStiffSpacecraft) {
     a.length_m = 1.0;
   }
   const model::Spacecraft sc(d);
-  dynamics::State s0 = rest(sc);
+  model::State s0 = rest(sc);
   s0.q[1] = 1.0 * testing::kDeg;
   dynamics::IntegratorOptions opt;
   opt.rtol = 1e-8;

@@ -10,7 +10,7 @@
 namespace dsdsa {
 namespace {
 
-using dynamics::State;
+using model::State;
 using testing::kDeg;
 
 State rest(const model::Spacecraft& sc) {

@@ -103,7 +103,7 @@ TEST(Chapter4, StableAndUnstableFilesAreWhatTheirNamesSay) {
     if (file.find("data/ch4/") != 0) continue;
     const auto f = dsdsa::io::loadSpacecraftFile(DSDSA_SOURCE_DIR "/" + file);
     const dsdsa::model::Spacecraft sc(f.description);
-    dsdsa::dynamics::State eq;
+    dsdsa::model::State eq;
     eq.q = Eigen::VectorXd::Zero(sc.dof());
     eq.qd = eq.q;
     const auto lin = dsdsa::analysis::linearize(sc, eq);
