@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes every thesis case of MODEL.md section 5 as a spacecraft file under data/.
+"""Writes every thesis case of docs/model.md section 5 as a spacecraft file under data/.
 
 The files are the source of truth once written; this script keeps the ~90 of them
 consistent (same SFU, Shuttle and array data everywhere) and records how each number was
@@ -98,7 +98,7 @@ def minutes_of_anomaly(deg):
 
 # ---------------------------------------------------------------- Chapter 3 and 4
 def test_config1_plates(m, l, d, L):
-    """Two identical rigid rectangular plates (MODEL.md 5, Ch. 3): along +-x0 at +-L,
+    """Two identical rigid rectangular plates (docs/model.md section 5, Ch. 3): along +-x0 at +-L,
     width 2d along y0 at alpha = 0, each free to rotate about its long axis z_i."""
     out = []
     for side, name in ((+1, "plate+"), (-1, "plate-")):
@@ -110,7 +110,7 @@ def test_config1_plates(m, l, d, L):
     return out
 
 
-ORIENT = {  # MODEL.md section 5: body axes x0, y0, z0 along the orbital axes
+ORIENT = {  # docs/model.md section 5: body axes x0, y0, z0 along the orbital axes
     "a": ["+X", "+Y", "+Z"], "b": ["+X", "+Z", "-Y"], "c": ["+Y", "-X", "+Z"],
     "d": ["+Y", "+Z", "+X"], "e": ["-Z", "+X", "-Y"], "f": ["+Z", "+Y", "-X"],
 }
@@ -322,7 +322,7 @@ def write_sfu():
     sfu_case(d + "fig6-12b.toml", "Figure 6-12(b): SFU Orientation C, retrieval in 12 min, initial yaw 3 deg", "C",
              ["The caption says 12 min (the prose 15); the caption is followed."],
              deploy=(10.0, 1.0, 12.0), init={"yaw_deg": 3.0}, theta_end=180.0)
-    # Slews of the fully deployed paddles (MODEL.md 5 [choice]: -30 -> +30 nominal).
+    # Slews of the fully deployed paddles (docs/model.md section 5 [choice]: -30 -> +30 nominal).
     sfu_case(d + "fig6-15.toml", "Figure 6-15: SFU Orientation A, both paddles slew -30 -> +30 deg in 15 min (a V)", "A",
              slew=(-30.0, 30.0, 15.0))
     sfu_case(d + "fig6-16.toml", "Figure 6-16: SFU Orientation A, both paddles slew -30 -> +30 deg in 1 min", "A",

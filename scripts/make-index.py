@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes data/INDEX.md from the titles of the data files and the notes on MODEL.md's choices."""
+"""Writes data/INDEX.md from the titles of the data files and the notes on the choices (docs/model.md section 9)."""
 import glob
 import os
 import re
