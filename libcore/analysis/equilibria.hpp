@@ -4,7 +4,7 @@
 // search (NLopt) over the libration angles, the free appendage rotations and the static
 // modal deflections, refined by Newton steps with the AD Hessian, merged and classified.
 //
-// Charts. The libration angles are singular at roll = +-90 deg (MODEL.md section 1). Every
+// Charts. The libration angles are singular at roll = +-90 deg (docs/model.md section 1). Every
 // local solve runs in a chart A_s centred on its own start (angles start at zero), and
 // re-charts (A_s := A_s A_B(angles), angles := 0) whenever |cos roll| drops below
 // SearchOptions::singular_cos. A point is finally reported in the description's own

@@ -1,6 +1,6 @@
 #pragma once
 // The equivalent potential V_e = V - T0 of a spacecraft at rest in the orbital frame
-// (thesis Section 4.1, eq. 4.1; MODEL.md section 3), with its gradient and Hessian by
+// (thesis Section 4.1, eq. 4.1; docs/model.md section 3), with its gradient and Hessian by
 // automatic differentiation of the one Lagrangian of dynamics/energy.hpp.
 //
 // In a circular orbit with q' = 0 the normalised Lagrangian is L = T0~ - V/(n^2), so

@@ -75,7 +75,7 @@ model::SpacecraftDescription planarSlewDescription(const PlanarSlewParameters& p
   a.mass_kg = p.eps_m * m0;
   a.length_m = p.eps_l * L;
   const double k1 = modes::cantileverRoot(1);
-  // r_s = sqrt(EI k1^4 / (m1 l^3)) / n  (MODEL.md section 5, Ch. 5).
+  // r_s = sqrt(EI k1^4 / (m1 l^3)) / n  (docs/model.md section 5, Ch. 5).
   a.ei_x_nm2 = p.r_s * p.r_s * n * n * a.mass_kg * std::pow(a.length_m, 3) / std::pow(k1, 4);
   a.ei_y_nm2 = a.ei_x_nm2;
   a.hinge_body_m = {L, 0, 0};
@@ -172,7 +172,7 @@ PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
     slew_begin = theta_initial + n * ax.profile.start_s;
     slew_duration = n * ax.profile.duration_s;
   } else {
-    refuse("the slew about y_i must be sinusoidal (MODEL.md section 4)");
+    refuse("the slew about y_i must be sinusoidal (docs/model.md section 4)");
   }
 
   J01 = d.body.J_body_kgm2[0];

@@ -1,5 +1,5 @@
 #pragma once
-// The planar single-beam slew problem of thesis Chapter 5 (MODEL.md section 5, Ch. 5):
+// The planar single-beam slew problem of thesis Chapter 5 (docs/model.md section 5, Ch. 5):
 // a rigid central body with one beam hinged at L on x0, slewing about an axis parallel
 // to z0 (the orbit normal), one in-plane cantilever mode, circular orbit, pitch and
 // vibration only. Closed-form coefficients of this class, derived in docs/butenin.md
@@ -31,7 +31,7 @@ struct PlanarSlewParameters {
   double u_rate0 = 0.0;                     ///< initial d(u/l)/dtheta
 };
 
-/// Thesis Chapter 5, Cases 1 to 8 (MODEL.md section 5). Throws InputError otherwise.
+/// Thesis Chapter 5, Cases 1 to 8 (docs/model.md section 5). Throws InputError otherwise.
 PlanarSlewParameters chapter5Case(int k);
 
 /// The spacecraft of a parameter set: L = 1 m, m0 = 1 kg, period 5400 s; beam hinged at
@@ -76,7 +76,7 @@ class PlanarSlew {
   bool slewing(double theta) const {
     return slew_duration > 0 && theta > slew_begin && theta < slew_begin + slew_duration;
   }
-  /// alpha, alpha', alpha'' (primes d/dtheta) of the sinusoidal profile (MODEL.md 4).
+  /// alpha, alpha', alpha'' (primes d/dtheta) of the sinusoidal profile (docs/model.md 4).
   Eigen::Vector3d alpha(double theta) const;
 
   /// Planar mass matrix [[M11, M12], [M21, M22]] at slew angle alpha and deflection u.

@@ -1,6 +1,6 @@
 #pragma once
 // The energy sums of energy.hpp assembled from per-appendage moments instead of point by
-// point (MODEL.md section 3). In appendage components a deployed point has position
+// point (docs/model.md section 3). In appendage components a deployed point has position
 // r = [defl_x, y + defl_y, l xi] and rate r' = [defl_x', defl_y', l'], each component a
 // combination of the basis of AppendageTables::gram with coefficients that depend on
 // (q, q', theta) but not on the point. Its inertial velocity relative to o0 is

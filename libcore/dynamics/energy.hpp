@@ -1,6 +1,6 @@
 #pragma once
 // Energies and the Lagrangian with the true anomaly as independent variable
-// (MODEL.md section 3). With T = 1/2 theta_dot^2 Ttilde and L_theta = (T - V) / theta_dot,
+// (docs/model.md section 3). With T = 1/2 theta_dot^2 Ttilde and L_theta = (T - V) / theta_dot,
 // the normalised Lagrangian L = L_theta / n = 1/2 nu Ttilde - V / (n^2 nu) [kg m^2],
 // where Ttilde = omega^T J0 omega + sum m |w|^2 - M |w_cm|^2 (rates per radian of theta).
 #include "dynamics/kinematics.hpp"
@@ -35,7 +35,7 @@ S kineticTilde(const model::Spacecraft& sc, const SystemSample<S>& s, const Ener
 }
 
 /// 3 e_R^T J e_R - tr J for the inertia tensor J of the deformed system about its
-/// instantaneous centre of mass, e_R the local vertical (MacCullagh, MODEL.md section 3).
+/// instantaneous centre of mass, e_R the local vertical (MacCullagh, docs/model.md section 3).
 template <class S>
 S gravityShape(const model::Spacecraft& sc, const EnergySums<S>& sums) {
   const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;

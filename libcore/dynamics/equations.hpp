@@ -1,7 +1,7 @@
 #pragma once
 // The equations of motion M(q, theta) q'' = f(q, q', theta) from Lagrange's equations
 // d/dtheta (dL/dq') - dL/dq = Q by automatic differentiation of the Lagrangian of
-// energy.hpp (MODEL.md section 3). Primes are d/dtheta.
+// energy.hpp (docs/model.md section 3). Primes are d/dtheta.
 #include <Eigen/Dense>
 
 #include "model/spacecraft.hpp"
@@ -40,7 +40,7 @@ double lagrangianValue(const model::Spacecraft& sc, const State& s, model::Regim
 double jacobiIntegral(const model::Spacecraft& sc, const State& s);
 
 /// Rates just after a break point at which a prescribed rate jumps: the generalized
-/// momenta of the free coordinates are continuous (MODEL.md section 1). `before` and
+/// momenta of the free coordinates are continuous (docs/model.md section 1). `before` and
 /// `after` name the regimes (times [s] inside the segments) on either side.
 Eigen::VectorXd ratesAfterJump(const model::Spacecraft& sc, const State& at_break,
                                model::Regime before, model::Regime after);

@@ -2,7 +2,7 @@
 // Numerical integration of M q'' = f over the true anomaly, behind one seam:
 // Boost.Odeint adaptive Runge-Kutta (dense output for dopri5), samples at exactly the
 // requested true anomalies, and break points where a prescribed rate jumps handled by
-// carrying the generalized momenta over (MODEL.md section 1).
+// carrying the generalized momenta over (docs/model.md section 1).
 #include <functional>
 #include <string>
 #include <vector>

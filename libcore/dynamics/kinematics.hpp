@@ -1,6 +1,6 @@
 #pragma once
 // Kinematics of the whole spacecraft, written once over a templated scalar
-// (MODEL.md sections 1 and 3; thesis Chapter 2). Everything is in central-body-frame
+// (docs/model.md sections 1 and 3; thesis Chapter 2). Everything is in central-body-frame
 // components; velocities are inertial velocities relative to the body origin o0,
 // divided by theta_dot (so they are rates with respect to the true anomaly).
 #include <cmath>
@@ -15,7 +15,7 @@
 
 namespace dsdsa::dynamics {
 
-/// |cos(roll)| below this: the Bryant angles are singular (MODEL.md section 1).
+/// |cos(roll)| below this: the Bryant angles are singular (docs/model.md section 1).
 inline constexpr double kBryantSingularCos = 1e-6;
 
 template <class S>
@@ -141,7 +141,7 @@ AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const st
 }
 
 /// Strain energy of appendage i at deployed length l:
-/// V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u (MODEL.md section 2).
+/// V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u (docs/model.md section 2).
 template <class S>
 S strainEnergy(const model::Spacecraft& sc, size_t i, const std::vector<S>& q, const S& length) {
   const model::AppendageTables& tab = sc.tables(i);
@@ -161,7 +161,7 @@ S strainEnergy(const model::Spacecraft& sc, size_t i, const std::vector<S>& q, c
   return energy;
 }
 
-/// The kinematics of every material point at (q, q', theta) (MODEL.md section 3).
+/// The kinematics of every material point at (q, q', theta) (docs/model.md section 3).
 /// `visit.frame(sample)` is called once A and omega are known, then
 /// `visit.point(mass, pos, vel)` for every material point (stowed and deployed).
 /// This is the reference route; the equations of motion use the assembled moments of

@@ -1,5 +1,5 @@
 #pragma once
-// The true anomaly theta is the independent variable (MODEL.md section 1, Orbit).
+// The true anomaly theta is the independent variable (docs/model.md section 1, Orbit).
 // Keplerian relations, over any scalar: nu = theta_dot / n = (1 + e cos theta)^2 /
 // (1 - e^2)^(3/2); time from perigee by Kepler's equation, unwrapped over revolutions.
 #include <cmath>

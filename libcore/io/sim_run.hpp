@@ -28,7 +28,7 @@ std::vector<std::string> simColumns(const model::Spacecraft& sc);
 /// end included even when it is not a multiple of the step). InputError beyond 10^7 rows.
 std::vector<double> sampleAnomalies(double theta0_rad, const RunSettings& run);
 
-/// Whether the Jacobi integral is a constant of the motion for this spacecraft (MODEL.md
+/// Whether the Jacobi integral is a constant of the motion for this spacecraft (docs/model.md
 /// section 3): circular orbit, nothing prescribed, no generalized force.
 bool jacobiConserved(const model::Spacecraft& sc);
 

@@ -241,7 +241,7 @@ model::SlewAxis readSlew(const Section& s) {
   const double v0 = s.number("from_deg") * kDeg, v1 = s.number("to_deg") * kDeg;
   const double t0 = s.number("start_min", 0.0) * kMin, T = s.number("duration_min") * kMin;
   if (failed) {
-    // MODEL.md section 4 [choice]: a failed slew keeps the nominal orientation (angle 0).
+    // docs/model.md section 4 [choice]: a failed slew keeps the nominal orientation (angle 0).
     ax.profile = model::Profile::constant(0.0);
   } else if (profile == "sinusoidal") {
     ax.profile = model::Profile::sinusoidal(v0, v1, t0, T);
@@ -333,7 +333,7 @@ model::Appendage readAppendage(const Section& s) {
     d.allow({"from_m", "to_m", "start_min", "duration_min", "failed"});
     const double l0 = d.number("from_m");
     if (d.boolean("failed", false)) {
-      // MODEL.md section 4 [choice]: a failed deployment keeps its initial length.
+      // docs/model.md section 4 [choice]: a failed deployment keeps its initial length.
       for (const char* k : {"to_m", "duration_min"}) (void)d.number(k);
       a.length = model::Profile::constant(l0);
     } else {

@@ -113,7 +113,7 @@ AppendageTables buildAppendageTables(const Appendage& a) {
         t.shape(p, m) = sv[m].w;
         t.shape_xi(p, m) = sv[m].w_xi;
       }
-      // Strain energy (MODEL.md section 2), collected by powers of l. dA = l dxi dy.
+      // Strain energy (docs/model.md section 2), collected by powers of l. dA = l dxi dy.
       if (!plate) {
         for (int m = 0; m < n_modes; ++m)
           for (int n = 0; n < n_modes; ++n) {

@@ -2,7 +2,7 @@
 // Precomputed, immutable tables of one appendage: the material points of the
 // quadrature over the deployed part (in nondimensional coordinates, so they hold for
 // any deployed length), the mode shapes at those points, the stowed-mass points and
-// the strain-energy matrices. Derived once from the description (MODEL.md section 2).
+// the strain-energy matrices. Derived once from the description (docs/model.md section 2).
 #include <Eigen/Dense>
 #include <string>
 #include <vector>

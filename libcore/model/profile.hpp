@@ -1,5 +1,5 @@
 #pragma once
-// Maneuver profiles of a scalar quantity in time (MODEL.md section 4).
+// Maneuver profiles of a scalar quantity in time (docs/model.md section 4).
 // SI inside: time in seconds from the start of the run, value in radians or metres.
 // Evaluated over any scalar type (double, dual numbers, AD jets) so that the
 // equations of motion can differentiate through them.
@@ -15,7 +15,7 @@ namespace dsdsa::model {
 /// Which piece of a piecewise profile applies. By default the piece that contains the
 /// evaluation time; `Regime::of(t)` picks the piece that contains t instead, so that an
 /// integrator step past a break point continues its own segment's formula smoothly, and
-/// the two one-sided limits at a break point can be taken (MODEL.md section 1).
+/// the two one-sided limits at a break point can be taken (docs/model.md section 1).
 struct Regime {
   double t_s = std::numeric_limits<double>::quiet_NaN();
   static Regime of(double t_s) { return Regime{t_s}; }

@@ -1,5 +1,5 @@
 #pragma once
-// The spacecraft as plain, immutable data (MODEL.md sections 1 to 4).
+// The spacecraft as plain, immutable data (docs/model.md sections 1 to 4).
 // SI inside: kg, m, s, rad. Degrees and minutes only at the I/O edge.
 #include <Eigen/Dense>
 #include <array>
@@ -17,7 +17,7 @@ struct CentralBody {
   Eigen::Vector3d J_body_kgm2 = Eigen::Vector3d::Zero();  ///< J01, J02, J03 about x0, y0, z0
   double length_m = 0.0;                                  ///< size (informational)
   /// A_s: reference orientation (orbital -> body components); libration angles are
-  /// measured from it, A = A_s A_B(yaw, roll, pitch) (MODEL.md section 1 [choice]).
+  /// measured from it, A = A_s A_B(yaw, roll, pitch) (docs/model.md section 1 [choice]).
   Eigen::Matrix3d reference_orientation = Eigen::Matrix3d::Identity();
 };
 

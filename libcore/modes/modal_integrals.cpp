@@ -1,4 +1,4 @@
-// Modal integrals over [0, 1] (MODEL.md section 2; thesis eq. 3.9 gives int phi_1 = 0.7830
+// Modal integrals over [0, 1] (docs/model.md section 2; thesis eq. 3.9 gives int phi_1 = 0.7830
 // and int xi phi_1 = 0.5688) by Gauss-Legendre quadrature of order quadratureOrderFor.
 #include "modes/modal_integrals.hpp"
 

@@ -1,4 +1,4 @@
-// Assumed-mode shapes of MODEL.md section 2 (thesis eq. 3.9), in decaying-exponential
+// Assumed-mode shapes of docs/model.md section 2 (thesis eq. 3.9), in decaying-exponential
 // form so that high modes keep their digits.
 //
 // Both elastic families are  f(x) = cosh(kx) - r sinh(kx) + tau (cos(kx) - r sin(kx))

@@ -1,5 +1,5 @@
 #pragma once
-// Assumed-mode functions of MODEL.md section 2.
+// Assumed-mode functions of docs/model.md section 2.
 //
 // Cantilever (clamped at xi = 0, free at xi = 1), thesis normalisation:
 //   phi_j(xi) = cosh(k xi) - cos(k xi) - s_j (sinh(k xi) - sin(k xi)),

@@ -1,4 +1,4 @@
-// Gauss-Legendre rules on [0, 1] for the modal integrals (MODEL.md section 2).
+// Gauss-Legendre rules on [0, 1] for the modal integrals (docs/model.md section 2).
 // Nodes: Newton on the Legendre recurrence from the asymptotic (Tricomi) initial guess
 // t_i ~ cos(pi (i - 1/4) / (n + 1/2)); weights 2 / ((1 - t^2) P_n'(t)^2). Only half the
 // nodes are computed and mirrored, so the rule is exactly symmetric about 1/2.

@@ -1,4 +1,4 @@
-// Characteristic roots of the assumed modes (MODEL.md section 2).
+// Characteristic roots of the assumed modes (docs/model.md section 2).
 //
 // Cantilever: 1 + cosh k cos k = 0, solved as cos k + sech k = 0.
 // Free-free:  1 - cosh m cos m = 0, solved as cos m - sech m = 0 (m > 0).

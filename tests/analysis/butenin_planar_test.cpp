@@ -70,7 +70,7 @@ INSTANTIATE_TEST_SUITE_P(Chapter5, AnalysisButeninPlanar, ::testing::Range(1, 9)
 TEST(AnalysisButeninPlanarIntegrals, ModalIntegralsOfTheFirstCantileverMode) {
   const model::Spacecraft sc(analysis::planarSlewDescription(analysis::chapter5Case(1)));
   const PlanarSlew ps(sc);
-  // MODEL.md section 2: int phi_1 = 0.7830, int xi phi_1 = 0.5688 (4 digits quoted).
+  // docs/model.md section 2: int phi_1 = 0.7830, int xi phi_1 = 0.5688 (4 digits quoted).
   EXPECT_NEAR(ps.a1, 0.7830, 5e-5);
   EXPECT_NEAR(ps.a2, 0.5688, 5e-5);
   EXPECT_NEAR(ps.a3, 1.0, 1e-10);

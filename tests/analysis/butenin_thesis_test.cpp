@@ -77,7 +77,7 @@ TEST(AnalysisButeninThesis, PrintedInitialDeflectionIsTheTipDeflectionOverTheLen
   // Figure 5-3 (Case 2, u(0) = 0.1): psi = ... + (0.0037 theta + 0.1375) sin(1.5397 theta
   // + 2.0548) - 0.0995 (0.0007 theta + 0.1023) sin(66.0254 theta + 1.3585). The pitch
   // terms (physical: radians) are reproduced when the thesis' u(0) = 0.1 is read as
-  // u1_x1(0) = 0.05 l (tip deflection 0.1 l), not with u1_x1(0) = 0.1 l (MODEL.md's reading).
+  // u1_x1(0) = 0.05 l (tip deflection 0.1 l), not with u1_x1(0) = 0.1 l (docs/model.md's reading).
   const double thesis_Ap = 0.1375, thesis_vib = -0.0995 * 0.1023;
   const auto tip = solve(2, 0.05).phases().front();
   EXPECT_NEAR(tip.pitch.amplitude_begin, thesis_Ap, 3e-3);

@@ -15,7 +15,7 @@ namespace {
 
 using testing::kDeg;
 
-// The six orientations of MODEL.md section 5 (body axes along the orbital axes).
+// The six orientations of docs/model.md section 5 (body axes along the orbital axes).
 const char* const kSix[6] = {"x0=+X y0=+Y z0=+Z", "x0=+X y0=+Z z0=-Y", "x0=+Y y0=-X z0=+Z",
                              "x0=+Y y0=+Z z0=+X", "x0=-Z y0=+X z0=-Y", "x0=+Z y0=+Y z0=-X"};
 
@@ -23,7 +23,7 @@ struct Config1 {
   double J01, J02, J03, m, l, d, L;
 };
 
-// Hand derivation from MODEL.md (sections 1, 3, 5). At q' = 0 in a circular orbit
+// Hand derivation from docs/model.md (sections 1, 3, 5). At q' = 0 in a circular orbit
 // V_e / n^2 = 1/2 (3 J_XX - J_ZZ) + const, with J_XX, J_ZZ the system's moments about the
 // local vertical and the orbit normal (MacCullagh plus T0 = 1/2 n^2 J_ZZ). For a part with
 // principal axes along the orbital axes and moments J_X, J_Y, J_Z about them, a small

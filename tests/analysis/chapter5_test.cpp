@@ -13,7 +13,7 @@ namespace {
 
 using testing::kDeg;
 
-// MODEL.md section 5, Ch. 5: (J01, J02, J03)/(m0 L^2) = 0.1, 0.5, 0.6 with m0 = 1 kg, L = 1 m;
+// docs/model.md section 5, Ch. 5: (J01, J02, J03)/(m0 L^2) = 0.1, 0.5, 0.6 with m0 = 1 kg, L = 1 m;
 // beam of eps_l L = 3 m hinged at (L, 0, 0), along x0, eps_m = 0.02, slew about z0 by 30 deg
 // over 10 deg of true anomaly, r_s = 60, one in-plane mode (or rigid).
 model::SpacecraftDescription chapter5(bool flexible) {

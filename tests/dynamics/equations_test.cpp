@@ -71,7 +71,7 @@ TEST(DynamicsElliptic, RigidPitchEquation) {
   }
 }
 
-// Test 5: Test Config 1 about orientation (a). Closed forms derived from MODEL.md:
+// Test 5: Test Config 1 about orientation (a). Closed forms derived from docs/model.md:
 // with the plate roll inertia Ip = m d^2 / 3, the plate pitch inertia Iw = m l^2 / 12, the
 // CM distance D = L + l / 2 and the system moments J1* = J01 + 2 Ip,
 // J2* = J02 + 2 (Iw + m D^2), J3* = J03 + 2 (Iw + Ip + m D^2), in (yaw, roll, pitch, b1, b2)

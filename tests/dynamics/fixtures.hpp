@@ -1,5 +1,5 @@
 #pragma once
-// Spacecraft of the thesis cases built in code for the dynamics tests (MODEL.md
+// Spacecraft of the thesis cases built in code for the dynamics tests (docs/model.md
 // section 5). Data files come with dsdsa-sim; these keep libcore's tests self-contained.
 #include <cmath>
 

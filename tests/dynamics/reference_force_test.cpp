@@ -1,4 +1,4 @@
-// The reference orientation of the central body (MODEL.md section 1, A = A_s A_B) and the
+// The reference orientation of the central body (docs/model.md section 1, A = A_s A_B) and the
 // generalized-force hook.
 #include <gtest/gtest.h>
 

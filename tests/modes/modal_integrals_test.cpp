@@ -1,4 +1,4 @@
-// Modal integrals over [0, 1] (MODEL.md section 2; thesis eq. 3.9).
+// Modal integrals over [0, 1] (docs/model.md section 2; thesis eq. 3.9).
 #include "modes/modal_integrals.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Assumed-mode shapes of MODEL.md section 2 (thesis eq. 3.9): boundary conditions, tip
+// Assumed-mode shapes of docs/model.md section 2 (thesis eq. 3.9): boundary conditions, tip
 // value, derivatives, plate products. Integrals are in modal_integrals_test.cpp.
 #include "modes/mode_shapes.hpp"
 
@@ -35,7 +35,7 @@ TEST(ModesCantilever, ClampedFreeBoundaryConditions) {
   }
 }
 
-TEST(ModesCantilever, TipValueIsTwiceAlternating) {  // MODEL.md section 2 sign convention
+TEST(ModesCantilever, TipValueIsTwiceAlternating) {  // docs/model.md section 2 sign convention
   for (int j = 1; j <= 20; ++j) {
     EXPECT_NEAR(cantilever(j, 1.0).f, j % 2 == 1 ? 2.0 : -2.0, kTip) << "j = " << j;
   }
@@ -117,7 +117,7 @@ TEST(ModesPlate, ProductOfBeamShapes) {
       EXPECT_DOUBLE_EQ(w.w_xieta, p.d1 * q.d1);
     }
   }
-  // MODEL.md section 2: "uniform across the width" is phi_1 * 1.
+  // docs/model.md section 2: "uniform across the width" is phi_1 * 1.
   EXPECT_DOUBLE_EQ(plate(1, 0, 1.0, 0.2).w, cantilever(1, 1.0).f);
 }
 

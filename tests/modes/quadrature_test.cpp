@@ -1,4 +1,4 @@
-// Gauss-Legendre rules on [0, 1] used for the modal integrals (MODEL.md section 2).
+// Gauss-Legendre rules on [0, 1] used for the modal integrals (docs/model.md section 2).
 #include "modes/quadrature.hpp"
 
 #include <gtest/gtest.h>

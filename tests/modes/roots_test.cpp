@@ -1,4 +1,4 @@
-// Characteristic roots of MODEL.md section 2: 1 + cosh k cos k = 0 (cantilever) and
+// Characteristic roots of docs/model.md section 2: 1 + cosh k cos k = 0 (cantilever) and
 // 1 - cosh m cos m = 0 (free-free).
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Every spacecraft file under data/: it loads, runs, names its figure and is indexed; and the
-// physical checks of the thesis cases (MODEL.md section 5, the Chapter 4 and 6 prose).
+// physical checks of the thesis cases (docs/model.md section 5, the Chapter 4 and 6 prose).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -122,7 +122,7 @@ TEST(Chapter4, StableAndUnstableFilesAreWhatTheirNamesSay) {
   }
 }
 
-// ---- Physical checks through the tool (MODEL.md section 5, thesis Chapter 6 prose).
+// ---- Physical checks through the tool (docs/model.md section 5, thesis Chapter 6 prose).
 
 constexpr double kZero = 1e-12;  // "unexcited": exactly zero up to round-off of the sums
 
