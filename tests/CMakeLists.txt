@@ -1,5 +1,7 @@
 include(GoogleTest)
-# One test executable per folder of tests/ (mirroring libcore/), e.g. test_modes.
+# One test executable per folder of tests/ (mirroring libcore/), e.g. test_modes. Shared
+# fixtures live in tests/support/ and are included from the tests/ root as
+# "support/fixtures.hpp", the way libcore's headers are included from libcore/.
 set(DSDSA_TEST_SUITES modes model dynamics analysis io tools)
 # Per-test timeout [s]: the sanitizers' instrumentation runs the long integrations ~40x slower.
 if(DSDSA_SANITIZE)
@@ -13,6 +15,7 @@ foreach(suite ${DSDSA_TEST_SUITES})
     add_executable(test_${suite} ${suite_sources})
     target_compile_options(test_${suite} PRIVATE ${DSDSA_WARNINGS})
     target_link_libraries(test_${suite} PRIVATE dsdsa_core GTest::gtest_main)
+    target_include_directories(test_${suite} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${suite} PRIVATE
       DSDSA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DSDSA_BINARY_DIR="${CMAKE_BINARY_DIR}")
     gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT})

@@ -5,10 +5,10 @@
 #include <chrono>
 #include <random>
 
-#include "../dynamics/fixtures.hpp"
 #include "analysis/equilibria.hpp"
 #include "analysis/equivalent_potential.hpp"
 #include "dynamics/integrate.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

@@ -2,11 +2,11 @@
 // description against the static solution of the full equations of motion.
 #include <gtest/gtest.h>
 
-#include "../dynamics/fixtures.hpp"
 #include "analysis/equilibria.hpp"
 #include "analysis/equivalent_potential.hpp"
 #include "analysis/linearize.hpp"
 #include "dynamics/system_properties.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

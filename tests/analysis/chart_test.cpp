@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "../dynamics/fixtures.hpp"
 #include "analysis/equilibria.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

@@ -4,12 +4,12 @@
 
 #include <random>
 
-#include "../dynamics/fixtures.hpp"
 #include "analysis/equilibria.hpp"
 #include "analysis/equivalent_potential.hpp"
 #include "analysis/linearize.hpp"
 #include "model/bryant.hpp"
 #include "dynamics/system_properties.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

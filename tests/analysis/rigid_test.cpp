@@ -3,8 +3,8 @@
 
 #include <chrono>
 
-#include "../dynamics/fixtures.hpp"
 #include "analysis/equilibria.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

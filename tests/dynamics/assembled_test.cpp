@@ -7,7 +7,7 @@
 #include <random>
 
 #include "dynamics/equations.hpp"
-#include "fixtures.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

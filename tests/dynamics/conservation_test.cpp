@@ -6,7 +6,7 @@
 
 #include "dynamics/integrate.hpp"
 #include "dynamics/system_properties.hpp"
-#include "fixtures.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

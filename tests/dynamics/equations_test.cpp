@@ -7,7 +7,7 @@
 #include <random>
 
 #include "analysis/linearize.hpp"
-#include "fixtures.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

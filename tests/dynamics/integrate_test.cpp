@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "fixtures.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

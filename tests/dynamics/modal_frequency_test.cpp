@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "dynamics/system_properties.hpp"
-#include "fixtures.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

@@ -5,7 +5,7 @@
 #include "analysis/linearize.hpp"
 #include "dynamics/equations.hpp"
 #include "dynamics/system_properties.hpp"
-#include "fixtures.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

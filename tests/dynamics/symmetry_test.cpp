@@ -4,8 +4,8 @@
 
 #include "dynamics/energy.hpp"
 #include "dynamics/integrate.hpp"
-#include "fixtures.hpp"
 #include "modes/mode_shapes.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

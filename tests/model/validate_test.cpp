@@ -2,8 +2,8 @@
 // allowed range (issue 3, test 8).
 #include <gtest/gtest.h>
 
-#include "../dynamics/fixtures.hpp"
 #include "model/spacecraft.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {

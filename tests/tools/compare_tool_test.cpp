@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "tool_helpers.hpp"
+#include "support/tool_helpers.hpp"
 
 namespace {
 

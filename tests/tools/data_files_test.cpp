@@ -14,7 +14,7 @@
 
 #include "analysis/linearize.hpp"
 #include "io/spacecraft_file.hpp"
-#include "tool_helpers.hpp"
+#include "support/tool_helpers.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tool_helpers.hpp"
+#include "support/tool_helpers.hpp"
 
 namespace fs = std::filesystem;
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tool_helpers.hpp"
+#include "support/tool_helpers.hpp"
 
 namespace {
 

@@ -1,6 +1,7 @@
 #pragma once
-// Spacecraft of the thesis cases built in code for the dynamics tests (docs/model.md
-// section 5). Data files come with dsdsa-sim; these keep libcore's tests self-contained.
+// Spacecraft of the thesis cases built in code, shared by the model, dynamics and analysis
+// tests (docs/model.md section 5). Data files come with dsdsa-sim; these keep libcore's
+// tests self-contained.
 #include <cmath>
 
 #include "model/spacecraft.hpp"
