@@ -2,8 +2,8 @@
 // gyroscopic stabilisation of a rigid body in the DeBra-Delp region (issue 5).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <random>
+#include <sstream>
 
 #include "analysis/equilibria.hpp"
 #include "analysis/equivalent_potential.hpp"
@@ -133,7 +133,6 @@ TEST(AnalysisTestConfig1, RandomParametersAgreeWithHandDerivedConditions) {
 }
 
 TEST(AnalysisTestConfig1, SearchFindsTheSixOrientations) {
-  const auto t0 = std::chrono::steady_clock::now();
   analysis::SearchOptions opt;
   opt.starts = 250;
   opt.random_free_angles = false;  // plates start at alpha = 0, the thesis' six
@@ -141,9 +140,6 @@ TEST(AnalysisTestConfig1, SearchFindsTheSixOrientations) {
   const model::SpacecraftDescription d =
       testing::testConfig1(c.J01, c.J02, c.J03, c.m, c.l, c.d, c.L);
   const std::vector<analysis::Equilibrium> eq = analysis::findEquilibria(d, opt);
-  std::cerr << "Test Config 1 search: " << eq.size() << " equilibria in "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
-            << " s\n";
   for (int k = 0; k < 6; ++k) {
     const Eigen::Matrix3d A = analysis::orientationFromName(kSix[k]);
     const analysis::Equilibrium* hit = nullptr;
@@ -153,7 +149,14 @@ TEST(AnalysisTestConfig1, SearchFindsTheSixOrientations) {
           std::abs(std::sin(e.q[3])) < 1e-9 && std::abs(std::sin(e.q[4])) < 1e-9;
       if ((e.orientation - A).norm() < 1e-9 && plates_nominal) hit = &e;
     }
-    ASSERT_NE(hit, nullptr) << "(" << char('a' + k) << ") " << kSix[k] << " not found";
+    ASSERT_NE(hit, nullptr) << "(" << char('a' + k) << ") " << kSix[k] << " not found among "
+                            << eq.size() << " equilibria";
+    std::ostringstream found;
+    found << "(" << char('a' + k) << ") " << kSix[k] << "  K verdict "
+          << analysis::name(hit->stability.k_verdict) << ", linear "
+          << analysis::name(hit->stability.linear_verdict) << ", K eigenvalues "
+          << hit->stability.k_eigenvalues.transpose();
+    SCOPED_TRACE(found.str());
     // The search's K (in its reporting chart) has the same inertia (signs) as the
     // hand-derived one (congruent matrices, Sylvester).
     const Eigen::VectorXd ev =
@@ -165,10 +168,6 @@ TEST(AnalysisTestConfig1, SearchFindsTheSixOrientations) {
       neg_expected += ev[i] < 0;
     }
     EXPECT_EQ(neg_found, neg_expected) << kSix[k];
-    std::cerr << "(" << char('a' + k) << ") " << kSix[k] << "  K verdict "
-              << analysis::name(hit->stability.k_verdict) << ", linear "
-              << analysis::name(hit->stability.linear_verdict) << ", K eigenvalues "
-              << hit->stability.k_eigenvalues.transpose() << "\n";
   }
 }
 
@@ -201,8 +200,7 @@ TEST(AnalysisDeBraDelp, GyroscopicallyStableWithIndefiniteK) {
     return r.stopped ? INFINITY : worst;
   };
   const double worst = maxAngle(d, 10);
-  std::cerr << "DeBra-Delp: max angle over 10 orbits " << worst / kDeg << " deg\n";
-  EXPECT_LT(worst, 10 * kDeg);
+  EXPECT_LT(worst, 10 * kDeg) << "DeBra-Delp: max angle over 10 orbits " << worst / kDeg << " deg";
   // The criterion discriminates: just outside the region (J_Z > J_X, so kr > 0 > ky and one
   // negative stiffness: kr = 0.02, ky = -0.96) the same start leaves 10 deg, and both verdicts say
   // unstable.
@@ -212,8 +210,8 @@ TEST(AnalysisDeBraDelp, GyroscopicallyStableWithIndefiniteK) {
   ASSERT_TRUE(eo.has_value());
   EXPECT_EQ(eo->stability.linear_verdict, analysis::LinearVerdict::Unstable);
   const double worst_unstable = maxAngle(out, 10);
-  std::cerr << "outside the region: max angle " << worst_unstable / kDeg << " deg\n";
-  EXPECT_GT(worst_unstable, 10 * kDeg);
+  EXPECT_GT(worst_unstable, 10 * kDeg)
+      << "outside the region: max angle " << worst_unstable / kDeg << " deg";
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // description against the static solution of the full equations of motion.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "analysis/equilibria.hpp"
 #include "analysis/equivalent_potential.hpp"
 #include "analysis/linearize.hpp"
@@ -64,9 +66,9 @@ void checkCase(bool flexible) {
   ASSERT_TRUE(e.has_value());
   ASSERT_TRUE(e->chart.isIdentity(0.0));  // regular: reported in the plain chart
   const Eigen::VectorXd qs = staticSolution(full, theta_after);
-  std::cerr << (flexible ? "flexible" : "rigid") << ": pitch " << e->q[2] / kDeg << " deg (static "
-            << qs[2] / kDeg << ")" << (flexible ? ", u " + std::to_string(e->q[3]) + " m" : "")
-            << "\n";
+  SCOPED_TRACE(std::string(flexible ? "flexible" : "rigid") + ": pitch " +
+               std::to_string(e->q[2] / kDeg) + " deg (static " + std::to_string(qs[2] / kDeg) +
+               ")" + (flexible ? ", u " + std::to_string(e->q[3]) + " m" : ""));
   // Planar: yaw and roll stay zero; the slewed beam tilts the principal axes in pitch.
   EXPECT_LT(std::abs(e->q[0]) + std::abs(e->q[1]), 1e-10);
   EXPECT_GT(std::abs(e->q[2]), 1 * kDeg);

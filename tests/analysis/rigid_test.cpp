@@ -1,8 +1,6 @@
 // Relative equilibria of a single triaxial rigid body in a circular orbit (issue 5).
 #include <gtest/gtest.h>
 
-#include <chrono>
-
 #include "analysis/equilibria.hpp"
 #include "support/fixtures.hpp"
 
@@ -11,14 +9,10 @@ namespace {
 
 TEST(AnalysisRigid, AllTwentyFourEquilibriaAndTheLagrangeOnesStable) {
   const double J[3] = {300, 500, 700};
-  const auto t0 = std::chrono::steady_clock::now();
   analysis::SearchOptions opt;
   opt.starts = 150;
   const std::vector<analysis::Equilibrium> eq =
       analysis::findEquilibria(testing::rigidBody(J[0], J[1], J[2]), opt);
-  std::cerr << "rigid search: "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
-            << " s\n";
   ASSERT_EQ(eq.size(), 24u);
   int stable = 0, singular_chart = 0;
   for (const analysis::Equilibrium& e : eq) {

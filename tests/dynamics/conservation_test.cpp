@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <iostream>
 
 #include "dynamics/integrate.hpp"
 #include "dynamics/system_properties.hpp"
@@ -53,8 +52,6 @@ double jacobiDrift(const model::SpacecraftDescription& d, const State& s0, doubl
   double drift = 0;
   for (const State& s : r.samples)
     drift = std::max(drift, std::abs(dynamics::jacobiIntegral(sc, s) - H0) / std::abs(H0));
-  std::cout << "jacobi drift " << drift << " over " << orbits << " orbits, " << r.rhs_evaluations
-            << " evaluations\n";
   return drift;
 }
 
@@ -131,7 +128,6 @@ double momentumDrift(model::SpacecraftDescription d, const State& s0, double the
   for (const State& s : r.samples)
     drift = std::max(
         drift, (dynamics::angularMomentum_inertial(sc, s) - h0).cwiseAbs().maxCoeff() / h0.norm());
-  std::cout << "momentum drift " << drift << ", " << r.rhs_evaluations << " evaluations\n";
   return drift;
 }
 
