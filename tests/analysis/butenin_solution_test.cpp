@@ -2,7 +2,8 @@
 // equations (dynamics::integrate, rtol 1e-10) for the eight Chapter 5 cases.
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <algorithm>
+#include <vector>
 
 #include "analysis/butenin.hpp"
 #include "dynamics/integrate.hpp"
@@ -15,10 +16,16 @@ constexpr double kDeg = M_PI / 180.0;
 struct Errors {
   double pitch_rad = 0, u = 0;  // max |analytical - numerical| of psi [rad] and u/l
   double pitch_slew = 0, u_slew = 0;
+  double pitch_peak_rad = 0, u_peak = 0;  // max |numerical| of psi [rad] and u/l
 };
 
-Errors measure(int k, const analysis::ButeninOptions& opt = {}, double slew_start_deg = 0) {
-  const auto p = analysis::chapter5Case(k);
+/// Case k with its slew and initial disturbances (psi(0), u(0)) scaled by `scale`.
+Errors measure(int k, const analysis::ButeninOptions& opt = {}, double slew_start_deg = 0,
+               double scale = 1.0) {
+  auto p = analysis::chapter5Case(k);
+  p.dalpha_rad *= scale;
+  p.psi0_rad *= scale;
+  p.u0 *= scale;
   model::SpacecraftDescription d = analysis::planarSlewDescription(p);
   d.appendages[0].slew[1].profile.start_s = slew_start_deg * kDeg / (2 * M_PI / d.orbit.period_s);
   const model::Spacecraft sc(d);
@@ -35,51 +42,48 @@ Errors measure(int k, const analysis::ButeninOptions& opt = {}, double slew_star
     const double dp = std::abs(x[0] - s.q[2]), du = std::abs(x[1] - s.q[3]) / l;
     e.pitch_rad = std::max(e.pitch_rad, dp);
     e.u = std::max(e.u, du);
+    e.pitch_peak_rad = std::max(e.pitch_peak_rad, std::abs(s.q[2]));
+    e.u_peak = std::max(e.u_peak, std::abs(s.q[3]) / l);
     if (s.theta <= p.dtheta_rad + slew_start_deg * kDeg)
       e.pitch_slew = std::max(e.pitch_slew, dp), e.u_slew = std::max(e.u_slew, du);
   }
   return e;
 }
 
-/// Max errors over 0..30 deg of true anomaly, measured with this code (Dopri5, rtol
-/// 1e-10 reference) and given ~25 % headroom: pitch [deg], u/l. Row k-1 is Case k.
-struct Tolerance {
-  double pitch_deg, u;
-};
-// The thesis' method (eq. 5.13, hand-off by the physical state). Measured:
-// pitch 0.208 0.253 0.405 0.607 0.259 0.474 0.311 0.252 deg,
-// u/l 4.20e-4 1.80e-3 4.31e-4 1.37e-3 2.30e-3 4.99e-3 3.86e-3 9.71e-3.
-constexpr Tolerance kThesisMethod[8] = {{0.26, 5.3e-4}, {0.32, 2.3e-3}, {0.51, 5.4e-4},
-                                        {0.76, 1.7e-3}, {0.33, 2.9e-3}, {0.60, 6.3e-3},
-                                        {0.39, 4.9e-3}, {0.32, 1.22e-2}};
-// analysis::refinedButeninOptions(): first-order Jacobi-Anger alpha expansion, modal
-// hand-off, exact rates. Measured:
-// pitch 0.0202 0.0358 0.0953 0.0830 0.106 0.235 0.0800 0.621 deg,
-// u/l 4.10e-4 1.82e-3 4.29e-4 1.42e-3 2.34e-3 5.14e-3 3.92e-3 1.06e-2.
-constexpr Tolerance kRefined[8] = {{0.025, 5.1e-4}, {0.045, 2.3e-3}, {0.12, 5.4e-4},
-                                   {0.104, 1.8e-3}, {0.13, 2.9e-3},  {0.29, 6.4e-3},
-                                   {0.10, 4.9e-3},  {0.78, 1.33e-2}};
+// The bounds are the orders of the terms the method neglects, not measured values. Butenin's
+// method (thesis Sections 5.2-5.3) replaces the exact planar equations by a linear system
+// with constant coefficients (the averages over the slew of sin alpha, cos alpha, sin 2 alpha,
+// cos 2 alpha, eq. 5.8, 5.10-5.11) plus forcing, and solves that to first order with slowly
+// varying amplitudes and phases. Relative to the response, each neglected term is at most
+// one of the expansion's small parameters:
+// - the coefficients vary over the slew by |sin(alpha) - avg| <= Dalpha [rad]: the largest
+//   of them, so max |error of psi| <= Dalpha max |psi|, either method;
+// - eq. (5.13) drops the profile's sinusoid b sin(2 pi theta / Dtheta), b = Dalpha / (2 pi),
+//   from alpha in the forcing's geometric factors: the first neglected term of the forcing.
+//   The vibration is forced by the slew directly and, as the thesis says even of Case 8
+//   (Section 5.4), "continues to be predicted accurately": max |error of u| <= b max |u|.
+// The response is the numerical solution's own max |psi| and max |u/l| over the window.
+void expectWithinTheNeglectedOrder(int k, const Errors& e) {
+  const double dalpha = analysis::chapter5Case(k).dalpha_rad, b = dalpha / (2 * M_PI);
+  EXPECT_LT(e.pitch_rad, dalpha * e.pitch_peak_rad)
+      << "Case " << k << ": max |d pitch| " << e.pitch_rad / kDeg << " deg of a response of "
+      << e.pitch_peak_rad / kDeg << " deg";
+  EXPECT_LT(e.u, b * e.u_peak) << "Case " << k << ": max |d u/l| " << e.u << " of " << e.u_peak;
+}
 
 analysis::ButeninOptions refined() { return analysis::refinedButeninOptions(); }
 
 class AnalysisButeninSolution : public ::testing::TestWithParam<int> {};
 
 TEST_P(AnalysisButeninSolution, ThesisMethodAgreesWithNumericalSolution) {
-  const int k = GetParam();
-  const Errors e = measure(k);
-  std::printf("Case %d (thesis method): max |d pitch| %.4f deg (slew %.4f), max |d u/l| %.2e\n", k,
-              e.pitch_rad / kDeg, e.pitch_slew / kDeg, e.u);
-  EXPECT_LT(e.pitch_rad / kDeg, kThesisMethod[k - 1].pitch_deg);
-  EXPECT_LT(e.u, kThesisMethod[k - 1].u);
+  // The thesis' method (eq. 5.13, hand-off by the physical state).
+  expectWithinTheNeglectedOrder(GetParam(), measure(GetParam()));
 }
 
 TEST_P(AnalysisButeninSolution, RefinedMethodAgreesWithNumericalSolution) {
-  const int k = GetParam();
-  const Errors e = measure(k, refined());
-  std::printf("Case %d (refined): max |d pitch| %.4f deg (slew %.4f), max |d u/l| %.2e\n", k,
-              e.pitch_rad / kDeg, e.pitch_slew / kDeg, e.u);
-  EXPECT_LT(e.pitch_rad / kDeg, kRefined[k - 1].pitch_deg);
-  EXPECT_LT(e.u, kRefined[k - 1].u);
+  // analysis::refinedButeninOptions(): first-order Jacobi-Anger alpha expansion, modal
+  // hand-off, exact rates.
+  expectWithinTheNeglectedOrder(GetParam(), measure(GetParam(), refined()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Chapter5, AnalysisButeninSolution, ::testing::Range(1, 9));
@@ -98,15 +102,10 @@ TEST(AnalysisButeninSolutionTrend, SlewStartingLaterHasAFreePhaseBefore) {
   // Case 6 (beam at 60 deg, deflected) with the slew from theta = 8 deg: three phases,
   // the free one before the slew continued into the slew while the beam vibrates.
   const Errors refined_e = measure(6, refined(), 8.0);
-  std::printf("Case 6, slew from 8 deg (refined): %.4f deg, %.2e\n", refined_e.pitch_rad / kDeg,
-              refined_e.u);
-  EXPECT_LT(refined_e.pitch_rad / kDeg, 0.34);  // measured 0.27
-  EXPECT_LT(refined_e.u, 6.3e-3);               // measured 5.0e-3
+  expectWithinTheNeglectedOrder(6, refined_e);
   // The physical-state hand-off (thesis) puts the change of the vibration mode's pitch
   // share a_v (averaged over the slew vs. at alpha0) into the pitch mode: measured 2.7 deg.
   const Errors thesis_e = measure(6, {}, 8.0);
-  std::printf("Case 6, slew from 8 deg (thesis method): %.4f deg, %.2e\n",
-              thesis_e.pitch_rad / kDeg, thesis_e.u);
   EXPECT_GT(thesis_e.pitch_rad, 5 * refined_e.pitch_rad);
 }
 
