@@ -1,8 +1,8 @@
-// Kinematics of the whole spacecraft (docs/model.md sections 1 and 3): the Bryant matrix is
-// a rotation and the product of its three elementary rotations, the angular velocities are
-// the derivatives of the frame changes, every material point's velocity is the derivative
-// of its inertial position, deployed material slides out at the deployment rate, and the
-// strain energy is the beam's closed form.
+// Kinematics of the whole spacecraft (docs/model.md sections 1 and 3): the Bryant matrix over
+// the AD scalars is the model's, the angular velocities are the derivatives of the frame
+// changes, every material point's velocity is the derivative of its inertial position,
+// deployed material slides out at the deployment rate, and the strain energy is the beam's
+// closed form.
 #include "dynamics/kinematics.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/dual.hpp"
+#include "model/bryant.hpp"
 #include "support/fixtures.hpp"
 
 namespace dsdsa {
@@ -44,25 +46,26 @@ Eigen::Matrix3d passive(int axis, double angle) {
 const double kAngles[][3] = {
     {0.0, 0.0, 0.0}, {0.3, -0.2, 1.1}, {-2.5, 1.3, 0.4}, {3.0, -1.4, -2.9}, {1.0, 0.7, -0.6}};
 
-TEST(DynamicsKinematics, BryantMatrixIsAProperRotation) {
+TEST(DynamicsKinematics, BryantMatrixOverAnyScalarIsTheModelOne) {
+  // The kinematics' own matrix type and a dual-number scalar give model::bryantMatrix
+  // (tested in tests/model/bryant_test.cpp) and its derivative along the angles' rates.
+  using D = dynamics::Dual<double>;
+  const double rates[3] = {0.7, -1.3, 2.1}, h = 1e-6;
   for (const auto& a : kAngles) {
-    const Eigen::Matrix3d A = toEigen(dynamics::bryantMatrix(a[0], a[1], a[2]));
-    EXPECT_LT((A * A.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14);
-    EXPECT_NEAR(A.determinant(), 1.0, 1e-14);
+    const Eigen::Matrix3d A = model::bryantMatrix(a[0], a[1], a[2]);
+    EXPECT_LT((toEigen(dynamics::bryantMatrix(a[0], a[1], a[2])) - A).norm(), 1e-15);
+    const M3<D> Ad =
+        dynamics::bryantMatrix(D(a[0], rates[0]), D(a[1], rates[1]), D(a[2], rates[2]));
+    const Eigen::Matrix3d dA_fd =
+        (model::bryantMatrix(a[0] + h * rates[0], a[1] + h * rates[1], a[2] + h * rates[2]) -
+         model::bryantMatrix(a[0] - h * rates[0], a[1] - h * rates[1], a[2] - h * rates[2])) /
+        (2 * h);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_DOUBLE_EQ(Ad(r, c).a, A(r, c));
+        EXPECT_NEAR(Ad(r, c).b, dA_fd(r, c), 1e-8);
+      }
   }
-}
-
-TEST(DynamicsKinematics, BryantMatrixIsTheProductOfElementaryRotations) {
-  // x-y-z sequence (thesis eq. 2.1): yaw about X, roll about the new y, pitch about the
-  // final z, as frame changes A = R3(pitch) R2(roll) R1(yaw).
-  for (const auto& a : kAngles) {
-    const Eigen::Matrix3d A = toEigen(dynamics::bryantMatrix(a[0], a[1], a[2]));
-    const Eigen::Matrix3d product = passive(2, a[2]) * passive(1, a[1]) * passive(0, a[0]);
-    EXPECT_LT((A - product).norm(), 1e-14) << "angles " << a[0] << " " << a[1] << " " << a[2];
-  }
-  // A positive pitch turns the body's x0 from X toward Y: X has a negative y0 component.
-  const Eigen::Matrix3d A = toEigen(dynamics::bryantMatrix(0.0, 0.0, 0.1));
-  EXPECT_NEAR(A(1, 0), -std::sin(0.1), 1e-16);
 }
 
 TEST(DynamicsKinematics, BryantRateIsTheAngularVelocityOfTheMatrix) {
