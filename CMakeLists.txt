@@ -32,12 +32,26 @@ endif()
 
 configure_file(libcore/version.hpp.in ${CMAKE_BINARY_DIR}/generated/dsdsa/version.hpp @ONLY)
 
-# libcore: every .cpp below libcore/ (folders as in DESIGN.md).
+# libcore: every .cpp below libcore/ (folders as in DESIGN.md), compiled once (position
+# independent) into the static library dsdsa_core (what the tools and tests link) and the
+# shared library dsdsa_core_shared (libdsdsa_core.so, installed for other programs).
 file(GLOB_RECURSE DSDSA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/libcore/*.cpp)
-add_library(dsdsa_core STATIC ${DSDSA_CORE_SOURCES})
-target_include_directories(dsdsa_core PUBLIC ${CMAKE_SOURCE_DIR}/libcore ${CMAKE_BINARY_DIR}/generated)
-target_compile_options(dsdsa_core PRIVATE ${DSDSA_WARNINGS})
-target_link_libraries(dsdsa_core PUBLIC Eigen3::Eigen Boost::headers NLopt::nlopt tomlplusplus::tomlplusplus)
+add_library(dsdsa_core_objects OBJECT ${DSDSA_CORE_SOURCES})
+set_target_properties(dsdsa_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(dsdsa_core_objects PRIVATE ${DSDSA_WARNINGS})
+add_library(dsdsa_core STATIC $<TARGET_OBJECTS:dsdsa_core_objects>)
+add_library(dsdsa_core_shared SHARED $<TARGET_OBJECTS:dsdsa_core_objects>)
+set_target_properties(dsdsa_core_shared PROPERTIES OUTPUT_NAME dsdsa_core EXPORT_NAME core
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+set_target_properties(dsdsa_core PROPERTIES EXPORT_NAME core_static)
+# Installed headers: <prefix>/include/dsdsa/{model,dynamics,...}/*.hpp and dsdsa/version.hpp;
+# they include each other as "model/spacecraft.hpp", so include/dsdsa is on the path too.
+foreach(t dsdsa_core_objects dsdsa_core dsdsa_core_shared)
+  target_include_directories(${t} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/libcore> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/dsdsa>)
+  target_link_libraries(${t} PUBLIC Eigen3::Eigen Boost::headers NLopt::nlopt tomlplusplus::tomlplusplus)
+endforeach()
 # Boost 1.74's uBLAS (Odeint's Rosenbrock stepper) calls std::allocator::construct, removed
 # in C++20: that one translation unit, with a uBLAS-free interface, is C++17.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/libcore/dynamics/stiff_stepper.cpp
@@ -45,12 +59,17 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/libcore/dynamics/stiff_stepper.c
 
 # Tools: tools/<name>.cpp -> executable <name>.
 file(GLOB DSDSA_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*.cpp)
+set(DSDSA_TOOLS)
 foreach(src ${DSDSA_TOOL_SOURCES})
   get_filename_component(tool ${src} NAME_WE)
+  list(APPEND DSDSA_TOOLS ${tool})
   add_executable(${tool} ${src})
   target_compile_options(${tool} PRIVATE ${DSDSA_WARNINGS})
   target_link_libraries(${tool} PRIVATE dsdsa_core CLI11::CLI11)
 endforeach()
+
+# make install PREFIX=DIR: tools, libraries, headers, CMake package, pkg-config, man pages.
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,7 +3,7 @@ BUILD      ?= build
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 
-.PHONY: all deps configure build test bench sanitize format lint reproduce reproduce-quick reproduce-tools clean
+.PHONY: all deps configure build install test bench sanitize format lint reproduce reproduce-quick reproduce-tools clean
 
 all: build
 
@@ -15,6 +15,12 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# make install PREFIX=DIR: tools, libdsdsa_core (.a, .so), headers (include/dsdsa), the CMake
+# package (find_package(dsdsa) -> dsdsa::core), dsdsa.pc and the man pages.
+PREFIX ?= /usr/local
+install: build
+	@cmake --install $(BUILD) --prefix $(PREFIX)
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -18,3 +18,9 @@ foreach(suite ${DSDSA_TEST_SUITES})
     gtest_discover_tests(test_${suite} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT})
   endif()
 endforeach()
+
+# The installed tree, used from outside: find_package(dsdsa) and pkg-config consumers.
+add_test(NAME Install.ConsumerProjects
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(Install.ConsumerProjects PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT})

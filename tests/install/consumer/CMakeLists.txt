@@ -1,0 +1,10 @@
+# A program outside the dsdsa tree that uses the installed library (tests/install/install_test.sh).
+cmake_minimum_required(VERSION 3.22)
+project(dsdsa_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(dsdsa REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE dsdsa::core)
+add_executable(consumer_static main.cpp)
+target_link_libraries(consumer_static PRIVATE dsdsa::core_static)
