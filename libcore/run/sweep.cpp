@@ -1,0 +1,146 @@
+#include "run/sweep.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "dsdsa_error.hpp"
+
+namespace dsdsa::run {
+
+std::size_t SweepGrid::size() const {
+  std::size_t n = axes.empty() ? 0 : 1;
+  for (const auto& a : axes) n *= static_cast<std::size_t>(a.count);
+  return n;
+}
+
+std::vector<std::pair<std::string, double>> SweepGrid::point(std::size_t index) const {
+  std::vector<std::pair<std::string, double>> p(axes.size());
+  for (std::size_t k = axes.size(); k-- > 0;) {
+    const auto n = static_cast<std::size_t>(axes[k].count);
+    p[k] = {axes[k].key, axes[k].values()[index % n]};
+    index /= n;
+  }
+  return p;
+}
+
+SweepGrid parseSweepGrid(const std::vector<std::string>& specs) {
+  if (specs.empty()) throw InputError("--grid: at least one KEY=FROM:TO:N is needed");
+  SweepGrid g;
+  double points = 1;
+  for (const std::string& s : specs) {
+    analysis::ChartAxis a = analysis::parseChartAxis(s);
+    for (const auto& other : g.axes)
+      if (other.key == a.key) throw InputError("--grid " + s + ": the key is swept twice");
+    points *= a.count;
+    g.axes.push_back(std::move(a));
+  }
+  if (points > 1e6) throw InputError("--grid: more than 10^6 grid points");
+  return g;
+}
+
+std::string shellQuote(const std::string& word) {
+  const bool safe = !word.empty() && word.find_first_not_of(
+                                         "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                         "0123456789_-+=.,/:@%[]") == std::string::npos;
+  if (safe) return word;
+  std::string q = "'";
+  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string tomlNumber(double value) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 17);
+  std::string t(buf, r.ptr);
+  if (t.find_first_of(".eE") == std::string::npos && std::isfinite(value)) t += ".0";
+  return t;
+}
+
+std::string runTableName(std::size_t index) {
+  std::string n = std::to_string(index);
+  return "runs/" + std::string(n.size() < 6 ? 6 - n.size() : 0, '0') + n + ".tsv";
+}
+
+std::string runCommand(const std::string& sim, const std::string& file, const SweepGrid& grid,
+                       std::size_t index, const std::vector<std::string>& sim_args,
+                       const std::string& folder) {
+  std::string cmd = shellQuote(sim) + " " + shellQuote(file);
+  for (const auto& [key, value] : grid.point(index))
+    cmd += " --set " + shellQuote(key + "=" + tomlNumber(value));
+  for (const std::string& a : sim_args) cmd += " " + shellQuote(a);
+  return cmd + " -q -o " + shellQuote(folder + "/" + runTableName(index));
+}
+
+std::string slurmScript(const std::string& jobs_file, std::size_t count,
+                        const std::string& folder) {
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+    << "# dsdsa-sweep: one array task per grid point; line TASK_ID + 1 of the jobs file.\n"
+    << "# Submit: sbatch " << shellQuote(folder + "/sweep.slurm")
+    << "; when every task has ended: dsdsa-sweep --collect " << shellQuote(folder) << "\n"
+    << "#SBATCH --job-name=dsdsa-sweep\n"
+    << "#SBATCH --array=0-" << (count == 0 ? 0 : count - 1) << "\n"
+    << "#SBATCH --ntasks=1\n"
+    << "#SBATCH --cpus-per-task=1\n"
+    << "#SBATCH --output=" << folder << "/logs/%a.out\n"
+    << "set -u\n"
+    << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << shellQuote(jobs_file) << ")\n"
+    << "bash -c \"$line\"\n"
+    << "echo $? > " << shellQuote(folder) << "/logs/${SLURM_ARRAY_TASK_ID}.status\n";
+  return s.str();
+}
+
+std::vector<int> readJobLog(const std::string& path, std::size_t count) {
+  std::vector<int> status(count, -1);
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // Seq Host Starttime JobRuntime Send Receive Exitval Signal Command
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::vector<std::string> cells;
+    std::string c;
+    while (std::getline(ls, c, '\t')) cells.push_back(c);
+    if (cells.size() < 8) continue;
+    const long seq = std::strtol(cells[0].c_str(), nullptr, 10);
+    if (seq < 1 || static_cast<std::size_t>(seq) > count) continue;
+    const int exitval = std::atoi(cells[6].c_str()), signal = std::atoi(cells[7].c_str());
+    status[static_cast<std::size_t>(seq - 1)] = signal != 0 ? 128 + signal : exitval;
+  }
+  return status;
+}
+
+RunSummary summarize(const io::Table& t) {
+  RunSummary s;
+  auto maxAbs = [&](int col) {
+    double m = 0;
+    for (const auto& row : t.rows)
+      if (std::isfinite(row[static_cast<std::size_t>(col)]))
+        m = std::max(m, std::abs(row[static_cast<std::size_t>(col)]));
+    return m;
+  };
+  std::map<int, double> u;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    const std::string& name = t.columns[c];
+    const int ci = static_cast<int>(c);
+    if (name == "yaw_deg") s.max_abs_yaw_deg = maxAbs(ci);
+    if (name == "roll_deg") s.max_abs_roll_deg = maxAbs(ci);
+    if (name == "pitch_deg") s.max_abs_pitch_deg = maxAbs(ci);
+    // Modal columns u<i>_<dir><j>_m (docs/model.md section 10).
+    if (name.size() > 3 && name[0] == 'u' && name.ends_with("_m") &&
+        name.find('_') != std::string::npos) {
+      const int i = std::atoi(name.c_str() + 1);
+      if (i > 0) u[i] = std::max(u[i], maxAbs(ci));
+    }
+  }
+  s.max_abs_u_m.assign(u.begin(), u.end());
+  s.final_jacobi_rel = std::numeric_limits<double>::quiet_NaN();
+  const int j = t.column("jacobi_rel");
+  if (j >= 0 && !t.rows.empty()) s.final_jacobi_rel = t.rows.back()[static_cast<std::size_t>(j)];
+  return s;
+}
+
+}  // namespace dsdsa::run

@@ -1,0 +1,59 @@
+#pragma once
+// Parameter sweeps (dsdsa-sweep): every point of a grid over spacecraft-file keys is an
+// independent dsdsa-sim run with --set KEY=VALUE; the runs go through GNU parallel locally or
+// a Slurm job array on a cluster, each writes its own table under the sweep folder, and the
+// result is one table with a row per grid point (the keys and summary columns).
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "analysis/chart.hpp"
+#include "io/table.hpp"
+
+namespace dsdsa::run {
+
+/// The grid: the cartesian product of its axes, the last axis varying fastest.
+struct SweepGrid {
+  std::vector<analysis::ChartAxis> axes;
+
+  std::size_t size() const;
+  /// The (key, value) pairs of grid point `index` (0-based, < size()).
+  std::vector<std::pair<std::string, double>> point(std::size_t index) const;
+};
+
+/// Parses the --grid specs "KEY=FROM:TO:N"; InputError naming the spec. At most 10^6 points.
+SweepGrid parseSweepGrid(const std::vector<std::string>& specs);
+
+/// A word for a POSIX shell: single-quoted unless it is made of safe characters only.
+std::string shellQuote(const std::string& word);
+
+/// The value of a key as TOML text that reads back as the same double (17 digits).
+std::string tomlNumber(double value);
+
+/// File name of run `index` under the sweep folder: runs/000042.tsv.
+std::string runTableName(std::size_t index);
+
+/// The shell command of grid point `index`: dsdsa-sim FILE --set ... SIM_ARGS -q -o TABLE.
+std::string runCommand(const std::string& sim, const std::string& file, const SweepGrid& grid,
+                       std::size_t index, const std::vector<std::string>& sim_args,
+                       const std::string& folder);
+
+/// A Slurm job-array script running line SLURM_ARRAY_TASK_ID + 1 of `jobs_file`.
+std::string slurmScript(const std::string& jobs_file, std::size_t count,
+                        const std::string& folder);
+
+/// Exit status per job from GNU parallel's --joblog (Seq is 1-based, in grid order);
+/// -1 for a job the log does not list.
+std::vector<int> readJobLog(const std::string& path, std::size_t count);
+
+/// What a sweep keeps of one run's table.
+struct RunSummary {
+  double max_abs_yaw_deg = 0, max_abs_roll_deg = 0, max_abs_pitch_deg = 0;
+  std::vector<std::pair<int, double>> max_abs_u_m;  ///< (appendage 1-based, max |u| over its modes)
+  double final_jacobi_rel = 0;                      ///< NaN where H is not conserved
+};
+
+RunSummary summarize(const io::Table& t);
+
+}  // namespace dsdsa::run
