@@ -11,6 +11,7 @@ endif()
 
 option(DSDSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DSDSA_BENCH "Build the benchmarks" OFF)
+option(DSDSA_PYTHON "Build the Python module dsdsa (pybind11) into build/python" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -70,6 +71,10 @@ endforeach()
 
 # make install PREFIX=DIR: tools, libraries, headers, CMake package, pkg-config, man pages.
 include(cmake/install.cmake)
+
+if(DSDSA_PYTHON)
+  add_subdirectory(python)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

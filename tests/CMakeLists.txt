@@ -27,3 +27,12 @@ add_test(NAME Install.ConsumerProjects
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(Install.ConsumerProjects PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT})
+
+# The Python module against the tools (Debian's python3 with numpy).
+if(DSDSA_PYTHON)
+  add_test(NAME Python.Module
+           COMMAND ${DSDSA_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py
+                   ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Python.Module PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT}
+                       ENVIRONMENT PYTHONPATH=${CMAKE_BINARY_DIR}/python)
+endif()

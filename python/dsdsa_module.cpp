@@ -1,0 +1,144 @@
+// The Python module `dsdsa` (pybind11) over libcore, for notebooks: the same runs as the tools,
+// the same numbers (the rows dsdsa-sim prints are these values formatted to 12 digits).
+//   import dsdsa
+//   sc = dsdsa.load("data/ch5/case1.toml", set=["orbit.period_min=100"])
+//   r = dsdsa.simulate("data/ch5/case1.toml", theta_end_deg=30, step_deg=0.1)
+//   r["pitch_deg"], r["metadata"]["rhs_evaluations"]
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsdsa/version.hpp"
+#include "dsdsa_error.hpp"
+#include "io/sim_run.hpp"
+#include "io/spacecraft_file.hpp"
+#include "io/table.hpp"
+#include "model/spacecraft.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+using dsdsa::io::SpacecraftFile;
+
+SpacecraftFile load(const std::string& path, const std::vector<std::string>& set) {
+  SpacecraftFile f = dsdsa::io::loadSpacecraftFile(path, set);
+  (void)dsdsa::model::Spacecraft(f.description);  // validates, as every tool does
+  return f;
+}
+
+/// Run options as keyword arguments, over the file's [run] table (as dsdsa-sim's options).
+struct RunOptions {
+  std::optional<double> theta_end_deg, orbits, step_deg, rtol, atol, angle_limit_deg;
+  std::optional<std::string> method;
+};
+
+dsdsa::io::RunSettings settings(const SpacecraftFile& f, const RunOptions& o) {
+  dsdsa::io::RunSettings r = f.run;
+  if (o.theta_end_deg && o.orbits) throw dsdsa::InputError("give theta_end_deg or orbits, not both");
+  if (o.theta_end_deg) r.theta_end_deg = *o.theta_end_deg;
+  if (o.orbits) r.theta_end_deg = 360.0 * *o.orbits;
+  if (o.step_deg) r.step_deg = *o.step_deg;
+  if (o.rtol) r.rtol = *o.rtol;
+  if (o.atol) r.atol = *o.atol;
+  if (o.method) r.method = *o.method;
+  if (o.angle_limit_deg) r.angle_limit_deg = *o.angle_limit_deg;
+  return r;
+}
+
+py::dict simulate(const std::string& path, const std::vector<std::string>& set,
+                  const RunOptions& o) {
+  const SpacecraftFile f = load(path, set);
+  const dsdsa::io::RunSettings r = settings(f, o);
+  dsdsa::io::SimResult res;
+  {
+    py::gil_scoped_release release;
+    res = dsdsa::io::simulate(f, r);
+  }
+  py::dict out;
+  for (std::size_t c = 0; c < res.columns.size(); ++c) {
+    py::array_t<double> a(static_cast<py::ssize_t>(res.rows.size()));
+    auto v = a.mutable_unchecked<1>();
+    for (std::size_t i = 0; i < res.rows.size(); ++i)
+      v(static_cast<py::ssize_t>(i)) = res.rows[i][c];
+    out[py::str(res.columns[c])] = a;
+  }
+  py::dict meta;
+  meta["version"] = std::string(dsdsa::kVersion);
+  meta["input"] = f.source;
+  meta["fnv1a64"] = f.content_hash;
+  meta["title"] = f.title;
+  meta["set"] = set;
+  meta["theta_end_deg"] = r.theta_end_deg;
+  meta["step_deg"] = r.step_deg;
+  meta["rtol"] = r.rtol;
+  meta["atol"] = r.atol;
+  meta["method"] = r.method;
+  meta["angle_limit_deg"] = r.angle_limit_deg;
+  meta["columns"] = res.columns;
+  meta["stopped"] = res.stopped;
+  meta["stop_reason"] = res.stop_reason;
+  meta["rhs_evaluations"] = res.rhs_evaluations;
+  meta["jacobi_conserved"] = res.jacobi_conserved;
+  out["metadata"] = meta;
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(dsdsa, m) {
+  m.doc() = "dsdsa: dynamics of spacecraft with deployable and slewing appendages (docs/model.md)";
+  m.attr("__version__") = std::string(dsdsa::kVersion);
+  // Bad input is a ValueError with the tools' message; a run that stops is not an error
+  // (metadata["stopped"], as dsdsa-sim's exit status 3 with the rows so far).
+  py::register_exception<dsdsa::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<dsdsa::EvaluationError>(m, "EvaluationError", PyExc_RuntimeError);
+
+  py::class_<SpacecraftFile>(m, "SpacecraftFile", "A spacecraft file as read, with its overrides")
+      .def_readonly("source", &SpacecraftFile::source)
+      .def_readonly("title", &SpacecraftFile::title)
+      .def_readonly("content_hash", &SpacecraftFile::content_hash)
+      .def_property_readonly("coordinates",
+                             [](const SpacecraftFile& f) {
+                               return dsdsa::model::Spacecraft(f.description).layout().names;
+                             })
+      .def_property_readonly("columns",
+                             [](const SpacecraftFile& f) {
+                               return dsdsa::io::simColumns(dsdsa::model::Spacecraft(f.description));
+                             })
+      .def_property_readonly("appendages",
+                             [](const SpacecraftFile& f) {
+                               std::vector<std::string> n;
+                               for (const auto& a : f.description.appendages) n.push_back(a.name);
+                               return n;
+                             })
+      .def("__repr__", [](const SpacecraftFile& f) {
+        return "<dsdsa.SpacecraftFile " + f.source + (f.title.empty() ? "" : ": " + f.title) + ">";
+      });
+
+  m.def("load", &load, py::arg("path"), py::arg("set") = std::vector<std::string>{},
+        "Read and validate a spacecraft file; `set` overrides keys as dsdsa-sim --set "
+        "(\"key.path=TOML value\").");
+  m.def(
+      "simulate",
+      [](const std::string& path, const std::vector<std::string>& set,
+         std::optional<double> theta_end_deg, std::optional<double> orbits,
+         std::optional<double> step_deg, std::optional<double> rtol, std::optional<double> atol,
+         std::optional<std::string> method, std::optional<double> angle_limit_deg) {
+        return simulate(path, set,
+                        {theta_end_deg, orbits, step_deg, rtol, atol, angle_limit_deg, method});
+      },
+      py::arg("path"), py::kw_only(), py::arg("set") = std::vector<std::string>{},
+      py::arg("theta_end_deg") = py::none(), py::arg("orbits") = py::none(),
+      py::arg("step_deg") = py::none(), py::arg("rtol") = py::none(),
+      py::arg("atol") = py::none(), py::arg("method") = py::none(),
+      py::arg("angle_limit_deg") = py::none(),
+      "Integrate a spacecraft file as dsdsa-sim does; a dict of numpy arrays keyed by dsdsa-sim's "
+      "column names (theta_deg, pitch_deg, u1_x1_m, ...) and 'metadata'.");
+  m.def("format_cell", &dsdsa::io::formatCell,
+        "A number as the tools print it (12 significant digits; NaN is empty).");
+}

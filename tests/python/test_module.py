@@ -1,0 +1,79 @@
+"""The Python module against the command-line tool: same columns, same numbers, same errors.
+
+Run by ctest as: python3 test_module.py BUILD_DIR SOURCE_DIR (PYTHONPATH=BUILD_DIR/python).
+"""
+import math
+import os
+import subprocess
+import sys
+import unittest
+
+import numpy as np
+
+BUILD, SOURCE = sys.argv[1], sys.argv[2]
+import dsdsa  # noqa: E402  (after the path is known)
+
+CASE = os.path.join(SOURCE, "data/ch5/case1.toml")
+SHUTTLE = os.path.join(SOURCE, "data/ch6/shuttle/reference.toml")
+
+
+def cli(*args):
+    """dsdsa-sim's table: (columns, rows of cell strings), and its exit status and stderr."""
+    p = subprocess.run([os.path.join(BUILD, "dsdsa-sim"), *args, "-q"], capture_output=True, text=True)
+    lines = [l for l in p.stdout.splitlines() if not l.startswith("#")]
+    if not lines:
+        return [], [], p.returncode, p.stderr
+    return lines[0].split("\t"), [l.split("\t") for l in lines[1:]], p.returncode, p.stderr
+
+
+class Simulate(unittest.TestCase):
+    def check_same(self, result, columns, rows):
+        self.assertEqual(result["metadata"]["columns"], columns)
+        self.assertEqual(sorted(k for k in result if k != "metadata"), sorted(columns))
+        for j, name in enumerate(columns):
+            values = result[name]
+            self.assertIsInstance(values, np.ndarray)
+            self.assertEqual(values.dtype, np.float64)
+            self.assertEqual(len(values), len(rows))
+            for i, v in enumerate(values):
+                # The CLI prints the very same double to 12 digits: both formatters agree.
+                self.assertEqual(dsdsa.format_cell(float(v)), rows[i][j], f"{name} row {i}")
+                self.assertEqual("" if math.isnan(v) else "%.12g" % v, rows[i][j], f"{name} row {i}")
+
+    def test_chapter5_case_matches_dsdsa_sim(self):
+        r = dsdsa.simulate(CASE, theta_end_deg=5, step_deg=0.5)
+        columns, rows, rc, _ = cli(CASE, "--theta-end", "5", "--step", "0.5")
+        self.assertEqual(rc, 0)
+        self.check_same(r, columns, rows)
+        self.assertFalse(r["metadata"]["stopped"])
+        self.assertGreater(r["metadata"]["rhs_evaluations"], 0)
+
+    def test_overrides_and_options_as_on_the_command_line(self):
+        sets = ["central_body.j1_kgm2=1.1e6"]
+        r = dsdsa.simulate(SHUTTLE, set=sets, orbits=0.05, step_deg=2, rtol=1e-8)
+        columns, rows, rc, _ = cli(SHUTTLE, "--set", sets[0], "--orbits", "0.05", "--step", "2",
+                                   "--rtol", "1e-8")
+        self.assertEqual(rc, 0)
+        self.check_same(r, columns, rows)
+        nominal = dsdsa.simulate(SHUTTLE, orbits=0.05, step_deg=2, rtol=1e-8)
+        self.assertFalse(np.array_equal(nominal["pitch_deg"], r["pitch_deg"]))
+
+
+class Load(unittest.TestCase):
+    def test_columns_and_coordinates(self):
+        f = dsdsa.load(CASE)
+        columns, _, _, _ = cli(CASE, "--theta-end", "1")
+        self.assertEqual(f.columns, columns)
+        self.assertEqual(f.coordinates[:3], ["yaw", "roll", "pitch"])
+        self.assertEqual(f.source, CASE)
+
+    def test_bad_input_is_a_value_error_with_the_tools_message(self):
+        with self.assertRaises(ValueError) as e:
+            dsdsa.load(CASE, set=["central_body.mass_kgg=1"])
+        _, _, rc, err = cli(CASE, "--set", "central_body.mass_kgg=1")
+        self.assertEqual(rc, 2)
+        self.assertEqual("dsdsa-sim: " + str(e.exception), err.strip())
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0]], verbosity=1)
