@@ -4,6 +4,7 @@
 //   sc = dsdsa.load("data/ch5/case1.toml", set=["orbit.period_min=100"])
 //   r = dsdsa.simulate("data/ch5/case1.toml", theta_end_deg=30, step_deg=0.1)
 //   r["pitch_deg"], r["metadata"]["rhs_evaluations"]
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -18,6 +19,7 @@
 #include "io/spacecraft_file.hpp"
 #include "io/table.hpp"
 #include "model/spacecraft.hpp"
+#include "run/linearize.hpp"
 
 namespace py = pybind11;
 
@@ -139,6 +141,33 @@ PYBIND11_MODULE(dsdsa, m) {
       py::arg("angle_limit_deg") = py::none(),
       "Integrate a spacecraft file as dsdsa-sim does; a dict of numpy arrays keyed by dsdsa-sim's "
       "column names (theta_deg, pitch_deg, u1_x1_m, ...) and 'metadata'.");
+  m.def(
+      "linearize",
+      [](const std::string& path, const std::vector<std::string>& set, double at_minute,
+         int equilibrium, const std::string& inputs, int starts, std::uint64_t seed) {
+        if (inputs != "body" && inputs != "hinge")
+          throw dsdsa::InputError("inputs: \"" + inputs + "\" is not \"body\" or \"hinge\"");
+        dsdsa::run::LinearizeSettings s;
+        s.at_minute = at_minute;
+        s.equilibrium = equilibrium;
+        s.starts = starts;
+        s.seed = seed;
+        s.inputs = inputs == "hinge" ? dsdsa::analysis::ControlInputs::BodyAndHingeTorques
+                                     : dsdsa::analysis::ControlInputs::BodyTorques;
+        const dsdsa::run::LinearModel lm = dsdsa::run::linearizeFile(load(path, set), s);
+        py::dict out;
+        out["states"] = lm.model.states;
+        out["inputs"] = lm.model.inputs;
+        out["A"] = lm.model.A;
+        out["B"] = lm.model.B;
+        out["about"] = lm.about;
+        return out;
+      },
+      py::arg("path"), py::kw_only(), py::arg("set") = std::vector<std::string>{},
+      py::arg("at_minute") = 0.0, py::arg("equilibrium") = 0, py::arg("inputs") = "body",
+      py::arg("starts") = 200, py::arg("seed") = 1,
+      "x' = A x + B u about a relative equilibrium, as dsdsa-linearize: a dict with 'states', "
+      "'inputs', 'A', 'B' (numpy arrays, per rad of true anomaly) and 'about'.");
   m.def("format_cell", &dsdsa::io::formatCell,
         "A number as the tools print it (12 significant digits; NaN is empty).");
 }

@@ -75,5 +75,25 @@ class Load(unittest.TestCase):
         self.assertEqual("dsdsa-sim: " + str(e.exception), err.strip())
 
 
+class Linearize(unittest.TestCase):
+    def test_tsv_and_json_load_directly_and_agree_with_the_module(self):
+        import json
+        tool = os.path.join(BUILD, "dsdsa-linearize")
+        f = os.path.join(SOURCE, "data/ch4/orientation-a-stable.toml")
+        tsv = subprocess.run([tool, f], capture_output=True, text=True, check=True).stdout
+        js = json.loads(subprocess.run([tool, f, "--format", "json"], capture_output=True,
+                                       text=True, check=True).stdout)
+        M = np.loadtxt(tsv.splitlines())  # numpy skips the '#' lines itself
+        n = M.shape[0]
+        A, B = M[:, :n], M[:, n:]
+        self.assertTrue(np.array_equal(A, np.array(js["A"])))  # 17 digits: the same doubles
+        self.assertTrue(np.array_equal(B, np.array(js["B"])))
+        r = dsdsa.linearize(f)
+        self.assertTrue(np.array_equal(r["A"], A))
+        self.assertTrue(np.array_equal(r["B"], B))
+        self.assertEqual(r["states"], js["states"])
+        self.assertEqual(r["inputs"], ["torque_x_nm", "torque_y_nm", "torque_z_nm"])
+
+
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0]], verbosity=1)
