@@ -1,11 +1,11 @@
-// Whole runs of thesis cases through io::simulate (what dsdsa-sim does): wall time and
+// Whole runs of thesis cases through run::simulate (what dsdsa-sim does): wall time and
 // evaluations of the equations of motion, at two tolerances.
 //   cmake -DDSDSA_BENCH=ON ... && build/bench/bench_runs
 #include <benchmark/benchmark.h>
 
 #include <string>
 
-#include "io/sim_run.hpp"
+#include "run/sim_run.hpp"
 
 namespace {
 
@@ -18,7 +18,7 @@ void run(benchmark::State& state, const std::string& file, double theta_end_deg)
   r.atol = 1e-12;
   long rhs = 0;
   for (auto _ : state) {
-    const auto res = dsdsa::io::simulate(f, r);
+    const auto res = dsdsa::run::simulate(f, r);
     if (res.stopped) state.SkipWithError(res.stop_reason.c_str());
     rhs = res.rhs_evaluations;
     benchmark::DoNotOptimize(res.rows.data());

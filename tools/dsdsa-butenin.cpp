@@ -1,6 +1,5 @@
 // dsdsa-butenin: Butenin's approximate analytical solution of the planar single-beam
 // slew (thesis Chapter 5) for a spacecraft file; docs/butenin.md.
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <iostream>
 #include <sstream>
@@ -8,18 +7,12 @@
 #include <vector>
 
 #include "analysis/butenin.hpp"
-#include "analysis/butenin_table.hpp"
-#include "dsdsa/version.hpp"
-#include "dsdsa_error.hpp"
 #include "io/spacecraft_file.hpp"
-#include "io/table.hpp"
+#include "run/butenin_table.hpp"
+#include "run/tool_cli.hpp"
 
-namespace {
-
-using dsdsa::EvaluationError;
-using dsdsa::InputError;
-
-int run(int argc, char** argv) {
+int main(int argc, char** argv) {
+  namespace run = dsdsa::run;
   CLI::App app{
       "Butenin's approximate analytical solution (thesis Chapter 5) of a central body with one\n"
       "beam slewing in the orbit plane (circular orbit, one in-plane mode): pitch and vibration\n"
@@ -48,24 +41,20 @@ int run(int argc, char** argv) {
   app.add_flag("--refined", refined,
                "--alpha-order 1 --modal-handoff --exact-rates (docs/butenin.md)");
   app.add_option("--set", sets, "override a file key, key=value (TOML value syntax); repeatable");
-  app.set_version_flag("--version", std::string(dsdsa::kVersion));
   app.footer(
       "Example:\n"
       "  dsdsa-butenin data/ch5/case1.toml --theta-end 30 --step 0.1 > butenin.tsv\n"
       "  dsdsa-sim data/ch5/case1.toml --theta-end 30 --step 0.1 | dsdsa-compare - butenin.tsv\n"
       "  dsdsa-butenin data/ch5/case2.toml --coefficients\n"
-      "Exit status: 0 ok, 2 bad input (not a planar single-beam slew, bad option), 3 the method\n"
-      "does not apply (resonance, unstable standard form).");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
+      "Exit status (docs/dsdsa-tools.md): 0 ok, 2 bad input (not a planar single-beam slew, bad\n"
+      "option), 3 the method does not apply (resonance, unstable standard form), 70 an internal\n"
+      "error, 74 the output could not be written.");
+  return run::runTool("dsdsa-butenin", app, argc, argv, [&]() -> int {
+    run::checkInputPath(path);
     const dsdsa::io::SpacecraftFile file = dsdsa::io::loadSpacecraftFile(path, sets);
     const dsdsa::model::Spacecraft sc(file.description);
     const dsdsa::model::State s0 = dsdsa::io::initialState(sc, file);
-    dsdsa::analysis::ButeninRun r;
+    run::ButeninRun r;
     r.theta_end_deg = end_opt->count() ? theta_end : file.run.theta_end_deg;
     r.step_deg = step_opt->count() ? step : file.run.step_deg;
     if (refined) order = std::max(order, 1), modal = exact = true;
@@ -73,43 +62,15 @@ int run(int argc, char** argv) {
     r.method.modal_handoff = modal;
     r.method.exact_rates = exact;
     const dsdsa::analysis::ButeninSolution sol(sc, s0, r.method);
-    std::ostringstream out;
-    std::vector<std::string> meta = {
-        std::string("dsdsa-butenin ") + dsdsa::kVersion,
-        "input: " + file.source + " (fnv1a64 " + file.content_hash + ")",
-    };
-    if (!file.title.empty()) meta.push_back("title: " + file.title);
-    std::ostringstream opts;
-    opts << "options: --theta-end " << dsdsa::io::formatCell(r.theta_end_deg) << " --step "
-         << dsdsa::io::formatCell(r.step_deg) << " --alpha-order " << order
-         << (modal ? " --modal-handoff" : "") << (exact ? " --exact-rates" : "")
-         << (coefficients ? " --coefficients" : "");
-    for (const auto& s : sets) opts << " --set " << s;
-    meta.push_back(opts.str());
+    const std::vector<std::string> meta = run::buteninMetadata(file, r, coefficients, sets);
+    std::ostringstream out;  // nothing reaches stdout unless the whole table is made
     if (coefficients) {
       for (const auto& m : meta) out << "# " << m << '\n';
-      out << dsdsa::analysis::describeSolution(sol);
+      out << run::describeSolution(sol);
     } else {
-      dsdsa::analysis::writeButeninTable(sol, s0, r, meta, out);
+      run::writeButeninTable(sol, s0, r, meta, out);
     }
     std::cout << out.str();
-    return 0;
-  } catch (const InputError& e) {
-    std::cerr << "dsdsa-butenin: " << e.what() << '\n';
-    return 2;
-  } catch (const EvaluationError& e) {
-    std::cerr << "dsdsa-butenin: " << e.what() << '\n';
-    return 3;
-  }
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "dsdsa-butenin: " << e.what() << '\n';
-    return 2;
-  }
+    return run::kExitOk;
+  });
 }

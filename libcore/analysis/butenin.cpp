@@ -3,7 +3,6 @@
 #include "analysis/butenin.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <tuple>
@@ -156,16 +155,14 @@ Eigen::Matrix<double, 2, 3> StandardForm::forcedResponse(double theta) const {
   return r;
 }
 
-StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_end, bool slewing,
-                          const ButeninOptions& opt) {
-  StandardForm sf;
-  sf.slewing = slewing;
-  sf.theta_begin = theta_begin;
-  sf.theta_end = theta_end;
-  sf.alpha_expansion_order = opt.alpha_expansion_order;
+namespace {
+
+/// The slew's phase (alpha linear in theta plus the profile) for the trigonometric sums and
+/// the averages of sin/cos (2) alpha over the phase (thesis, after eq. 5.8).
+SlewTrig slewAverages(const PlanarSlew& p, StandardForm& sf) {
   SlewTrig tr;
-  tr.order = opt.alpha_expansion_order;
-  if (slewing) {
+  tr.order = sf.alpha_expansion_order;
+  if (sf.slewing) {
     const double da = p.alpha1 - p.alpha0;
     sf.alpha_begin = p.alpha0;
     sf.alpha_end = p.alpha1;
@@ -187,32 +184,22 @@ StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_
       sf.avg_sin2 = std::sin(2 * p.alpha0), sf.avg_cos2 = std::cos(2 * p.alpha0);
     }
   } else {
-    const double a = p.alpha(0.5 * (theta_begin + std::min(theta_end, theta_begin + 1.0)))[0];
+    const double a =
+        p.alpha(0.5 * (sf.theta_begin + std::min(sf.theta_end, sf.theta_begin + 1.0)))[0];
     sf.alpha_begin = sf.alpha_end = a;
     tr.alpha_const = a;
     sf.avg_sin = std::sin(a), sf.avg_cos = std::cos(a);
     sf.avg_sin2 = std::sin(2 * a), sf.avg_cos2 = std::cos(2 * a);
   }
-  const double m1 = p.m1, LL = p.mu * p.L * p.l * p.c1, La = p.mu * p.L * p.a1;
-  // Eq. (5.8): tan 2 psi0 = -N / D from the average gravitational moment (u terms
-  // ignored); of the two roots psi0 and psi0 + pi/2 the stable one (C13 > 0).
-  const double N = m1 * p.B2 * p.l * p.l * sf.avg_sin2 + 2 * m1 * LL * sf.avg_sin;
-  const double D = p.J02 - p.J01 + m1 * p.mu * p.L * p.L + m1 * p.B2 * p.l * p.l * sf.avg_cos2 +
-                   2 * m1 * LL * sf.avg_cos;
-  double psi0 = 0.5 * std::atan2(-N, D);
-  if (stiffnessAt(p, psi0, sf.avg_sin, sf.avg_cos, sf.avg_sin2, sf.avg_cos2)(0, 0) <= 0)
-    throw EvaluationError(
-        "the pitch equilibrium of the averaged gravitational moment is unstable "
-        "(C13 <= 0): the standard form (5.9) has no oscillatory pitch");
-  sf.psi0 = psi0;
-  // Constant inertia (u terms into f, cos alpha averaged) and stiffness (eqs. 5.10-5.12).
-  sf.C_inertia = p.massMatrix(0.0, 0.0);
-  sf.C_inertia(0, 0) = p.J03 + m1 * (p.mu * p.L * p.L + p.B2 * p.l * p.l + 2 * LL * sf.avg_cos);
-  sf.C_inertia(0, 1) = sf.C_inertia(1, 0) = m1 * (La * sf.avg_cos + p.Bx * p.l);
-  sf.C_stiffness = stiffnessAt(p, psi0, sf.avg_sin, sf.avg_cos, sf.avg_sin2, sf.avg_cos2);
+  return tr;
+}
 
-  // Forcing: minus the exact equations at psi = psi0, u = 0, all rates zero, with
-  // sin/cos alpha expanded as eq. (5.13) (docs/butenin.md, eq. B.14).
+/// The forcing components (minus the exact equations at psi = psi0, u = 0, all rates zero,
+/// sin/cos alpha expanded as eq. 5.13; docs/butenin.md, eq. B.14) and their forced response
+/// (eq. 5.21). EvaluationError at a resonance.
+void forcing(const PlanarSlew& p, const SlewTrig& tr, StandardForm& sf) {
+  const double m1 = p.m1, LL = p.mu * p.L * p.l * p.c1, La = p.mu * p.L * p.a1;
+  const double psi0 = sf.psi0;
   const TrigSum ad = tr.rate(), add_ = tr.acceleration();
   const TrigSum Sa = tr.sinOf(1, 0), Ca = tr.cosOf(1, 0);
   const double S2p = std::sin(2 * psi0);
@@ -248,6 +235,36 @@ StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_
     const Eigen::Vector2d X = A.partialPivLu().solve(Eigen::Vector2d(c.D1, c.D2));
     c.psi = X[0], c.u = X[1];
   }
+}
+
+}  // namespace
+
+StandardForm standardForm(const PlanarSlew& p, double theta_begin, double theta_end, bool slewing,
+                          const ButeninOptions& opt) {
+  StandardForm sf;
+  sf.slewing = slewing;
+  sf.theta_begin = theta_begin;
+  sf.theta_end = theta_end;
+  sf.alpha_expansion_order = opt.alpha_expansion_order;
+  const SlewTrig tr = slewAverages(p, sf);
+  const double m1 = p.m1, LL = p.mu * p.L * p.l * p.c1, La = p.mu * p.L * p.a1;
+  // Eq. (5.8): tan 2 psi0 = -N / D from the average gravitational moment (u terms
+  // ignored); of the two roots psi0 and psi0 + pi/2 the stable one (C13 > 0).
+  const double N = m1 * p.B2 * p.l * p.l * sf.avg_sin2 + 2 * m1 * LL * sf.avg_sin;
+  const double D = p.J02 - p.J01 + m1 * p.mu * p.L * p.L + m1 * p.B2 * p.l * p.l * sf.avg_cos2 +
+                   2 * m1 * LL * sf.avg_cos;
+  double psi0 = 0.5 * std::atan2(-N, D);
+  if (stiffnessAt(p, psi0, sf.avg_sin, sf.avg_cos, sf.avg_sin2, sf.avg_cos2)(0, 0) <= 0)
+    throw EvaluationError(
+        "the pitch equilibrium of the averaged gravitational moment is unstable "
+        "(C13 <= 0): the standard form (5.9) has no oscillatory pitch");
+  sf.psi0 = psi0;
+  // Constant inertia (u terms into f, cos alpha averaged) and stiffness (eqs. 5.10-5.12).
+  sf.C_inertia = p.massMatrix(0.0, 0.0);
+  sf.C_inertia(0, 0) = p.J03 + m1 * (p.mu * p.L * p.L + p.B2 * p.l * p.l + 2 * LL * sf.avg_cos);
+  sf.C_inertia(0, 1) = sf.C_inertia(1, 0) = m1 * (La * sf.avg_cos + p.Bx * p.l);
+  sf.C_stiffness = stiffnessAt(p, psi0, sf.avg_sin, sf.avg_cos, sf.avg_sin2, sf.avg_cos2);
+  forcing(p, tr, sf);
   return sf;
 }
 
@@ -288,8 +305,6 @@ Modes linearModes(const StandardForm& sf) {
   m.N = (M * m.Phi).inverse();
   return m;
 }
-
-double wrapPhase(double x) { return std::remainder(x, 2 * M_PI); }
 
 PhaseSolution solvePhase(const PlanarSlew& p, const StandardForm& sf, const Eigen::Vector4d& x0,
                          const ButeninOptions& opt) {
@@ -428,91 +443,6 @@ Eigen::Vector4d ButeninSolution::state(double theta) const {
   for (const PhaseSolution& ph : phases_)
     if (theta <= ph.sf.theta_end) return ph.state(theta);
   return phases_.back().state(theta);
-}
-
-std::string describeSolution(const ButeninSolution& s) {
-  const PlanarSlew& p = s.problem();
-  std::ostringstream os;
-  os << std::fixed;
-  auto num = [&](double v, int prec = 4) {
-    std::ostringstream o;
-    o << std::fixed << std::setprecision(prec) << v;
-    return o.str();
-  };
-  auto signedTerm = [&](double v, int prec = 4) {
-    return (v < 0 ? " - " : " + ") + num(std::abs(v), prec);
-  };
-  auto sinArg = [&](double w, double g) {
-    std::string a = "sin(" + num(w) + " theta";
-    if (g != 0.0) a += signedTerm(g);
-    return a + ")";
-  };
-  os << "# theta: true anomaly [rad]; psi: pitch [rad]; u: u1_x1 / l (half the tip deflection / "
-        "length)\n";
-  for (const PhaseSolution& ph : s.phases()) {
-    const StandardForm& sf = ph.sf;
-    const double tb = sf.theta_begin;
-    os << "\n"
-       << (sf.slewing ? "During slew" : (sf.theta_end < 1e300 ? "Before slew" : "After slew"))
-       << ": theta from " << num(tb * 180 / M_PI, 3) << " deg"
-       << (std::isfinite(sf.theta_end) ? " to " + num(sf.theta_end * 180 / M_PI, 3) + " deg"
-                                       : std::string())
-       << ", alpha " << num(sf.alpha_begin * 180 / M_PI, 3) << " -> "
-       << num(sf.alpha_end * 180 / M_PI, 3) << " deg\n";
-    os << "  standard form (5.9): C11 " << std::setprecision(6) << sf.C_inertia(0, 0) << "  C12 "
-       << sf.C_inertia(0, 1) << "  C21 " << sf.C_inertia(1, 0) << "  C22 " << sf.C_inertia(1, 1)
-       << "\n"
-       << "                      C13 " << sf.C_stiffness(0, 0) << "  C14 " << sf.C_stiffness(0, 1)
-       << "  C23 " << sf.C_stiffness(1, 0) << "  C24 " << sf.C_stiffness(1, 1)
-       << "   (m0 = " << p.m0 << " kg, L = " << p.L << " m, u in m)\n";
-    os << "  averages: sin a " << num(sf.avg_sin, 6) << ", cos a " << num(sf.avg_cos, 6)
-       << ", sin 2a " << num(sf.avg_sin2, 6) << ", cos 2a " << num(sf.avg_cos2, 6)
-       << "; psi0 (5.8) " << num(sf.psi0, 6) << " rad\n";
-    if (sf.slewing)
-      os << "  slew rate s " << num(sf.slew_rate, 6) << ", profile frequency w_s "
-         << num(sf.slew_frequency, 6) << ", alpha expansion order " << sf.alpha_expansion_order
-         << "\n";
-    os << "  forcing components (frequency, phase, D1 [kg m^2], D2 [kg m]; forced psi [rad], "
-          "u/l):\n";
-    for (const ForcingComponent& c : sf.forcing)
-      os << "    " << num(c.frequency, 6) << "  " << num(c.phase, 6) << "  " << std::scientific
-         << std::setprecision(5) << c.D1 << "  " << c.D2 << "  " << c.psi << "  " << c.u / p.l
-         << std::fixed << "\n";
-    const FreeMode* modes[2] = {&ph.pitch, &ph.vibration};
-    const char* names[2] = {"pitch", "vibration"};
-    for (int k = 0; k < 2; ++k) {
-      const FreeMode& m = *modes[k];
-      os << "  " << names[k] << " mode: w " << num(m.omega, 6) << ", shape "
-         << (k == 0 ? "a_p (u/l per psi) " : "a_v (psi per u/l) ")
-         << num(k == 0 ? m.shape / p.l : m.shape * p.l, 6) << ", A(theta_b) "
-         << num(m.amplitude_begin / (k ? p.l : 1), 6) << ", A' "
-         << num(m.amplitude_rate / (k ? p.l : 1), 6) << ", gamma' " << num(m.phase_rate, 6) << "\n";
-    }
-    // psi and u term by term (global theta).
-    auto modeTerm = [&](const FreeMode& m, double coeff) {
-      const double rate = coeff * m.amplitude_rate;
-      const double icpt = coeff * (m.amplitude_begin - m.amplitude_rate * tb);
-      const double w = m.omega + m.phase_rate;
-      const double g = wrapPhase(m.phase_begin - w * tb);
-      if (std::abs(rate) >= 5e-5)
-        return " + (" + num(rate) + " theta" + signedTerm(icpt) + ") " + sinArg(w, g);
-      return signedTerm(icpt) + " " + sinArg(w, g);
-    };
-    double const_psi = sf.psi0, const_u = 0;
-    for (const ForcingComponent& c : sf.forcing)
-      if (c.frequency == 0.0) const_psi += c.psi, const_u += c.u;
-    std::string psi = "  psi = " + num(const_psi) + modeTerm(ph.pitch, 1.0) +
-                      modeTerm(ph.vibration, ph.vibration.shape);
-    std::string u = "  u   = " + num(const_u / p.l) + modeTerm(ph.pitch, ph.pitch.shape / p.l) +
-                    modeTerm(ph.vibration, 1.0 / p.l);
-    for (const ForcingComponent& c : sf.forcing) {
-      if (c.frequency == 0.0) continue;
-      psi += signedTerm(c.psi) + " " + sinArg(c.frequency, c.phase);
-      u += signedTerm(c.u / p.l) + " " + sinArg(c.frequency, c.phase);
-    }
-    os << psi << "\n" << u << "\n";
-  }
-  return os.str();
 }
 
 }  // namespace dsdsa::analysis

@@ -125,8 +125,4 @@ class ButeninSolution {
   std::vector<PhaseSolution> phases_;
 };
 
-/// The solution term by term as the thesis writes it (Figure 5-2 ff.): per phase, psi and
-/// u (nondimensional u/l, as the thesis) and the standard form's constants.
-std::string describeSolution(const ButeninSolution& s);
-
 }  // namespace dsdsa::analysis

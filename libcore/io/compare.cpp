@@ -40,10 +40,16 @@ Samples samplesOf(const Table& t, const std::vector<std::string>& names) {
   return s;
 }
 
-/// Gnuplot single-quoted string (no escapes inside; a quote is doubled).
+/// Gnuplot single-quoted string (no escapes inside; a quote is doubled). A control character
+/// (a newline would end the string and start gnuplot code) is refused: callers pass escaped
+/// text (escapeText) or a checked file name.
 std::string quoted(const std::string& s) {
   std::string q = "'";
-  for (char ch : s) q += (ch == '\'') ? std::string("''") : std::string(1, ch);
+  for (char ch : s) {
+    if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+      throw std::invalid_argument("gnuplot string with a control character: " + escapeText(s));
+    q += (ch == '\'') ? std::string("''") : std::string(1, ch);
+  }
   return q + "'";
 }
 
@@ -149,7 +155,8 @@ void writeComparison(std::ostream& out, const Comparison& c, const Table& a, con
           << " of A outside B's theta_deg range [" << formatCell(c.theta_min_deg) << ", "
           << formatCell(c.theta_max_deg) << "]";
   TableWriter w(out,
-                {std::string("dsdsa-compare ") + kVersion, "A: " + a.source, "B: " + b.source,
+                {std::string("dsdsa-compare ") + kVersion, "A: " + escapeText(a.source),
+                 "B: " + escapeText(b.source),
                  samples.str(), "tolerance: " + (tol ? formatCell(*tol) : std::string("none"))},
                 {"column", "max_abs_diff", "rms_diff", "theta_at_max_deg", "max_abs_A", "rel_err"});
   for (const auto& d : c.columns)
@@ -179,7 +186,7 @@ std::string gnuplotScript(const Comparison& c, const Table& a, const Table& b,
   dataBlock(s, "A", a, names);
   dataBlock(s, "B", b, names);
   s << "set multiplot layout " << n << ",1 title "
-    << quoted("A: " + a.source + " (lines)   B: " + b.source + " (points)") << "\n"
+    << quoted("A: " + escapeText(a.source) + " (lines)   B: " + escapeText(b.source) + " (points)") << "\n"
     << "set grid\nset xlabel 'theta_deg'\n";
   for (std::size_t i = 0; i < n; ++i)
     s << "set ylabel " << quoted(names[i]) << "\n"

@@ -138,6 +138,35 @@ std::string formatCell(double value) {
   return std::string(buf, end);
 }
 
+std::string formatNumber(double value) {
+  if (std::isnan(value)) return "nan";
+  return formatCell(value);  // to_chars writes "inf" and "-inf"
+}
+
+std::string escapeText(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    switch (ch) {
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      case '\\': out += "\\\\"; break;
+      default:
+        if (c < 0x20 || c == 0x7f) {
+          static const char* const kHex = "0123456789abcdef";
+          out += "\\x";
+          out += kHex[c >> 4];
+          out += kHex[c & 15];
+        } else {
+          out += ch;
+        }
+    }
+  }
+  return out;
+}
+
 TableWriter::TableWriter(std::ostream& out, const std::vector<std::string>& meta,
                          const std::vector<std::string>& columns)
     : out_(out), n_columns_(columns.size()) {
@@ -168,6 +197,18 @@ void TableWriter::labelledRow(const std::string& label, const std::vector<double
     throw std::invalid_argument("TableWriter::labelledRow: bad label '" + label + "'");
   out_ << label;
   for (double v : values) out_ << '\t' << formatCell(v);
+  out_ << '\n';
+}
+
+void TableWriter::textRow(const std::vector<std::string>& cells) {
+  if (cells.size() != n_columns_)
+    throw std::invalid_argument("TableWriter::textRow: " + std::to_string(cells.size()) +
+                                " cells for " + std::to_string(n_columns_) + " columns");
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i].find_first_of("\t\n\r") != std::string::npos)
+      throw std::invalid_argument("TableWriter::textRow: bad cell '" + cells[i] + "'");
+    out_ << (i ? "\t" : "") << cells[i];
+  }
   out_ << '\n';
 }
 

@@ -31,8 +31,16 @@ Table readTable(std::istream& in, const std::string& source_name);
 /// Throws InputError if the file cannot be opened.
 Table readTableFile(const std::string& path);
 
-/// A number as tables write it: 12 significant digits, empty for NaN.
+/// A number as tables write it: 12 significant digits (printf's %.12g), empty for NaN. The one
+/// number format of the tools' cells, metadata lines and messages.
 std::string formatCell(double value);
+
+/// formatCell for text (metadata lines, messages): "nan", "inf", "-inf" instead of an empty cell.
+std::string formatNumber(double value);
+
+/// The text with every control character escaped (\n, \r, \t, \\ for a backslash, \xNN for
+/// NUL and the others): what a '#' line or a one-line message may print of a user string.
+std::string escapeText(std::string_view text);
 
 /// Writes a table: the constructor writes the meta lines and the header.
 /// Misuse (a row of the wrong size, a newline in a line) throws std::invalid_argument.
@@ -43,6 +51,8 @@ class TableWriter {
   void row(const std::vector<double>& values);  ///< NaN -> empty cell
   /// A row whose first cell is text (e.g. a column name in a summary table).
   void labelledRow(const std::string& label, const std::vector<double>& values);
+  /// A row of text cells (e.g. verdicts): no tab or newline in a cell.
+  void textRow(const std::vector<std::string>& cells);
   void comment(const std::string& line);  ///< a '#' line, e.g. "stopped: ..."
 
  private:

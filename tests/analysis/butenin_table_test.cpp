@@ -1,6 +1,6 @@
 // The dsdsa-butenin table: dsdsa-sim's first columns, readable by io::readTable, the
 // rows being the solution at the sampled true anomalies.
-#include "analysis/butenin_table.hpp"
+#include "run/butenin_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,11 +18,11 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
   const model::Spacecraft sc(analysis::planarSlewDescription(p));
   const model::State s0 = analysis::planarSlewInitialState(sc, p);
   const analysis::ButeninSolution sol(sc, s0);
-  analysis::ButeninRun run;
+  run::ButeninRun run;
   run.theta_end_deg = 30;
   run.step_deg = 0.5;
   std::stringstream out;
-  analysis::writeButeninTable(sol, s0, run, {"dsdsa-butenin test"}, out);
+  run::writeButeninTable(sol, s0, run, {"dsdsa-butenin test"}, out);
   const io::Table t = io::readTable(out, "table");
   // dsdsa-sim's first columns (io::simColumns): theta, orbit, time, yaw, roll, pitch, mode.
   const std::vector<std::string> first = {"theta_deg", "orbit",     "t_min",  "yaw_deg",
@@ -46,7 +46,7 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
   // The end is included when it is not a multiple of the step.
   run.theta_end_deg = 1.2;
   std::stringstream out2;
-  analysis::writeButeninTable(sol, s0, run, {}, out2);
+  run::writeButeninTable(sol, s0, run, {}, out2);
   const io::Table t2 = io::readTable(out2, "table2");
   ASSERT_EQ(t2.rows.size(), 4u);
   EXPECT_NEAR(t2.rows.back()[0], 1.2, 1e-12);
@@ -57,11 +57,29 @@ TEST(AnalysisButeninTable, RefusesANonPositiveStep) {
   const model::Spacecraft sc(analysis::planarSlewDescription(p));
   const model::State s0 = analysis::planarSlewInitialState(sc, p);
   const analysis::ButeninSolution sol(sc, s0);
-  analysis::ButeninRun run;
+  run::ButeninRun run;
   run.step_deg = 0;
   std::stringstream out;
-  EXPECT_THROW(analysis::writeButeninTable(sol, s0, run, {}, out), InputError);
+  EXPECT_THROW(run::writeButeninTable(sol, s0, run, {}, out), InputError);
   EXPECT_TRUE(out.str().empty());
+}
+
+// Issue 12: a step of 1e-300 deg or a span of 1e308 deg overflowed the row count (a crash);
+// both are bad input before anything is written.
+TEST(AnalysisButeninTable, RefusesAbsurdSpansAndSteps) {
+  const auto p = analysis::chapter5Case(1);
+  const model::Spacecraft sc(analysis::planarSlewDescription(p));
+  const model::State s0 = analysis::planarSlewInitialState(sc, p);
+  const analysis::ButeninSolution sol(sc, s0);
+  for (const auto& [end, step] : {std::pair{360.0, 1e-300}, std::pair{1e308, 1.0},
+                                  std::pair{1e308, 1e307}, std::pair{0.0, 1.0}}) {
+    run::ButeninRun run;
+    run.theta_end_deg = end;
+    run.step_deg = step;
+    std::stringstream out;
+    EXPECT_THROW(run::writeButeninTable(sol, s0, run, {}, out), InputError) << end << " " << step;
+    EXPECT_TRUE(out.str().empty());
+  }
 }
 
 }  // namespace

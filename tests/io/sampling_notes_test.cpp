@@ -1,15 +1,14 @@
 // dsdsa-sim's warning that an output step aliases the vibration of a mode.
 #include <gtest/gtest.h>
 
-#include "io/sim_run.hpp"
+#include "run/sim_run.hpp"
 
 namespace dsdsa {
 namespace {
 
-io::SimResult finished(const io::SpacecraftFile& f, double theta_deg, double length_m) {
-  const model::Spacecraft sc(f.description);
-  io::SimResult r;
-  r.columns = io::simColumns(sc);
+run::SimResult finished(const model::Spacecraft& sc, double theta_deg, double length_m) {
+  run::SimResult r;
+  r.columns = run::simColumns(sc);
   std::vector<double> row(r.columns.size(), 0.0);
   row[0] = theta_deg;
   for (size_t k = 0; k < r.columns.size(); ++k)
@@ -22,29 +21,46 @@ io::SimResult finished(const io::SpacecraftFile& f, double theta_deg, double len
 TEST(SamplingNotes, AStepLongerThanHalfAPeriodIsNamed) {
   const io::SpacecraftFile f =
       io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch6/sfu/fig6-09a.toml");
-  io::RunSettings run = f.run;
-  run.step_deg = 1.0;
-  const std::vector<std::string> notes = io::samplingNotes(f, run, finished(f, 180.0, 10.0));
+  const model::Spacecraft sc(f.description);
+  io::RunSettings settings = f.run;
+  settings.step_deg = 1.0;
+  const std::vector<std::string> notes =
+      run::samplingNotes(sc, settings, finished(sc, 180.0, 10.0));
   ASSERT_EQ(notes.size(), 2u) << "one per paddle";
   EXPECT_NE(notes[0].find("mode u1_x1"), std::string::npos) << notes[0];
   EXPECT_NE(notes[0].find("0.36 deg"), std::string::npos) << notes[0];
   EXPECT_NE(notes[0].find("--step 0.045 "), std::string::npos) << notes[0];
-  run.step_deg = 0.1;
-  EXPECT_TRUE(io::samplingNotes(f, run, finished(f, 180.0, 10.0)).empty());
+  settings.step_deg = 0.1;
+  EXPECT_TRUE(run::samplingNotes(sc, settings, finished(sc, 180.0, 10.0)).empty());
   // At 1 m the period is a hundred times shorter.
-  EXPECT_EQ(io::samplingNotes(f, run, finished(f, 180.0, 1.0)).size(), 2u);
+  EXPECT_EQ(run::samplingNotes(sc, settings, finished(sc, 180.0, 1.0)).size(), 2u);
+}
+
+// --quiet: the notes of a run in one line, with the step that resolves the shortest period.
+TEST(SamplingNotes, TheSummaryCountsTheColumnsInOneLine) {
+  const io::SpacecraftFile f =
+      io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch6/sfu/fig6-09a.toml");
+  const model::Spacecraft sc(f.description);
+  io::RunSettings settings = f.run;
+  settings.step_deg = 1.0;
+  const std::string s = run::samplingSummary(sc, settings, finished(sc, 180.0, 10.0));
+  EXPECT_EQ(s.find('\n'), std::string::npos) << s;
+  EXPECT_NE(s.find("2 modal columns are aliased"), std::string::npos) << s;
+  EXPECT_NE(s.find("--step 0.045 "), std::string::npos) << s;
+  settings.step_deg = 0.1;
+  EXPECT_EQ(run::samplingSummary(sc, settings, finished(sc, 180.0, 10.0)), "");
 }
 
 TEST(SamplingNotes, NoModesNoNotes) {
   const io::SpacecraftFile f =
       io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch4/orientation-b.toml");
-  io::RunSettings run = f.run;
-  run.step_deg = 10.0;
+  io::RunSettings settings = f.run;
+  settings.step_deg = 10.0;
   const model::Spacecraft sc(f.description);
-  io::SimResult r;
-  r.columns = io::simColumns(sc);
+  run::SimResult r;
+  r.columns = run::simColumns(sc);
   r.rows.push_back(std::vector<double>(r.columns.size(), 0.0));
-  for (const std::string& n : io::samplingNotes(f, run, r)) ADD_FAILURE() << n;
+  for (const std::string& n : run::samplingNotes(sc, settings, r)) ADD_FAILURE() << n;
 }
 
 }  // namespace

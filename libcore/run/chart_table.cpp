@@ -1,0 +1,113 @@
+// dsdsa-equilibria --chart: the stability chart table (thesis Chapter 4).
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/chart.hpp"
+#include "analysis/equivalent_potential.hpp"
+#include "dsdsa_error.hpp"
+#include "io/spacecraft_file.hpp"
+#include "io/table.hpp"
+#include "run/equilibria_metadata.hpp"
+#include "run/equilibria_table.hpp"
+
+namespace dsdsa::run {
+namespace an = analysis;
+
+namespace {
+
+/// The file's text, read once (as io::loadSpacecraftFile reads it).
+std::string readText(const std::string& path) {
+  if (path == "-")
+    return {std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file");
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw InputError(path + ": cannot read the file");
+  return text;
+}
+
+/// A swept value as a TOML float that reads back as the same double (17 digits; ".0" when
+/// the digits have no point): the override syntax of io::parseSpacecraftFile, not a cell.
+std::string tomlFloat(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  std::string t = s.str();
+  if (t.find_first_of(".eE") == std::string::npos && t.find("inf") == std::string::npos)
+    t += ".0";
+  return t;
+}
+
+/// The frozen description and the initial coordinates of the file with these overrides.
+std::pair<model::SpacecraftDescription, Eigen::VectorXd> nominalProblem(
+    const std::string& text, const std::string& source, const std::vector<std::string>& sets,
+    double at_minute, io::SpacecraftFile* file_out) {
+  const io::SpacecraftFile f = io::parseSpacecraftFile(text, source, sets);
+  const model::Spacecraft sc(f.description);  // validates
+  const model::State s0 = io::initialState(sc, f);
+  if (file_out) *file_out = f;
+  return {an::frozenDescription(f.description, at_minute * 60.0), s0.q};
+}
+
+std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::SpacecraftFile& f,
+                                       const std::vector<an::ChartPoint>& pts, double secs) {
+  std::vector<std::string> meta = equilibriaMetadata(r, f);
+  meta.push_back(
+      "stability chart: the file's nominal equilibrium (initial state refined to the nearest "
+      "stationary point) at each grid point, " +
+      std::to_string(pts.size()) + " points, " + io::formatNumber(secs) + " s");
+  int invalid = 0;
+  for (const an::ChartPoint& p : pts)
+    if (!p.valid && invalid++ == 0)
+      meta.push_back("first rejected grid point: " + io::escapeText(p.invalid_reason));
+  meta.push_back(
+      "valid: 0 when the file with these values is rejected (" + std::to_string(invalid) +
+      " points); k_stable: 1 when K is positive definite; linear_stable: 1 when all eigenvalues of "
+      "the linearized system are imaginary; found: 0 when no stationary point was reached");
+  return meta;
+}
+
+}  // namespace
+
+void writeStabilityChart(const EquilibriaRun& r, std::ostream& out) {
+  checkEquilibriaRun(r);
+  if (r.chart.size() != 2) throw InputError("--chart takes two sweeps, KEY1=A:B:N KEY2=C:D:M");
+  const an::ChartAxis a = an::parseChartAxis(r.chart[0]), b = an::parseChartAxis(r.chart[1]);
+  const std::string& source = r.file;
+  const std::string text = readText(r.file);
+  io::SpacecraftFile f;
+  nominalProblem(text, source, r.sets, r.at_minute, &f);  // the nominal file must load as given
+  an::SearchOptions so;
+  so.seed = r.seed;
+  auto build = [&](double va, double vb) {
+    std::vector<std::string> sets = r.sets;
+    sets.push_back(a.key + "=" + tomlFloat(va));
+    sets.push_back(b.key + "=" + tomlFloat(vb));
+    return nominalProblem(text, source, sets, r.at_minute, nullptr);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<an::ChartPoint> pts = an::stabilityChart(a, b, build, so);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  io::TableWriter w(out, chartMetadata(r, f, pts, secs),
+                    {a.key, b.key, "valid", "found", "k_stable", "linear_stable",
+                     "min_k_eigenvalue", "orientation_drift"});
+  for (const an::ChartPoint& p : pts) {
+    const double nan = std::nan("");
+    if (!p.valid || !p.found) {
+      w.row({p.a, p.b, p.valid ? 1.0 : 0.0, 0.0, nan, nan, nan, nan});
+      continue;
+    }
+    // How far the nominal equilibrium moved from the nominal orientation (Frobenius norm).
+    const Eigen::Matrix3d A0 = p.equilibrium.orientation;
+    w.row({p.a, p.b, 1.0, 1.0, p.k_verdict == an::KVerdict::Definite ? 1.0 : 0.0,
+           p.linear_verdict == an::LinearVerdict::Stable ? 1.0 : 0.0, p.min_k_eigenvalue,
+           (A0 - f.description.body.reference_orientation).norm()});
+  }
+}
+
+}  // namespace dsdsa::run

@@ -1,0 +1,106 @@
+#include "run/equilibria_table.hpp"
+
+#include <chrono>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/equilibria.hpp"
+#include "analysis/equivalent_potential.hpp"
+#include "dsdsa_error.hpp"
+#include "io/spacecraft_file.hpp"
+#include "io/table.hpp"
+#include "run/equilibria_metadata.hpp"
+
+namespace dsdsa::run {
+namespace an = analysis;
+
+void checkEquilibriaRun(const EquilibriaRun& r) {
+  if (r.starts < 1 || r.starts > kMaxStarts)
+    throw InputError("--starts must be in [1, " + std::to_string(kMaxStarts) + "], got " +
+                     std::to_string(r.starts));
+  if (!std::isfinite(r.at_minute) || r.at_minute < 0)
+    throw InputError("--at-minute must be a finite time >= 0 [min]");
+}
+
+namespace {
+
+std::vector<std::string> searchColumns(const model::Spacecraft& sc) {
+  const int n = sc.dof();
+  std::vector<std::string> cols = {"index", "orientation", "chart"};
+  for (int i = 0; i < n; ++i) cols.push_back(sc.layout().columnName(i));
+  cols.push_back("Ve_kgm2");
+  cols.push_back("grad_norm");
+  for (int i = 0; i < n; ++i) cols.push_back("k_eig" + std::to_string(i + 1));
+  cols.insert(cols.end(),
+              {"k_verdict", "linear_verdict", "max_re_per_rad", "unstable_coordinates"});
+  for (int i = 0; i < n; ++i) cols.push_back("freq" + std::to_string(i + 1) + "_cpo");
+  cols.push_back("hits");
+  return cols;
+}
+
+std::vector<std::string> searchCells(const model::Spacecraft& sc, const an::Equilibrium& e,
+                                     int index) {
+  const int n = sc.dof();
+  const an::StabilityReport& r = e.stability;
+  std::vector<std::string> cells = {std::to_string(index), an::orientationName(e.orientation),
+                                    an::orientationName(e.chart)};
+  for (int i = 0; i < n; ++i) cells.push_back(io::formatCell(sc.layout().toColumnUnit(i, e.q[i])));
+  cells.push_back(io::formatCell(e.potential));
+  cells.push_back(io::formatCell(e.gradient_norm));
+  for (int i = 0; i < n; ++i) cells.push_back(io::formatCell(r.k_eigenvalues[i]));
+  cells.push_back(an::name(r.k_verdict));
+  cells.push_back(an::name(r.linear_verdict));
+  cells.push_back(io::formatCell(r.max_real_part));
+  std::string unstable;
+  for (const std::string& u : r.unstable_coordinates) unstable += (unstable.empty() ? "" : ",") + u;
+  cells.push_back(unstable.empty() ? "-" : unstable);
+  for (int i = 0; i < n; ++i)
+    cells.push_back(i < static_cast<int>(r.frequencies_cpo.size())
+                        ? io::formatCell(r.frequencies_cpo[i])
+                        : "");
+  cells.push_back(std::to_string(e.hits));
+  return cells;
+}
+
+}  // namespace
+
+void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out) {
+  checkEquilibriaRun(r);
+  const io::SpacecraftFile f = io::loadSpacecraftFile(r.file, r.sets);
+  const model::Spacecraft nominal(f.description);  // validates
+  (void)io::initialState(nominal, f);              // the initial coordinates' names
+  const model::SpacecraftDescription frozen = an::frozenDescription(f.description, r.at_minute * 60.0);
+  an::SearchOptions so;
+  so.starts = r.starts;
+  so.seed = r.seed;
+  so.random_free_angles = r.random_free_angles;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<an::Equilibrium> eq = an::findEquilibria(frozen, so);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const model::Spacecraft sc(frozen);
+
+  std::vector<std::string> meta = equilibriaMetadata(r, f);
+  int k_stable = 0, lin_stable = 0;
+  for (const an::Equilibrium& e : eq) {
+    k_stable += e.stability.k_verdict == an::KVerdict::Definite;
+    lin_stable += e.stability.linear_verdict == an::LinearVerdict::Stable;
+  }
+  meta.push_back("equilibria: " + std::to_string(eq.size()) + " from " + std::to_string(r.starts) +
+                 " starts (" + std::to_string(k_stable) + " stable by K, " +
+                 std::to_string(lin_stable) + " linearly stable), search " +
+                 io::formatNumber(secs) + " s");
+  for (const std::string& line : searchColumnNotes()) meta.push_back(line);
+
+  io::TableWriter w(out, meta, searchColumns(sc));
+  int index = 0;
+  for (const an::Equilibrium& e : eq) {
+    ++index;
+    const an::StabilityReport& s = e.stability;
+    if (r.stable_only && s.k_verdict != an::KVerdict::Definite &&
+        s.linear_verdict != an::LinearVerdict::Stable)
+      continue;
+    w.textRow(searchCells(sc, e, index));
+  }
+}
+
+}  // namespace dsdsa::run

@@ -1,0 +1,36 @@
+#pragma once
+// dsdsa-equilibria's two tables (thesis Chapter 4, docs/dsdsa-equilibria.md): the relative
+// equilibria of a spacecraft file with their stiffness, verdicts and frequencies; and the
+// stability chart of the nominal equilibrium over two file keys.
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace dsdsa::run {
+
+/// The most random starts a search may ask for.
+inline constexpr int kMaxStarts = 1'000'000;
+
+struct EquilibriaRun {
+  std::string file;          ///< path, or "-" for stdin
+  double at_minute = 0.0;    ///< every prescribed quantity frozen at this time [min]
+  int starts = 200;          ///< random starts of the search
+  bool stable_only = false;  ///< list only equilibria stable by K or linearly stable
+  std::uint64_t seed = 1;
+  bool random_free_angles = true;  ///< --free-start random (else nominal)
+  std::vector<std::string> sets;   ///< --set overrides of file keys
+  std::vector<std::string> chart;  ///< two sweeps KEY=FROM:TO:N, or none
+};
+
+/// InputError unless 1 <= starts <= kMaxStarts and at_minute is finite and >= 0.
+void checkEquilibriaRun(const EquilibriaRun& r);
+
+/// The search: run::metadataHeader, the options and the counts, then one row per equilibrium.
+void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out);
+
+/// The stability chart over r.chart (two sweeps): the file is read once; each grid point
+/// applies the two values as overrides (an invalid combination is a row with valid = 0).
+void writeStabilityChart(const EquilibriaRun& r, std::ostream& out);
+
+}  // namespace dsdsa::run

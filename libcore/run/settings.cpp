@@ -1,0 +1,94 @@
+#include "run/settings.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "dsdsa_error.hpp"
+#include "io/table.hpp"
+#include "model/units.hpp"
+
+namespace dsdsa::run {
+namespace {
+
+/// The number of whole steps in the span (the end within rounding counts as a step).
+double wholeSteps(const io::RunSettings& run) {
+  return std::floor(run.theta_end_deg / run.step_deg * (1.0 + 1e-12));
+}
+
+void require(bool ok, const std::string& option, double value, const std::string& rule) {
+  if (!ok)
+    throw InputError(option + ": " + io::formatNumber(value) + " is not allowed (" + rule + ")");
+}
+
+}  // namespace
+
+void checkRunSettings(const io::RunSettings& run) {
+  const double end = run.theta_end_deg, step = run.step_deg;
+  require(std::isfinite(end) && end > 0 && end <= kMaxSpanDeg, "--theta-end/--orbits", end,
+          "must be > 0 deg and at most " + io::formatNumber(kMaxSpanDeg) + " deg, 10^5 orbits");
+  require(std::isfinite(step) && step > 0, "--step", step, "must be > 0");
+  if (!(wholeSteps(run) < static_cast<double>(kMaxRows)))
+    throw InputError("theta_end / step gives more than 10^7 rows (theta_end " +
+                     io::formatNumber(end) + " deg, step " + io::formatNumber(step) + " deg)");
+  require(run.rtol > 0 && run.rtol < 1, "--rtol", run.rtol, "must be in (0, 1)");
+  require(std::isfinite(run.atol) && run.atol > 0, "--atol", run.atol, "must be > 0");
+  require(std::isfinite(run.angle_limit_deg) && run.angle_limit_deg >= 0, "--angle-limit",
+          run.angle_limit_deg, "must be >= 0");
+  (void)parseMethod(run.method);
+}
+
+std::vector<double> sampleOffsetsRad(const io::RunSettings& run) {
+  using model::kDeg;
+  const long n = static_cast<long>(wholeSteps(run));
+  std::vector<double> offsets;
+  offsets.reserve(static_cast<size_t>(n) + 2);
+  for (long k = 0; k <= n; ++k) offsets.push_back(static_cast<double>(k) * run.step_deg * kDeg);
+  const double end = run.theta_end_deg * kDeg;
+  if (end - offsets.back() > 1e-9 * run.step_deg * kDeg) offsets.push_back(end);
+  return offsets;
+}
+
+namespace {
+struct MethodName {
+  dynamics::Method method;
+  const char* name;
+};
+constexpr MethodName kMethods[] = {{dynamics::Method::Dopri5, "dopri5"},
+                                   {dynamics::Method::Rkf78, "rkf78"},
+                                   {dynamics::Method::Rosenbrock4, "rosenbrock4"}};
+}  // namespace
+
+const std::vector<std::string>& methodNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const MethodName& m : kMethods) v.emplace_back(m.name);
+    return v;
+  }();
+  return names;
+}
+
+std::string methodName(dynamics::Method m) {
+  for (const MethodName& k : kMethods)
+    if (k.method == m) return k.name;
+  throw std::logic_error("methodName: a dynamics::Method without a name");
+}
+
+dynamics::Method parseMethod(std::string_view name) {
+  std::string list;
+  for (const MethodName& k : kMethods) {
+    if (k.name == name) return k.method;
+    list += std::string(list.empty() ? "" : ", ") + "\"" + k.name + "\"";
+  }
+  throw InputError("method \"" + std::string(name) + "\" is not one of " + list);
+}
+
+dynamics::IntegratorOptions integratorOptions(const io::RunSettings& run) {
+  dynamics::IntegratorOptions opt;
+  opt.rtol = run.rtol;
+  opt.atol = run.atol;
+  opt.method = parseMethod(run.method);
+  opt.angle_limit_rad = run.angle_limit_deg * model::kDeg;
+  return opt;
+}
+
+}  // namespace dsdsa::run

@@ -1,0 +1,36 @@
+#pragma once
+// Run settings (the file's [run] table with the command line's overrides), checked once for
+// every tool, and the one spelling of the integration methods.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dynamics/integrate.hpp"
+#include "io/spacecraft_file.hpp"
+
+namespace dsdsa::run {
+
+/// The longest span a run may ask for [deg]: 10^5 orbits.
+inline constexpr double kMaxSpanDeg = 3.6e7;
+/// The most rows a table may have.
+inline constexpr long kMaxRows = 10'000'000;
+
+/// InputError (one line, naming the option, the value printed by io::formatNumber) unless
+/// 0 < theta_end_deg <= kMaxSpanDeg, step_deg > 0 with at most kMaxRows rows, 0 < rtol < 1,
+/// atol > 0, angle_limit_deg >= 0, all finite, and the method one of methodNames().
+void checkRunSettings(const io::RunSettings& run);
+
+/// The sampled offsets from the initial true anomaly [rad]: 0, step, 2 step, ..., theta_end
+/// (the end included when it is not a multiple of the step). Call checkRunSettings first.
+std::vector<double> sampleOffsetsRad(const io::RunSettings& run);
+
+/// "dopri5", "rkf78", "rosenbrock4": the names of dynamics::Method, in that order.
+const std::vector<std::string>& methodNames();
+std::string methodName(dynamics::Method m);
+/// InputError for a name not in methodNames().
+dynamics::Method parseMethod(std::string_view name);
+
+/// The integrator's options for these settings.
+dynamics::IntegratorOptions integratorOptions(const io::RunSettings& run);
+
+}  // namespace dsdsa::run

@@ -1,0 +1,184 @@
+#include "run/sim_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "dsdsa_error.hpp"
+#include "dynamics/integrate.hpp"
+#include "dynamics/orbit_time.hpp"
+#include "dynamics/system_properties.hpp"
+#include "io/table.hpp"
+#include "model/units.hpp"
+#include "run/metadata.hpp"
+#include "run/settings.hpp"
+
+namespace dsdsa::run {
+using model::kDeg;
+
+std::vector<std::string> simColumns(const model::Spacecraft& sc) {
+  std::vector<std::string> c = {"theta_deg", "orbit", "t_min"};
+  for (int i = 0; i < sc.dof(); ++i) c.push_back(sc.layout().columnName(i));
+  for (size_t i = 0; i < sc.appendages().size(); ++i)
+    c.push_back("l" + std::to_string(i + 1) + "_m");
+  c.push_back("jacobi_rel");
+  return c;
+}
+
+bool jacobiConserved(const model::Spacecraft& sc) {
+  return sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() &&
+         !sc.description().generalized_force;
+}
+
+SimResult simulate(const model::Spacecraft& sc, const model::State& s0,
+                   const io::RunSettings& run,
+                   const std::function<void(double fraction)>& progress) {
+  checkRunSettings(run);
+  // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
+  // = 48 deg) is handled by dynamics::integrate, which puts it on the break point.
+  std::vector<double> thetas = sampleOffsetsRad(run);
+  for (double& th : thetas) th = s0.theta + th;
+  const dynamics::IntegratorOptions opt = integratorOptions(run);
+
+  SimResult r;
+  r.columns = simColumns(sc);
+  r.jacobi_conserved = jacobiConserved(sc);
+  const double H0 = r.jacobi_conserved ? dynamics::jacobiIntegral(sc, s0) : 0.0;
+  const double e = sc.orbit().eccentricity, n = sc.meanMotion();
+  const double t0 = dynamics::timeSincePerigee(e, n, s0.theta);
+  const double span = thetas.back() - thetas.front();
+
+  auto row = [&](const model::State& s) {
+    std::vector<double> v;
+    v.reserve(r.columns.size());
+    const double dth = s.theta - s0.theta;
+    const double t = dynamics::timeSincePerigee(e, n, s.theta) - t0;
+    v.push_back(dth / kDeg);
+    v.push_back(dth / (2.0 * M_PI));
+    v.push_back(t / 60.0);
+    for (int i = 0; i < sc.dof(); ++i) v.push_back(sc.layout().toColumnUnit(i, s.q[i]));
+    for (const auto& a : sc.appendages()) v.push_back(a.length.value(t));
+    if (r.jacobi_conserved) {
+      const double H = dynamics::jacobiIntegral(sc, s);
+      v.push_back(H0 != 0.0 ? (H - H0) / std::abs(H0) : H - H0);
+    } else {
+      v.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
+    r.rows.push_back(std::move(v));
+    if (progress && span > 0) progress((s.theta - thetas.front()) / span);
+  };
+  try {
+    const dynamics::IntegrationResult res = dynamics::integrate(sc, s0, thetas, opt, row);
+    r.stopped = res.stopped;
+    r.stop_reason = res.stop_reason;
+    r.rhs_evaluations = res.rhs_evaluations;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& ex) {  // e.g. odeint's step-size underflow
+    r.stopped = true;
+    const double last = r.rows.empty() ? 0.0 : r.rows.back()[0];
+    r.stop_reason = std::string("the integrator gave up: ") + ex.what() +
+                    " (last sample at theta_deg = " + io::formatNumber(last) + ")";
+  }
+  return r;
+}
+
+SimResult simulate(const io::SpacecraftFile& f, const io::RunSettings& run,
+                   const std::function<void(double fraction)>& progress) {
+  const model::Spacecraft sc(f.description);
+  return simulate(sc, io::initialState(sc, f), run, progress);
+}
+
+namespace {
+
+/// A mode the output step aliases.
+struct AliasedMode {
+  std::string name;  ///< coordinate name, e.g. u1_x1
+  size_t appendage = 0;
+  double period_deg = 0.0;  ///< in true anomaly at the final length
+  double length_m = 0.0;
+};
+
+std::vector<AliasedMode> aliasedModes(const model::Spacecraft& sc, const io::RunSettings& run,
+                                      const SimResult& res) {
+  std::vector<AliasedMode> out;
+  if (res.rows.empty() || run.step_deg <= 0.0) return out;
+  const std::vector<double>& last = res.rows.back();
+  const double theta = last[0] * kDeg;
+  // d theta / dt = n nu: a period of w [rad/s] spans 360 n nu / w deg of true anomaly.
+  const double rate = sc.meanMotion() * dynamics::orbitalRateRatio(sc.orbit().eccentricity, theta);
+  for (size_t i = 0; i < sc.appendages().size(); ++i) {
+    const model::AppendageCoordinates& c = sc.layout().appendages[i];
+    if (c.modal_count == 0) continue;
+    const std::string lname = "l" + std::to_string(i + 1) + "_m";
+    double length = sc.appendages()[i].length_m;
+    for (size_t k = 0; k < res.columns.size(); ++k)
+      if (res.columns[k] == lname) length = last[k];
+    const Eigen::VectorXd w = dynamics::clampedModalFrequencies(sc, i, length);
+    for (int m = 0; m < c.modal_count; ++m) {
+      const double period_deg = 360.0 * rate / w[m];
+      if (run.step_deg <= 0.5 * period_deg) continue;
+      out.push_back({sc.layout().names[c.modal_offset + m], i, period_deg, length});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> samplingNotes(const model::Spacecraft& sc, const io::RunSettings& run,
+                                       const SimResult& res) {
+  std::vector<std::string> notes;
+  for (const AliasedMode& a : aliasedModes(sc, run, res)) {
+    // Three significant digits: a readable note, not a table cell.
+    std::ostringstream os;
+    os << "the output step " << run.step_deg << " deg is longer than half the period of mode "
+       << a.name << " (appendage " << a.appendage + 1 << " \""
+       << io::escapeText(sc.appendages()[a.appendage].name) << "\", " << std::setprecision(3)
+       << a.period_deg << " deg of true anomaly at l = " << a.length_m
+       << " m): that column is aliased; --step " << a.period_deg / 8.0 << " resolves it";
+    notes.push_back(os.str());
+  }
+  return notes;
+}
+
+std::string samplingSummary(const model::Spacecraft& sc, const io::RunSettings& run,
+                            const SimResult& res) {
+  const std::vector<AliasedMode> modes = aliasedModes(sc, run, res);
+  if (modes.empty()) return {};
+  double shortest = modes.front().period_deg;
+  for (const AliasedMode& a : modes) shortest = std::min(shortest, a.period_deg);
+  std::ostringstream os;
+  os << modes.size() << " modal column" << (modes.size() == 1 ? " is" : "s are")
+     << " aliased by the output step " << run.step_deg << " deg; --step " << std::setprecision(3)
+     << shortest / 8.0 << " resolves " << (modes.size() == 1 ? "it" : "them all");
+  return os.str();
+}
+
+std::vector<std::string> simMetadata(const io::SpacecraftFile& f, const io::RunSettings& r,
+                                     const std::vector<std::string>& sets,
+                                     bool jacobi_conserved) {
+  std::vector<std::string> meta = metadataHeader("dsdsa-sim", f);
+  for (const auto& s : sets) meta.push_back("set: " + io::escapeText(s));
+  meta.push_back("options: theta_end_deg=" + io::formatNumber(r.theta_end_deg) +
+                 " step_deg=" + io::formatNumber(r.step_deg) + " method=" + r.method +
+                 " angle_limit_deg=" + io::formatNumber(r.angle_limit_deg));
+  meta.push_back("tolerances: rtol=" + io::formatNumber(r.rtol) +
+                 " atol=" + io::formatNumber(r.atol));
+  meta.push_back(jacobi_conserved
+                     ? "jacobi_rel: (H - H0)/|H0|, Jacobi integral H = T2 - T0 + V"
+                     : "jacobi_rel: empty (H is not conserved: elliptic orbit, prescribed motion "
+                       "or a force)");
+  return meta;
+}
+
+void writeSimTable(std::ostream& out, const std::vector<std::string>& meta, const SimResult& res) {
+  io::TableWriter w(out, meta, res.columns);
+  for (const auto& row : res.rows) w.row(row);
+  w.comment("rhs_evaluations: " + std::to_string(res.rhs_evaluations));
+  if (res.stopped) w.comment("stopped: " + io::escapeText(res.stop_reason));
+}
+
+}  // namespace dsdsa::run

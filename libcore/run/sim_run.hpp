@@ -1,0 +1,64 @@
+#pragma once
+// One dsdsa-sim run: a spacecraft and run settings in, a table out (columns as in
+// docs/dsdsa-sim.md). The tool's main only parses the command line and writes the result.
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "io/spacecraft_file.hpp"
+#include "model/spacecraft.hpp"
+#include "model/state.hpp"
+
+namespace dsdsa::run {
+
+struct SimResult {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  bool stopped = false;
+  std::string stop_reason;
+  long rhs_evaluations = 0;
+  bool jacobi_conserved = false;  ///< jacobi_rel is filled (circular, nothing prescribed, Q = 0)
+};
+
+/// Column names for a spacecraft: theta_deg, orbit, t_min, yaw_deg, roll_deg, pitch_deg,
+/// alpha<i>_<axis>_deg (free slews), u<i>_<dir><j>_m (modes), l<i>_m (every appendage's
+/// deployed length), jacobi_rel.
+std::vector<std::string> simColumns(const model::Spacecraft& sc);
+
+/// Whether the Jacobi integral is a constant of the motion for this spacecraft (docs/model.md
+/// section 3): circular orbit, nothing prescribed, no generalized force.
+bool jacobiConserved(const model::Spacecraft& sc);
+
+/// Integrates `sc` from `initial` with `run` (checked by checkRunSettings: InputError);
+/// `progress` (optional) sees the fraction done. A diverging run comes back with stopped = true.
+SimResult simulate(const model::Spacecraft& sc, const model::State& initial,
+                   const io::RunSettings& run,
+                   const std::function<void(double fraction)>& progress = {});
+
+/// The same for a file: builds its spacecraft (once) and initial state.
+SimResult simulate(const io::SpacecraftFile& f, const io::RunSettings& run,
+                   const std::function<void(double fraction)>& progress = {});
+
+/// Warnings on the output sampling of a finished run: for each mode whose period in true
+/// anomaly at the appendage's final deployed length (dynamics::clampedModalFrequencies) is
+/// shorter than twice the output step, the modal column is aliased; the note names the mode,
+/// its period and a step of an eighth of it.
+std::vector<std::string> samplingNotes(const model::Spacecraft& sc, const io::RunSettings& run,
+                                       const SimResult& res);
+
+/// The notes as one line (for --quiet): how many columns are aliased and the step that
+/// resolves them all; empty when there are none.
+std::string samplingSummary(const model::Spacecraft& sc, const io::RunSettings& run,
+                            const SimResult& res);
+
+/// The '#' lines of the table: run::metadataHeader, each --set, the options, the tolerances
+/// and what jacobi_rel holds.
+std::vector<std::string> simMetadata(const io::SpacecraftFile& f, const io::RunSettings& run,
+                                     const std::vector<std::string>& sets, bool jacobi_conserved);
+
+/// The table: `meta`, the header, the rows, then "# rhs_evaluations: N" and, for a run that
+/// stopped, "# stopped: WHY".
+void writeSimTable(std::ostream& out, const std::vector<std::string>& meta, const SimResult& res);
+
+}  // namespace dsdsa::run
