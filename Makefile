@@ -30,12 +30,11 @@ sanitize: deps
 	@cd $(BUILD)-sanitize && ctest --output-on-failure -j $(JOBS)
 
 # The thesis figures: run every data file (make -j over a generated out/reproduce.mk) and
-# write figures/ch4..ch6/*.png and figures/index.html (scripts/reproduce.py). Tools not yet
-# in the tree (dsdsa-equilibria, dsdsa-butenin) are skipped and their figures marked so.
+# write figures/ch4..ch6/*.png and figures/index.html (scripts/reproduce.py).
 # REPRODUCE_SET=quick (or make reproduce-quick): one figure per chapter, short spans.
 REPRODUCE_SET    ?= full
 PYTHON           ?= python3
-REPRODUCE_TOOLS   = dsdsa-sim dsdsa-compare $(foreach t,dsdsa-equilibria dsdsa-butenin,$(if $(wildcard tools/$(t).cpp),$(t)))
+REPRODUCE_TOOLS   = dsdsa-sim dsdsa-compare dsdsa-equilibria dsdsa-butenin
 
 reproduce-tools: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target $(REPRODUCE_TOOLS)

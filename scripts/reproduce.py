@@ -189,9 +189,6 @@ class Ctx:
     def tool(self, name):
         return os.path.join(self.build, name)
 
-    def have(self, name):
-        return os.access(self.tool(name), os.X_OK)
-
     def runs_dir(self):
         return os.path.join(self.out, "runs")
 
@@ -368,22 +365,17 @@ def do_plot(ctx, f, caption):
     if kind == "ch4":
         plot("ch4.gp", out, cols=" ".join(lib + free))
     elif kind == "ch5":
-        but = ctx.tool("dsdsa-butenin")
-        if ctx.have("dsdsa-butenin"):
-            ana = tsv_path(ctx, run, ".butenin.tsv")
-            cols = ",".join(c for c in ("pitch_deg", "u1_x1_m") if c in header)
-            cmd = [ctx.tool("dsdsa-compare"), table, ana, "--columns", cols, "--plot", out]
-            p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-            open(out + ".compare.tsv", "w").write(p.stdout)
-            info["commands"].append(" ".join(shlex.quote(c) for c in cmd).replace(ROOT + "/", ""))
-            if p.returncode in (0, 1) and os.path.exists(out):
-                info["pngs"].append(os.path.relpath(out, ctx.figures))
-            else:
-                info["notes"].append("dsdsa-compare failed: " + p.stderr.strip()[-300:])
-            info["compare"] = p.stdout
+        ana = tsv_path(ctx, run, ".butenin.tsv")
+        cols = ",".join(c for c in ("pitch_deg", "u1_x1_m") if c in header)
+        cmd = [ctx.tool("dsdsa-compare"), table, ana, "--columns", cols, "--plot", out]
+        p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+        open(out + ".compare.tsv", "w").write(p.stdout)
+        info["commands"].append(" ".join(shlex.quote(c) for c in cmd).replace(ROOT + "/", ""))
+        if p.returncode in (0, 1) and os.path.exists(out):
+            info["pngs"].append(os.path.relpath(out, ctx.figures))
         else:
-            info["notes"].append("analytical (Butenin) overlay not yet available: %s is not built" % os.path.basename(but))
-            plot("stacked.gp", out, cols=" ".join(c for c in ("pitch_deg", "u1_x1_m") if c in header))
+            info["notes"].append("dsdsa-compare failed: " + p.stderr.strip()[-300:])
+        info["compare"] = p.stdout
     elif kind in ("response", "libration"):
         plot("libration.gp", out, cols=" ".join(lib))
         if kind == "response" and (modal or lengths or free):
@@ -480,17 +472,17 @@ def write_fragment(ctx, figures, script_args):
     for run in runs:
         t = tsv_path(ctx, run, ".tsv.status.json")
         lines += ["%s:" % t, "\t@$(R) run %s" % run, ""]
-        if run.startswith("ch5/") and ctx.have("dsdsa-butenin"):
+        if run.startswith("ch5/"):
             b = tsv_path(ctx, run, ".butenin.tsv.status.json")
             lines += ["%s:" % b, "\t@$(R) run-butenin %s" % run, ""]
     for f in sorted(figs, key=lambda f: f["run"] not in SLOW_FIRST):
         png = fig_png(ctx, f) + ".json"
         deps = [tsv_path(ctx, f["run"], ".tsv.status.json")]
-        if f["kind"] == "ch5" and ctx.have("dsdsa-butenin"):
+        if f["kind"] == "ch5":
             deps.append(tsv_path(ctx, f["run"], ".butenin.tsv.status.json"))
         lines += ["%s: %s" % (png, " ".join(deps)), "\t@$(R) plot %s" % f["id"], ""]
         targets.append(png)
-    if ctx.set == "full" and ctx.have("dsdsa-equilibria"):
+    if ctx.set == "full":
         for cid, run, k1, k2, _ in CHARTS:
             t = os.path.join(ctx.runs_dir(), cid + ".tsv.status.json")
             png = os.path.join(ctx.figures, "ch4", cid + ".png.json")
@@ -524,16 +516,11 @@ def write_index(ctx, figures):
       "amplitude are (max+min)/2 and (max-min)/2 of the pitch over the last orbit of the run (the last half when it is "
       "shorter than two orbits). Tip deflection is 2 max|u| of a first mode. Wall-clock budget per run: %g s.</p>"
       % (ctx.set, "-quick" if ctx.set == "quick" else "", CH6_RTOL, CH6_ATOL, CH6_METHOD, ctx.budget))
-    if not ctx.have("dsdsa-equilibria"):
-        w("<p class='na'>Stability charts (Chapter 4): not yet available (dsdsa-equilibria is not built).</p>")
-    if not ctx.have("dsdsa-butenin"):
-        w("<p class='na'>Chapter 5 analytical (Butenin) overlays: not yet available (dsdsa-butenin is not built); "
-          "the numerical responses are shown alone.</p>")
     toc = []
     body = []
     for chap in ("4", "5", "6"):
         items = [f for f in figs if f["chapter"] == chap]
-        charts = [c for c in CHARTS if chap == "4" and ctx.set == "full" and ctx.have("dsdsa-equilibria")]
+        charts = [c for c in CHARTS if chap == "4" and ctx.set == "full"]
         if not items and not charts:
             continue
         body.append("<h2>Chapter %s</h2>" % chap)

@@ -14,7 +14,7 @@ namespace dsdsa::run {
 template <class Body>
 int runTool(const std::string& name, CLI::App& app, int argc, char** argv, Body&& body) {
   app.set_version_flag("--version", std::string(dsdsa::kVersion));
-  return runGuarded(name, [&]() -> int {
+  return finishStdout(name, runGuarded(name, [&]() -> int {
     try {
       app.parse(argc, argv);
     } catch (const CLI::Success& e) {  // --help, --version
@@ -24,7 +24,7 @@ int runTool(const std::string& name, CLI::App& app, int argc, char** argv, Body&
       return kExitBadInput;
     }
     return body();
-  });
+  }));
 }
 
 }  // namespace dsdsa::run

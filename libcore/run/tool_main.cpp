@@ -54,12 +54,14 @@ int runGuarded(std::string_view name, const std::function<int()>& body) {
     printError(name, "internal error (a bug, please report it): an unknown exception");
     rc = kExitSoftware;
   }
-  const std::string failed = closeStdout();
-  if (!failed.empty()) {
-    printError(name, failed);
-    if (rc == kExitOk || rc == kExitStopped) rc = kExitIoError;
-  }
   return rc;
+}
+
+int finishStdout(std::string_view name, int rc) {
+  const std::string failed = closeStdout();
+  if (failed.empty()) return rc;
+  printError(name, failed);
+  return rc == kExitBadInput || rc == kExitSoftware ? rc : kExitIoError;
 }
 
 void checkInputPath(const std::string& path) {

@@ -26,9 +26,13 @@ class OutputError : public std::runtime_error {
 /// Runs `body` and maps what it throws to the contract: InputError -> "NAME: what", exit 2;
 /// EvaluationError -> "NAME: stopped: what", exit 3; OutputError -> "NAME: what", exit 74;
 /// any other exception -> "NAME: internal error (a bug, please report it): what", exit 70.
-/// Then flushes and closes stdout: a failed write is exit 74. Messages are one line (control
-/// characters escaped).
+/// Messages are one line (control characters escaped).
 int runGuarded(std::string_view name, const std::function<int()>& body);
+
+/// Flushes and closes stdout at the end of a tool: if that fails, "NAME: cannot write the
+/// output to stdout: ..." and kExitIoError (unless rc already says bad input or a bug);
+/// otherwise `rc`.
+int finishStdout(std::string_view name, int rc);
 
 /// Prints "NAME: message" as one line on stderr.
 void printError(std::string_view name, std::string_view message);

@@ -187,5 +187,18 @@ TEST(Compare, GnuplotScriptHasOnePanelPerColumn) {
   EXPECT_NE(s.find("$B using 1:3 with points"), std::string::npos);
 }
 
+// Issue 12: a newline in a name would end gnuplot's string and start code. A source name is
+// escaped into the title; an output path with a control character is refused.
+TEST(Compare, GnuplotScriptNeverCarriesAControlCharacter) {
+  Table a = tableA(), b = tableB();
+  a.source = "x\nsystem(\"touch PWNED\")\n#";
+  const std::string s =
+      gnuplotScript(compareTables(a, b, {"x", "y"}), a, b, "pngcairo", "out.png");
+  EXPECT_EQ(s.find("\nsystem("), std::string::npos) << s;
+  EXPECT_NE(s.find("x\\nsystem(\"touch PWNED\")\\n#"), std::string::npos) << s;
+  EXPECT_THROW(gnuplotScript(compareTables(a, b, {"x", "y"}), a, b, "pngcairo", "a\nb.png"),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace dsdsa::io

@@ -141,5 +141,32 @@ TEST(Table, FileReading) {
   EXPECT_THROW(readTableFile("/"), InputError);
 }
 
+// The one number format: cells (empty for NaN) and text (nan, inf) as printf's %.12g.
+TEST(Table, OneNumberFormat) {
+  EXPECT_EQ(formatCell(0.1 + 0.2), "0.3");
+  EXPECT_EQ(formatCell(1e-10), "1e-10");
+  EXPECT_EQ(formatCell(1e308), "1e+308");
+  EXPECT_EQ(formatCell(std::nan("")), "");
+  EXPECT_EQ(formatNumber(std::nan("")), "nan");
+  EXPECT_EQ(formatNumber(-HUGE_VAL), "-inf");
+  EXPECT_EQ(formatNumber(123456789.0123456), "123456789.012");
+}
+
+// What a '#' line may print of a user string: one line, control characters visible.
+TEST(Table, EscapeText) {
+  EXPECT_EQ(escapeText("plain text: 1 m"), "plain text: 1 m");
+  EXPECT_EQ(escapeText(std::string("a\nb\rc\td\\e\0f\x7f", 12)), "a\\nb\\rc\\td\\\\e\\x00f\\x7f");
+  EXPECT_EQ(escapeText("\x01"), "\\x01");
+}
+
+TEST(Table, TextRows) {
+  std::ostringstream out;
+  TableWriter w(out, {}, {"index", "verdict"});
+  w.textRow({"1", "stable"});
+  EXPECT_EQ(out.str(), "index\tverdict\n1\tstable\n");
+  EXPECT_THROW(w.textRow({"1"}), std::invalid_argument);
+  EXPECT_THROW(w.textRow({"1", "a\tb"}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace dsdsa::io

@@ -94,7 +94,7 @@ TEST_F(ButeninTool, MetadataAndCoefficients) {
   const Result b = run("dsdsa-butenin", f + " --theta-end 2 --step 1 --refined");
   ASSERT_EQ(b.status, 0) << b.err;
   EXPECT_NE(b.out.find("# dsdsa-butenin "), std::string::npos);
-  EXPECT_NE(b.out.find("# input: " + f + " (fnv1a64 "), std::string::npos);
+  EXPECT_NE(b.out.find("# input: " + f + " fnv1a64:"), std::string::npos);
   EXPECT_NE(b.out.find("--alpha-order 1 --modal-handoff --exact-rates"), std::string::npos);
   const Result c = run("dsdsa-butenin", f + " --coefficients");
   ASSERT_EQ(c.status, 0) << c.err;
