@@ -17,8 +17,8 @@ namespace {
 using dsdsa::InputError;
 
 /// Exit statuses of dsdsa-compare besides the common ones (docs/dsdsa-tools.md).
-constexpr int kExitTolerance = 1;    ///< a column exceeds --tol
-constexpr int kExitPlotFailed = 4;   ///< --plot: gnuplot failed or nothing to plot
+constexpr int kExitTolerance = 1;   ///< a column exceeds --tol
+constexpr int kExitPlotFailed = 4;  ///< --plot: gnuplot failed or nothing to plot
 
 std::vector<std::string> splitColumns(const std::string& list) {
   std::vector<std::string> names;
@@ -87,10 +87,9 @@ int main(int argc, char** argv) {
       dsdsa::io::writeComparison(std::cout, cmp, a, b, tolerance);
       std::cout.flush();
       if (cmp.outside_range > 0)
-        run::printError("dsdsa-compare", "note: " + std::to_string(cmp.outside_range) +
-                                             " samples of " + a.source +
-                                             " outside the theta_deg range of " + b.source +
-                                             " skipped");
+        run::printError("dsdsa-compare",
+                        "note: " + std::to_string(cmp.outside_range) + " samples of " + a.source +
+                            " outside the theta_deg range of " + b.source + " skipped");
     }
     if (plotting) {
       try {

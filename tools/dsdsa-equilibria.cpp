@@ -33,9 +33,9 @@ int main(int argc, char** argv) {
   app.add_option("FILE", o.file, "spacecraft file, or - for standard input")->required();
   app.add_option("--at-minute", o.at_minute,
                  "freeze every prescribed quantity at this time [min] (default 0)");
-  app.add_option("--starts", o.starts,
-                 "random starts of the search (default 200, at most " +
-                     std::to_string(run::kMaxStarts) + ")");
+  app.add_option(
+      "--starts", o.starts,
+      "random starts of the search (default 200, at most " + std::to_string(run::kMaxStarts) + ")");
   auto* all_opt = app.add_flag("--all", all, "list every equilibrium found (default)");
   app.add_flag("--stable-only", o.stable_only,
                "list only equilibria stable by K or linearly stable")

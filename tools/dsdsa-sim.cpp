@@ -102,8 +102,8 @@ int main(int argc, char** argv) {
     const dsdsa::model::Spacecraft sc(f.description);  // built once for the whole run
     const std::vector<std::string> meta = run::simMetadata(f, r, sets, run::jacobiConserved(sc));
     Progress progress(quiet);
-    const run::SimResult res = run::simulate(sc, dsdsa::io::initialState(sc, f), r,
-                                             [&](double frac) { progress(frac); });
+    const run::SimResult res =
+        run::simulate(sc, dsdsa::io::initialState(sc, f), r, [&](double frac) { progress(frac); });
     progress.done();
     auto write = [&](std::ostream& os) { run::writeSimTable(os, meta, res); };
     if (to_file) {

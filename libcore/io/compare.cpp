@@ -156,8 +156,8 @@ void writeComparison(std::ostream& out, const Comparison& c, const Table& a, con
           << formatCell(c.theta_max_deg) << "]";
   TableWriter w(out,
                 {std::string("dsdsa-compare ") + kVersion, "A: " + escapeText(a.source),
-                 "B: " + escapeText(b.source),
-                 samples.str(), "tolerance: " + (tol ? formatCell(*tol) : std::string("none"))},
+                 "B: " + escapeText(b.source), samples.str(),
+                 "tolerance: " + (tol ? formatCell(*tol) : std::string("none"))},
                 {"column", "max_abs_diff", "rms_diff", "theta_at_max_deg", "max_abs_A", "rel_err"});
   for (const auto& d : c.columns)
     w.labelledRow(d.column,
@@ -186,7 +186,8 @@ std::string gnuplotScript(const Comparison& c, const Table& a, const Table& b,
   dataBlock(s, "A", a, names);
   dataBlock(s, "B", b, names);
   s << "set multiplot layout " << n << ",1 title "
-    << quoted("A: " + escapeText(a.source) + " (lines)   B: " + escapeText(b.source) + " (points)") << "\n"
+    << quoted("A: " + escapeText(a.source) + " (lines)   B: " + escapeText(b.source) + " (points)")
+    << "\n"
     << "set grid\nset xlabel 'theta_deg'\n";
   for (std::size_t i = 0; i < n; ++i)
     s << "set ylabel " << quoted(names[i]) << "\n"

@@ -50,11 +50,11 @@ void describeStandardForm(std::ostream& os, const PlanarSlew& p, const StandardF
      << sf.C_inertia(0, 1) << "  C21 " << sf.C_inertia(1, 0) << "  C22 " << sf.C_inertia(1, 1)
      << "\n"
      << "                      C13 " << sf.C_stiffness(0, 0) << "  C14 " << sf.C_stiffness(0, 1)
-     << "  C23 " << sf.C_stiffness(1, 0) << "  C24 " << sf.C_stiffness(1, 1)
-     << "   (m0 = " << p.m0 << " kg, L = " << p.L << " m, u in m)\n";
+     << "  C23 " << sf.C_stiffness(1, 0) << "  C24 " << sf.C_stiffness(1, 1) << "   (m0 = " << p.m0
+     << " kg, L = " << p.L << " m, u in m)\n";
   os << "  averages: sin a " << num(sf.avg_sin, 6) << ", cos a " << num(sf.avg_cos, 6)
-     << ", sin 2a " << num(sf.avg_sin2, 6) << ", cos 2a " << num(sf.avg_cos2, 6)
-     << "; psi0 (5.8) " << num(sf.psi0, 6) << " rad\n";
+     << ", sin 2a " << num(sf.avg_sin2, 6) << ", cos 2a " << num(sf.avg_cos2, 6) << "; psi0 (5.8) "
+     << num(sf.psi0, 6) << " rad\n";
   if (sf.slewing)
     os << "  slew rate s " << num(sf.slew_rate, 6) << ", profile frequency w_s "
        << num(sf.slew_frequency, 6) << ", alpha expansion order " << sf.alpha_expansion_order

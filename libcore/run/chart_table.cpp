@@ -38,8 +38,7 @@ std::string tomlFloat(double v) {
   s.precision(17);
   s << v;
   std::string t = s.str();
-  if (t.find_first_of(".eE") == std::string::npos && t.find("inf") == std::string::npos)
-    t += ".0";
+  if (t.find_first_of(".eE") == std::string::npos && t.find("inf") == std::string::npos) t += ".0";
   return t;
 }
 

@@ -25,7 +25,8 @@ std::string pngTerminal() {
   std::string text;
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
-  if (pclose(p) != 0) throw PlotError("gnuplot not found or failed ('gnuplot -e \"set terminal\"')");
+  if (pclose(p) != 0)
+    throw PlotError("gnuplot not found or failed ('gnuplot -e \"set terminal\"')");
   if (text.find("pngcairo") != std::string::npos) return "pngcairo";
   if (text.find(" png ") != std::string::npos) return "png";
   throw PlotError("gnuplot has neither a pngcairo nor a png terminal");
@@ -49,7 +50,8 @@ void checkPlotTarget(const std::string& out_png) {
       throw InputError("--plot " + io::escapeText(out_png) +
                        ": a control character in the file name is not allowed");
   const auto dir = fs::absolute(out_png).parent_path();
-  if (!fs::is_directory(dir)) throw InputError("--plot " + out_png + ": no directory " + dir.string());
+  if (!fs::is_directory(dir))
+    throw InputError("--plot " + out_png + ": no directory " + dir.string());
   std::error_code ec;
   const fs::file_status st = fs::status(out_png, ec);
   if (fs::exists(st) && !fs::is_regular_file(st))

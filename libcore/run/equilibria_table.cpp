@@ -55,9 +55,8 @@ std::vector<std::string> searchCells(const model::Spacecraft& sc, const an::Equi
   for (const std::string& u : r.unstable_coordinates) unstable += (unstable.empty() ? "" : ",") + u;
   cells.push_back(unstable.empty() ? "-" : unstable);
   for (int i = 0; i < n; ++i)
-    cells.push_back(i < static_cast<int>(r.frequencies_cpo.size())
-                        ? io::formatCell(r.frequencies_cpo[i])
-                        : "");
+    cells.push_back(
+        i < static_cast<int>(r.frequencies_cpo.size()) ? io::formatCell(r.frequencies_cpo[i]) : "");
   cells.push_back(std::to_string(e.hits));
   return cells;
 }
@@ -69,7 +68,8 @@ void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out) {
   const io::SpacecraftFile f = io::loadSpacecraftFile(r.file, r.sets);
   const model::Spacecraft nominal(f.description);  // validates
   (void)io::initialState(nominal, f);              // the initial coordinates' names
-  const model::SpacecraftDescription frozen = an::frozenDescription(f.description, r.at_minute * 60.0);
+  const model::SpacecraftDescription frozen =
+      an::frozenDescription(f.description, r.at_minute * 60.0);
   an::SearchOptions so;
   so.starts = r.starts;
   so.seed = r.seed;

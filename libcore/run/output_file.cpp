@@ -81,7 +81,8 @@ void writeOutputFile(const std::string& path, const std::function<void(std::ostr
     if (::stat(target.c_str(), &st) == 0) ::chmod(tmp.c_str(), st.st_mode & 07777);
     std::error_code ec;
     fs::rename(tmp, target, ec);
-    if (ec) throw OutputError("cannot rename " + tmp + " to " + target.string() + ": " + ec.message());
+    if (ec)
+      throw OutputError("cannot rename " + tmp + " to " + target.string() + ": " + ec.message());
   } catch (...) {
     cleanup();
     throw;

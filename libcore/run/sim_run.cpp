@@ -32,8 +32,7 @@ bool jacobiConserved(const model::Spacecraft& sc) {
          !sc.description().generalized_force;
 }
 
-SimResult simulate(const model::Spacecraft& sc, const model::State& s0,
-                   const io::RunSettings& run,
+SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io::RunSettings& run,
                    const std::function<void(double fraction)>& progress) {
   checkRunSettings(run);
   // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
@@ -158,8 +157,7 @@ std::string samplingSummary(const model::Spacecraft& sc, const io::RunSettings& 
 }
 
 std::vector<std::string> simMetadata(const io::SpacecraftFile& f, const io::RunSettings& r,
-                                     const std::vector<std::string>& sets,
-                                     bool jacobi_conserved) {
+                                     const std::vector<std::string>& sets, bool jacobi_conserved) {
   std::vector<std::string> meta = metadataHeader("dsdsa-sim", f);
   for (const auto& s : sets) meta.push_back("set: " + io::escapeText(s));
   meta.push_back("options: theta_end_deg=" + io::formatNumber(r.theta_end_deg) +

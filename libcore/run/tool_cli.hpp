@@ -15,16 +15,16 @@ template <class Body>
 int runTool(const std::string& name, CLI::App& app, int argc, char** argv, Body&& body) {
   app.set_version_flag("--version", std::string(dsdsa::kVersion));
   return finishStdout(name, runGuarded(name, [&]() -> int {
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::Success& e) {  // --help, --version
-      return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-      printError(name, std::string(e.what()) + " (see --help)");
-      return kExitBadInput;
-    }
-    return body();
-  }));
+                        try {
+                          app.parse(argc, argv);
+                        } catch (const CLI::Success& e) {  // --help, --version
+                          return app.exit(e);
+                        } catch (const CLI::ParseError& e) {
+                          printError(name, std::string(e.what()) + " (see --help)");
+                          return kExitBadInput;
+                        }
+                        return body();
+                      }));
 }
 
 }  // namespace dsdsa::run

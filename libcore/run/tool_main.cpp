@@ -74,9 +74,8 @@ void checkInputPath(const std::string& path) {
 void checkOutputPath(const std::string& option, const std::string& value) {
   if (value.empty()) throw InputError(option + ": an empty file name");
   if (value.front() == '-')
-    throw InputError(option + " " + value +
-                     ": looks like an option, not a file name (write ./" + value +
-                     " for a file of that name)");
+    throw InputError(option + " " + value + ": looks like an option, not a file name (write ./" +
+                     value + " for a file of that name)");
 }
 
 }  // namespace dsdsa::run

@@ -24,7 +24,7 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
   std::stringstream out;
   run::writeButeninTable(sol, s0, run, {"dsdsa-butenin test"}, out);
   const io::Table t = io::readTable(out, "table");
-  // dsdsa-sim's first columns (io::simColumns): theta, orbit, time, yaw, roll, pitch, mode.
+  // dsdsa-sim's first columns (run::simColumns): theta, orbit, time, yaw, roll, pitch, mode.
   const std::vector<std::string> first = {"theta_deg", "orbit",     "t_min",  "yaw_deg",
                                           "roll_deg",  "pitch_deg", "u1_x1_m"};
   ASSERT_GE(t.columns.size(), first.size());

@@ -192,8 +192,7 @@ TEST(Compare, GnuplotScriptHasOnePanelPerColumn) {
 TEST(Compare, GnuplotScriptNeverCarriesAControlCharacter) {
   Table a = tableA(), b = tableB();
   a.source = "x\nsystem(\"touch PWNED\")\n#";
-  const std::string s =
-      gnuplotScript(compareTables(a, b, {"x", "y"}), a, b, "pngcairo", "out.png");
+  const std::string s = gnuplotScript(compareTables(a, b, {"x", "y"}), a, b, "pngcairo", "out.png");
   EXPECT_EQ(s.find("\nsystem("), std::string::npos) << s;
   EXPECT_NE(s.find("x\\nsystem(\"touch PWNED\")\\n#"), std::string::npos) << s;
   EXPECT_THROW(gnuplotScript(compareTables(a, b, {"x", "y"}), a, b, "pngcairo", "a\nb.png"),

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -131,7 +132,8 @@ TEST(ToolContract, AFailedWriteToStdoutIsExit74) {
 }
 
 TEST(ToolContract, ARunThatStoppedIsExitThree) {
-  const Result sim = runTool("dsdsa-sim", kData + "ch4/orientation-b.toml --orbits 2 --angle-limit 10 -q");
+  const Result sim =
+      runTool("dsdsa-sim", kData + "ch4/orientation-b.toml --orbits 2 --angle-limit 10 -q");
   EXPECT_EQ(sim.status, 3) << sim.err;
   EXPECT_NE(sim.out.find("# stopped: "), std::string::npos);  // the rows so far are kept
   expectOneLine(sim, "dsdsa-sim");
@@ -148,9 +150,9 @@ TEST(ToolContract, ARunThatStoppedIsExitThree) {
 // tool that takes a span refuses absurd ones with one readable line.
 TEST(ToolContract, AbsurdSpansAndStepsAreBadInputWithReadableNumbers) {
   for (const std::string tool : {"dsdsa-sim", "dsdsa-butenin"}) {
-    for (const std::string& args : {std::string("--step 1e-300"), std::string("--theta-end 1e308"),
-                                    std::string("--theta-end 1e308 --step 1e307"),
-                                    std::string("--step 1e-10")}) {
+    for (const std::string& args :
+         {std::string("--step 1e-300"), std::string("--theta-end 1e308"),
+          std::string("--theta-end 1e308 --step 1e307"), std::string("--step 1e-10")}) {
       const Result r = runTool(tool, kData + "ch5/case1.toml -q " + args);
       if (tool == "dsdsa-butenin" && r.status == 2 && r.err.find("-q") != std::string::npos)
         continue;  // dsdsa-butenin has no -q
@@ -168,7 +170,8 @@ TEST(ToolContract, AbsurdSpansAndStepsAreBadInputWithReadableNumbers) {
 }
 
 TEST(ToolContract, EquilibriaStartsAreBounded) {
-  const Result r = runTool("dsdsa-equilibria", kData + "ch4/orientation-b.toml --starts 2000000000");
+  const Result r =
+      runTool("dsdsa-equilibria", kData + "ch4/orientation-b.toml --starts 2000000000");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_TRUE(r.out.empty());
   expectOneLine(r, "dsdsa-equilibria");
@@ -187,7 +190,8 @@ TEST(ToolContract, MetadataEscapesWhatItPrints) {
     ASSERT_EQ(r.status, 0) << tool << r.err;
     const dsdsa::io::Table t = dsdsa::testing::parseTable(r.out);
     EXPECT_NE(std::ranges::find(t.meta, "title: one\\ntwo\\tthree\\x00four"), t.meta.end())
-        << tool << "\n" << r.out;
+        << tool << "\n"
+        << r.out;
     EXPECT_EQ(t.meta[1].rfind("input: " + in.string() + " fnv1a64:", 0), 0u) << t.meta[1];
   }
 }
@@ -249,14 +253,41 @@ TEST(ToolContract, PlotLeavesNoTemporaryFiles) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_FALSE(fs::exists(dir / "plotdir.tmp"));
   // jacobi_rel is empty in both (H not conserved): nothing to plot, exit 4, no script left.
-  const Result n = runTool("dsdsa-compare", a + " " + b + " --columns jacobi_rel -q --plot " +
-                                                (dir / "n.png").string());
+  const Result n = runTool(
+      "dsdsa-compare", a + " " + b + " --columns jacobi_rel -q --plot " + (dir / "n.png").string());
   EXPECT_EQ(n.status, 4) << n.err;
   expectOneLine(n, "dsdsa-compare");
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_NE(e.path().extension(), ".gp") << e.path();
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   }
+}
+
+}  // namespace
+
+namespace {
+
+/// The data rows (no '#' lines) of a table.
+std::string dataRows(const std::string& table) {
+  std::string rows;
+  std::istringstream in(table);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind('#', 0) != 0) rows += line + "\n";
+  return rows;
+}
+
+// The stability chart reads its file once: from stdin it is the same chart as from the file
+// (it used to read stdin again at every grid point, leaving all but the first invalid).
+TEST(ToolContract, TheChartReadsItsFileOnceSoStdinWorks) {
+  const std::string f = kData + "ch4/orientation-a-stable.toml";
+  const std::string chart =
+      " --chart central_body.j2_kgm2=560:640:2 central_body.j3_kgm2=580:660:2";
+  const Result file = runTool("dsdsa-equilibria", f + chart);
+  const Result in = runTool("dsdsa-equilibria", "-" + chart + " < " + f);
+  ASSERT_EQ(file.status, 0) << file.err;
+  ASSERT_EQ(in.status, 0) << in.err;
+  EXPECT_EQ(dataRows(in.out), dataRows(file.out));
+  EXPECT_EQ(dsdsa::testing::parseTable(in.out).values("valid"), (std::vector<double>(4, 1.0)));
 }
 
 }  // namespace

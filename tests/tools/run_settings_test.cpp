@@ -1,6 +1,4 @@
 // run::checkRunSettings and the sampled anomalies: one check for every tool.
-#include "run/settings.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include <limits>
 
 #include "dsdsa_error.hpp"
+#include "run/settings.hpp"
 
 namespace {
 

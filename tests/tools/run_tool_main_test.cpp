@@ -1,11 +1,10 @@
 // run::runGuarded: what each exception means for a tool's exit status (docs/dsdsa-tools.md).
-#include "run/tool_main.hpp"
-
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
 #include "dsdsa_error.hpp"
+#include "run/tool_main.hpp"
 
 namespace {
 
