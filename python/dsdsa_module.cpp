@@ -15,11 +15,12 @@
 
 #include "dsdsa/version.hpp"
 #include "dsdsa_error.hpp"
-#include "io/sim_run.hpp"
 #include "io/spacecraft_file.hpp"
 #include "io/table.hpp"
 #include "model/spacecraft.hpp"
 #include "run/linearize.hpp"
+#include "run/settings.hpp"
+#include "run/sim_run.hpp"
 
 namespace py = pybind11;
 
@@ -56,10 +57,11 @@ py::dict simulate(const std::string& path, const std::vector<std::string>& set,
                   const RunOptions& o) {
   const SpacecraftFile f = load(path, set);
   const dsdsa::io::RunSettings r = settings(f, o);
-  dsdsa::io::SimResult res;
+  dsdsa::run::checkRunSettings(r);  // as dsdsa-sim: bad settings are a ValueError
+  dsdsa::run::SimResult res;
   {
     py::gil_scoped_release release;
-    res = dsdsa::io::simulate(f, r);
+    res = dsdsa::run::simulate(f, r);
   }
   py::dict out;
   for (std::size_t c = 0; c < res.columns.size(); ++c) {
@@ -110,7 +112,7 @@ PYBIND11_MODULE(dsdsa, m) {
                              })
       .def_property_readonly("columns",
                              [](const SpacecraftFile& f) {
-                               return dsdsa::io::simColumns(dsdsa::model::Spacecraft(f.description));
+                               return dsdsa::run::simColumns(dsdsa::model::Spacecraft(f.description));
                              })
       .def_property_readonly("appendages",
                              [](const SpacecraftFile& f) {

@@ -2,7 +2,7 @@ include(GoogleTest)
 # One test executable per folder of tests/ (mirroring libcore/), e.g. test_modes. Shared
 # fixtures live in tests/support/ and are included from the tests/ root as
 # "support/fixtures.hpp", the way libcore's headers are included from libcore/.
-set(DSDSA_TEST_SUITES modes model dynamics analysis io tools)
+set(DSDSA_TEST_SUITES modes model dynamics analysis io run tools)
 # Per-test timeout [s]: the sanitizers' instrumentation runs the long integrations ~40x slower.
 if(DSDSA_SANITIZE)
   set(DSDSA_TEST_TIMEOUT 3600)

@@ -1,17 +1,17 @@
 // dsdsa-linearize: the linear state-space model x' = A x + B u of a spacecraft file about a
 // relative equilibrium, over the true anomaly (analysis/state_space.hpp), for control design.
-#include <CLI/CLI.hpp>
 #include <charconv>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "dsdsa/version.hpp"
 #include "dsdsa_error.hpp"
 #include "io/spacecraft_file.hpp"
 #include "io/table.hpp"
 #include "run/linearize.hpp"
+#include "run/metadata.hpp"
+#include "run/tool_cli.hpp"
 
 namespace {
 
@@ -79,7 +79,7 @@ int run(const Options& o) {
   std::ostringstream out;
   if (o.format == "json") {
     out << "{\n  \"version\": " << jsonString(dsdsa::kVersion)
-        << ",\n  \"input\": " << jsonString(f.source)
+        << ",\n  \"input\": " << jsonString(f.source) << ",\n  \"set\": " << jsonList(o.sets)
         << ",\n  \"fnv1a64\": " << jsonString(f.content_hash)
         << ",\n  \"about\": " << jsonString(about)
         << ",\n  \"at_minute\": " << exact(o.at_minute)
@@ -90,8 +90,11 @@ int run(const Options& o) {
            "\"A\": \"per rad of true anomaly\", \"B\": \"state units per rad^2 of true anomaly per "
            "N m\"}\n}\n";
   } else {
-    out << "# dsdsa-linearize " << dsdsa::kVersion << "\n# input: " << f.source << " fnv1a64:"
-        << f.content_hash << "\n# about: " << about << ", frozen at t = "
+    for (const std::string& m : dsdsa::run::metadataHeader("dsdsa-linearize", f))
+      out << "# " << m << '\n';
+    out << "# options: --at-minute " << dsdsa::io::formatNumber(o.at_minute) << " --equilibrium "
+        << o.equilibrium << " --inputs " << o.inputs << dsdsa::run::setOptions(o.sets) << '\n';
+    out << "# about: " << about << ", frozen at t = "
         << dsdsa::io::formatCell(o.at_minute) << " min\n"
         << "# x' = A x + B u, primes d/dtheta (rad of true anomaly); rows: x' of each state; "
            "columns: the "
@@ -110,9 +113,7 @@ int run(const Options& o) {
     }
   }
   std::cout << out.str();
-  std::cout.flush();
-  if (!std::cout) throw std::runtime_error("cannot write to standard output");
-  return 0;
+  return dsdsa::run::kExitOk;
 }
 
 }  // namespace
@@ -136,31 +137,16 @@ int main(int argc, char** argv) {
   app.add_option("--format", o.format, "tsv (default: [A B] rows for numpy/Octave) or json")
       ->check(CLI::IsMember({"tsv", "json"}));
   app.add_option("--set", o.sets, "override a file key, TOML syntax (repeatable)");
-  app.set_version_flag("--version", std::string(dsdsa::kVersion));
   app.footer(
       "Examples:\n"
       "  dsdsa-linearize data/ch4/orientation-a-stable.toml --format json > lin.json\n"
       "  dsdsa-linearize data/ch6/sfu/fig6-21a.toml --at-minute 30 > ab.tsv\n"
       "  python3 -c \"import numpy; M = numpy.loadtxt('ab.tsv'); print(numpy.linalg.eigvals(M[:, "
       ":M.shape[0]]))\"\n"
-      "Exit status: 0 ok, 2 bad input or options, 3 no equilibrium found.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "dsdsa-linearize: " << e.what() << " (see --help)\n";
-    return 2;
-  }
-  try {
+      "Exit status (docs/dsdsa-tools.md): 0 ok, 2 bad input or options, 3 no equilibrium found,\n"
+      "70 an internal error, 74 the output could not be written.");
+  return dsdsa::run::runTool("dsdsa-linearize", app, argc, argv, [&]() -> int {
+    dsdsa::run::checkInputPath(o.file);
     return run(o);
-  } catch (const InputError& e) {
-    std::cerr << "dsdsa-linearize: " << e.what() << '\n';
-    return 2;
-  } catch (const dsdsa::EvaluationError& e) {
-    std::cerr << "dsdsa-linearize: " << e.what() << '\n';
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "dsdsa-linearize: error: " << e.what() << '\n';
-    return 70;
-  }
+  });
 }

@@ -4,7 +4,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "dsdsa/version.hpp"
+#include "run/tool_cli.hpp"
 #include "dsdsa_error.hpp"
 #include "io/spacecraft_file.hpp"
 #include "io/table.hpp"
@@ -114,11 +114,12 @@ int collect(const Options& o, const dsdsa::run::SweepGrid& grid) {
   for (int a = 1; a <= max_appendage; ++a) cols.push_back("max_abs_u" + std::to_string(a) + "_m");
   cols.push_back("jacobi_rel_final");
   std::vector<std::string> meta = {"dsdsa-sweep " + std::string(dsdsa::kVersion),
-                                   "input: " + o.file, "folder: " + o.folder};
-  for (const auto& g : o.grid) meta.push_back("grid: " + g);
+                                   "input: " + dsdsa::io::escapeText(o.file),
+                                   "folder: " + dsdsa::io::escapeText(o.folder)};
+  for (const auto& g : o.grid) meta.push_back("grid: " + dsdsa::io::escapeText(g));
   std::string args;
   for (const auto& a : o.sim_args) args += " " + dsdsa::run::shellQuote(a);
-  meta.push_back("dsdsa-sim options:" + args);
+  meta.push_back("dsdsa-sim options:" + dsdsa::io::escapeText(args));
   meta.push_back("exit_status: dsdsa-sim's (0 ok, 2 bad input, 3 stopped; -1 not run); the summary "
                  "columns are empty for a run without a table");
   std::ofstream file(fs::path(o.folder) / "summary.tsv");
@@ -143,8 +144,6 @@ int collect(const Options& o, const dsdsa::run::SweepGrid& grid) {
       w.row(row);
     }
   }
-  std::cout.flush();
-  if (!std::cout) throw std::runtime_error("cannot write the summary to standard output");
   if (failed) {
     std::cerr << "dsdsa-sweep: " << failed << " of " << n
               << " runs exited non-zero (column exit_status; their logs: joblog, logs/)\n";
@@ -159,7 +158,6 @@ int sweep(Options o) {
     return collect(d, dsdsa::run::parseSweepGrid(d.grid));
   }
   const dsdsa::run::SweepGrid grid = dsdsa::run::parseSweepGrid(o.grid);
-  if (fs::is_directory(o.file)) throw InputError(o.file + ": is a directory, not a spacecraft file");
   {  // the nominal file must load and be a valid spacecraft before anything runs
     const dsdsa::io::SpacecraftFile f = dsdsa::io::loadSpacecraftFile(o.file);
     (void)dsdsa::model::Spacecraft(f.description);
@@ -190,7 +188,7 @@ int sweep(Options o) {
                                   "--joblog", o.folder + "/joblog", "--resume", "--arg-file", jobs};
   if (isatty(STDERR_FILENO)) par.insert(par.begin() + 1, "--bar");
   const int rc = spawnWait(par);
-  if (rc < 0) throw std::runtime_error("cannot run GNU parallel (Debian package parallel)");
+  if (rc < 0) throw InputError("cannot run GNU parallel (install the Debian package parallel)");
   return collect(o, grid);
 }
 
@@ -216,7 +214,6 @@ int main(int argc, char** argv) {
   app.add_flag("--slurm", o.slurm, "write FOLDER/sweep.slurm (sbatch it) instead of running");
   app.add_flag("--collect", o.collect, "summarize the finished runs of --out FOLDER (after Slurm)");
   app.add_option("--sim", o.sim, "the dsdsa-sim to run (default: beside this tool, else PATH)");
-  app.set_version_flag("--version", std::string(dsdsa::kVersion));
   app.footer(
       "Options after -- go to every dsdsa-sim run. A sweep interrupted or partly failed resumes\n"
       "where it stopped when run again with the same arguments (GNU parallel's --resume).\n"
@@ -226,23 +223,12 @@ int main(int argc, char** argv) {
       "  dsdsa-sweep data/ch5/case1.toml --grid orbit.period_min=90:120:7 --slurm --out p -- "
       "--theta-end 30\n"
       "  sbatch p/sweep.slurm; dsdsa-sweep --collect --out p > p.tsv\n"
-      "Exit status: 0 every run ok, 2 bad input or options, 3 some run exited non-zero.");
-  try {
-    app.parse(split, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "dsdsa-sweep: " << e.what() << " (see --help)\n";
-    return 2;
-  }
-  try {
+      "Exit status (docs/dsdsa-tools.md): 0 every run ok, 2 bad input or options, 3 some run\n"
+      "exited non-zero, 70 an internal error, 74 the output could not be written.");
+  return dsdsa::run::runTool("dsdsa-sweep", app, split, argv, [&]() -> int {
     if (!o.collect && o.file.empty()) throw InputError("FILE is required (or --collect)");
     if (o.jobs < 1) throw InputError("--jobs must be at least 1");
+    if (!o.collect) dsdsa::run::checkInputPath(o.file);
     return sweep(o);
-  } catch (const InputError& e) {
-    std::cerr << "dsdsa-sweep: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "dsdsa-sweep: error: " << e.what() << '\n';
-    return 70;
-  }
+  });
 }

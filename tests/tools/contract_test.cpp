@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "dsdsa/version.hpp"
-#include "tool_helpers.hpp"
+#include "support/tool_helpers.hpp"
 
 namespace fs = std::filesystem;
 

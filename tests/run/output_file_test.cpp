@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "run/output_file.hpp"
-#include "tool_helpers.hpp"
+#include "support/tool_helpers.hpp"
 
 namespace {
 
