@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "model/state.hpp"
 #include "model/spacecraft.hpp"
+#include "model/state.hpp"
 
 namespace dsdsa::io {
 

@@ -202,9 +202,10 @@ TEST(SpacecraftFile, OverridesReplaceAndInsertBeforeInterpretation) {
   EXPECT_NEAR(f.initial_q.at("roll"), 2 * kDeg, kExact);
   EXPECT_EQ(f.run.method, "rkf78");
   EXPECT_FALSE(f.description.gravity_gradient);
-  // An inserted table.
-  const auto g = parseSpacecraftFile(kBase, "c", {"appendage[1].slew_z.mode=\"free\""});
-  EXPECT_EQ(g.description.appendages[0].slew[2].mode, dsdsa::model::AxisMode::Free);
+  // An inserted table (a free slew about x_i; one about the beam's own axis z_i carries no
+  // inertia and is rejected, SpacecraftFileLimits.FreeSlewAboutTheBeamsOwnAxis).
+  const auto g = parseSpacecraftFile(kBase, "c", {"appendage[1].slew_x.mode=\"free\""});
+  EXPECT_EQ(g.description.appendages[0].slew[0].mode, dsdsa::model::AxisMode::Free);
 }
 
 TEST(SpacecraftFile, BadOverridesAreErrors) {

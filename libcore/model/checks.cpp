@@ -1,0 +1,42 @@
+#include "model/checks.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace dsdsa::model {
+
+void fail(const std::string& what, const std::string& msg) { throw InputError(what + ": " + msg); }
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+void requirePositive(const std::string& what, double v, const std::string& unit) {
+  if (!(v > 0.0) || !std::isfinite(v))
+    fail(what, num(v) + " " + unit + " is not allowed (must be > 0)");
+}
+
+void requireNonNegative(const std::string& what, double v, const std::string& unit) {
+  if (!(v >= 0.0) || !std::isfinite(v))
+    fail(what, num(v) + " " + unit + " is not allowed (must be >= 0)");
+}
+
+void requireInRange(const std::string& what, double v, const std::string& unit, const KeyRange& r) {
+  const bool above = r.min_inclusive ? v >= r.min : v > r.min;
+  const bool below = r.max_inclusive ? v <= r.max : v < r.max;
+  if (above && below && std::isfinite(v)) return;
+  const std::string value = num(v) + (unit.empty() ? "" : " " + unit);
+  std::string allowed;
+  if (std::isinf(r.max))
+    allowed = std::string(r.min_inclusive ? ">= " : "> ") + num(r.min);
+  else if (std::isinf(r.min))
+    allowed = std::string(r.max_inclusive ? "<= " : "< ") + num(r.max);
+  else
+    allowed = std::string("in ") + (r.min_inclusive ? "[" : "(") + num(r.min) + ", " + num(r.max) +
+              (r.max_inclusive ? "]" : ")");
+  fail(what, value + " is not allowed (must be " + allowed + ")");
+}
+
+}  // namespace dsdsa::model
