@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -250,6 +251,105 @@ TEST(SpacecraftFileDoc, TheAnnotatedExampleParses) {
   const auto f = dsdsa::io::parseSpacecraftFile(doc.substr(a + 8, b - a - 8), "docs example");
   EXPECT_EQ(f.description.appendages.size(), 1u);
   EXPECT_DOUBLE_EQ(f.run.step_deg, 0.25);
+}
+
+}  // namespace
+
+// Validation at load (issue 12): each bad value is an InputError naming the file, the key
+// and what was expected.
+namespace {
+
+const std::string kPlate = R"([orbit]
+eccentricity = 0
+period_min = 90
+[central_body]
+mass_kg = 1000
+j1_kgm2 = 500
+j2_kgm2 = 600
+j3_kgm2 = 700
+[[appendage]]
+type = "plate"
+mass_kg = 60
+length_m = 10
+width_m = 2.4
+d_nm = 2738
+hinge_m = [0, 1, 0]
+z_axis = "+y0"
+y_axis = "+x0"
+plate_modes = [[1, 0], [2, 1]]
+)";
+
+void expectError(const std::string& text, const std::vector<std::string>& sets,
+                 const std::string& expected) {
+  const std::string e = errorOf(text, sets);
+  EXPECT_EQ(e.rfind("case.toml: ", 0), 0u) << e;
+  EXPECT_NE(e.find(expected), std::string::npos) << e;
+}
+
+TEST(SpacecraftFileLimits, NonFiniteNumbersInAnyKey) {
+  expectError(kBase, {"initial.pitch_deg=nan"},
+              "initial.pitch_deg: nan is not allowed (a finite number is required)");
+  expectError(kBase, {"central_body.j1_kgm2=inf"}, "central_body.j1_kgm2: inf is not allowed");
+  expectError(kBase, {"appendage[1].hinge_m=[0, -inf, 0]"}, "appendage[1].hinge_m: -inf");
+  expectError(kBase, {"appendage[1].slew_y.to_deg=nan"}, "appendage[1].slew_y.to_deg: nan");
+  expectError(kBase, {"run.rtol=nan"}, "run.rtol: nan");
+}
+
+TEST(SpacecraftFileLimits, AbsurdAnglesAndLengths) {
+  expectError(kBase, {"initial.pitch_deg=1e308"},
+              "initial.pitch_deg: 1e+308 deg is not allowed (must be finite, within +-3600 deg)");
+  expectError(kBase, {"orbit.true_anomaly_deg=1e308"},
+              "orbit.true_anomaly_deg: 1e+308 deg is not allowed");
+  expectError(kBase, {"appendage[1].length_m=1e-308", "appendage[1].deployed_m=1e-308"},
+              "appendage[1].length_m: 1e-308 m is not allowed (must be in [0.001, 100000])");
+  expectError(kBase, {"initial.u1_x1_m=1e308"}, "initial.u1_x1_m: 1e+308 m is not allowed");
+}
+
+TEST(SpacecraftFileLimits, UnusedPhysicalKeysAreRangeChecked) {
+  expectError(kBase, {"appendage[1].ei_y_nm2=-1"},
+              "appendage[1].ei_y_nm2: -1 N m^2 is not allowed (must be >= 0)");
+  expectError(kPlate, {"appendage[1].plate_modes=[]", "appendage[1].d_nm=-5"},
+              "appendage[1].d_nm: -5 N m is not allowed (must be >= 0)");
+}
+
+TEST(SpacecraftFileLimits, DeploymentFromAMicrometre) {
+  expectError(kBase + "[appendage.deployment]\nfrom_m = 1e-6\nto_m = 5\nduration_min = 10\n", {},
+              "appendage[1].deployment: deployed length 1e-06 m is too short (must be >= 1% of "
+              "length_m, 0.05 m)");
+  EXPECT_EQ(errorOf(kBase + "[appendage.deployment]\nfrom_m = 0.5\nto_m = 5\nduration_min = 10\n"),
+            "(no error)");
+}
+
+TEST(SpacecraftFileLimits, DuplicateModes) {
+  EXPECT_EQ(errorOf(kPlate), "(no error)");
+  expectError(kPlate, {"appendage[1].plate_modes=[[1, 0], [2, 1], [1, 0]]"},
+              "appendage[1].plate_modes: [1, 0] is listed twice (each mode once)");
+}
+
+TEST(SpacecraftFileLimits, RollAtTheBryantSingularity) {
+  expectError(kBase, {"initial.roll_deg=90"},
+              "initial.roll_deg: 90 deg is at the Bryant-angle singularity");
+  expectError(kBase, {"initial.roll_deg=-90"}, "initial.roll_deg: -90 deg");
+  EXPECT_EQ(errorOf(kBase, {"initial.roll_deg=80"}), "(no error)");
+}
+
+TEST(SpacecraftFileLimits, FreeSlewAboutTheBeamsOwnAxis) {
+  expectError(kBase, {"appendage[1].slew_z.mode=\"free\""},
+              "appendage[1].slew_z: a free slew about the beam's own axis z_i carries no inertia");
+  // A plate has width across its z_i.
+  EXPECT_EQ(errorOf(kPlate, {"appendage[1].slew_z.mode=\"free\""}), "(no error)");
+}
+
+// The documented limits leave every thesis case loadable (the shortest deployment starts
+// at 1 m of 10 m).
+TEST(SpacecraftFileLimits, EveryDataFileLoads) {
+  int files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(DSDSA_SOURCE_DIR "/data")) {
+    if (e.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW((void)dsdsa::io::loadSpacecraftFile(e.path().string())) << e.path();
+    ++files;
+  }
+  EXPECT_GT(files, 50);
 }
 
 }  // namespace
