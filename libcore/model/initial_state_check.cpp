@@ -1,5 +1,6 @@
 #include "model/initial_state_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/appendage_kind.hpp"
@@ -56,6 +57,17 @@ double slewAtStart(const Spacecraft& sc, const State& s, size_t a, int k) {
   return sc.appendages()[a].slew[static_cast<size_t>(k)].profile.value(0.0);
 }
 
+/// True when a prescribed slew reaches alpha = 90 deg + k 180 deg: a rotation profile with a
+/// rate always does; a maneuver from value0 to value1 when the interval holds one.
+bool prescribedThroughRightAngle(const SlewAxis& axis) {
+  const Profile& pr = axis.profile;
+  if (axis.mode != AxisMode::Prescribed || pr.isConstant()) return false;
+  if (pr.kind == ProfileKind::Rotation) return pr.rate_per_s != 0.0;
+  const double lo = std::min(pr.value0, pr.value1), hi = std::max(pr.value0, pr.value1);
+  const double first = std::ceil((lo - 0.5 * M_PI) / M_PI) * M_PI + 0.5 * M_PI;
+  return first <= hi;
+}
+
 /// A free slew must carry inertia. A free slew about x_i turns about the axis Rz(-alpha_3)
 /// Ry(-alpha_2) x_i of the appendage frame: along z_i when cos(alpha_2) = 0, where an appendage
 /// without width (a beam) has no inertia about it (docs/model.md section 1, the x-y-z Bryant
@@ -77,6 +89,10 @@ void checkFreeSlewInertia(const Spacecraft& sc, const State& s) {
     if (std::abs(std::cos(alpha2)) < kBryantSingularCos)
       fail(p + ".slew_x", "a free slew about x_i with alpha_2 = " + num(toDeg(alpha2)) +
                               " deg turns about the beam's own axis, which carries no inertia");
+    if (prescribedThroughRightAngle(app.slew[1]))
+      fail(p + ".slew_x",
+           "a free slew about x_i while slew_y passes through +-90 deg turns, "
+           "there, about the beam's own axis, which carries no inertia");
   }
 }
 

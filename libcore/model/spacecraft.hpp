@@ -21,6 +21,8 @@ struct CentralBody {
   Eigen::Matrix3d reference_orientation = Eigen::Matrix3d::Identity();
 };
 
+/// The kind of an appendage; its parameters, checks and tables are in its file under
+/// model/kinds/ behind model::AppendageKindModel (model/appendage_kind.hpp).
 enum class AppendageKind { Beam, Plate };
 /// Plate planform: a rectangle, or a square hinged at a corner with its diagonal along
 /// z_i (the diamond of Section 6.5; full width at mid-length).

@@ -96,6 +96,17 @@ TEST(InitialState, FreeSlewAboutXAlongTheBeamCarriesNoInertia) {
   a.slew[1].profile = model::Profile::constant(60 * kDeg);
   const model::Spacecraft ok(withAppendage(a));
   EXPECT_EQ(errorOf(ok, atRest(ok)), "");
+  // Prescribed through 90 deg during the run, or short of it.
+  a.slew[1].mode = model::AxisMode::Prescribed;
+  a.slew[1].profile = model::Profile::sinusoidal(0, 120 * kDeg, 0, 600);
+  const model::Spacecraft through(withAppendage(a));
+  EXPECT_NE(errorOf(through, atRest(through))
+                .find("appendage[1].slew_x: a free slew about x_i "
+                      "while slew_y passes through +-90 deg"),
+            std::string::npos);
+  a.slew[1].profile = model::Profile::sinusoidal(-80 * kDeg, 80 * kDeg, 0, 600);
+  const model::Spacecraft short_of(withAppendage(a));
+  EXPECT_EQ(errorOf(short_of, atRest(short_of)), "");
 }
 
 TEST(ModelLimits, DeployedLengthAtLeastTheDocumentedFractionOfTheFullLength) {
