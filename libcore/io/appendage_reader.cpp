@@ -68,7 +68,10 @@ std::vector<model::PlateMode> readModePairs(const Section& s, const std::string&
 
 /// One key of the kind into its field of the appendage (ParameterKey).
 void readKindKey(const Section& s, const ParameterKey& k, model::Appendage& a) {
-  if (k.required && !s.has(k.name)) (void)s.number(k.name);  // "missing (... required)"
+  if (k.required && !s.has(k.name)) {
+    const char* what[] = {"a number", "an integer", "a string", "an array of [j, k] pairs"};
+    s.fail(k.name, std::string("missing (") + what[static_cast<int>(k.type)] + " is required)");
+  }
   switch (k.type) {
     case KeyType::Number:
       a.*std::get<double model::Appendage::*>(k.field) = s.number(k.name, k.default_value);

@@ -322,6 +322,9 @@ TEST(SpacecraftFileLimits, DeploymentFromAMicrometre) {
 
 TEST(SpacecraftFileLimits, DuplicateModes) {
   EXPECT_EQ(errorOf(kPlate), "(no error)");
+  // A required key of the kind (model/kinds/plate_common.cpp), read from its ParameterKey.
+  EXPECT_EQ(errorOf(replaced(kPlate, "width_m = 2.4\n", "")),
+            "case.toml: appendage[1].width_m: missing (a number is required)");
   expectError(kPlate, {"appendage[1].plate_modes=[[1, 0], [2, 1], [1, 0]]"},
               "appendage[1].plate_modes: [1, 0] is listed twice (each mode once)");
 }
