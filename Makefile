@@ -3,7 +3,7 @@ BUILD      ?= build
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 
-.PHONY: all deps configure build test bench sanitize format lint reproduce reproduce-quick reproduce-tools clean
+.PHONY: all deps configure build test bench bench-callgrind sanitize format lint reproduce reproduce-quick reproduce-tools clean
 
 all: build
 
@@ -23,6 +23,13 @@ bench: deps
 	@cmake -S . -B $(BUILD)-bench -DCMAKE_BUILD_TYPE=Release -DDSDSA_BENCH=ON >/dev/null
 	@cmake --build $(BUILD)-bench -j $(JOBS)
 	@for b in $(BUILD)-bench/bench/bench_*; do [ -x "$$b" ] && "$$b" || exit 1; done
+
+# Instructions per right-hand side under valgrind callgrind (bench/rhs_callgrind.sh): the
+# Shuttle reference (7 DOF), the SFU deployment (5 DOF), 10 beams x 2 modes (47 DOF).
+bench-callgrind: deps
+	@cmake -S . -B $(BUILD)-bench -DCMAKE_BUILD_TYPE=Release -DDSDSA_BENCH=ON $(CMAKE_ARGS) >/dev/null
+	@cmake --build $(BUILD)-bench -j $(JOBS) --target rhs_callgrind
+	@bench/rhs_callgrind.sh $(BUILD)-bench
 
 sanitize: deps
 	@cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDSDSA_SANITIZE=ON >/dev/null
