@@ -11,6 +11,12 @@ endif()
 
 option(DSDSA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DSDSA_BENCH "Build the benchmarks" OFF)
+# -march=native for the whole build (library, tools, tests): AVX2/FMA where the CPU has them.
+# Off by default: results then differ from the portable build in the last digits (FMA).
+option(DSDSA_NATIVE "Optimise for the building machine's CPU (-march=native)" OFF)
+if(DSDSA_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)

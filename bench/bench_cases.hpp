@@ -4,7 +4,7 @@
 //   shuttle   data/ch6/shuttle/reference.toml (beam, 2 modes each way, 7 DOF)
 //   sfu       data/ch6/sfu/fig6-06a.toml (both paddles deploying 1 -> 10 m, 5 DOF), at a
 //             state inside the deployment
-//   array47   10 beams x 2 modes each way, 4 of them free to slew about z_i (47 DOF)
+//   array47   10 beams x 2 modes each way, 4 of them free to slew about x_i (47 DOF)
 #include <cmath>
 #include <string>
 
@@ -15,7 +15,8 @@
 namespace dsdsa::bench {
 
 /// A spacecraft with `appendages` copies of the Shuttle beam around the body, each with
-/// `modes_each_way` modes along x_i and y_i; every third is free to slew about z_i.
+/// `modes_each_way` modes along x_i and y_i; every third is free to slew about x_i (not
+/// about its own axis z_i, which has no inertia when undeflected: M singular).
 inline model::SpacecraftDescription synthetic(int appendages, int modes_each_way) {
   model::SpacecraftDescription d = testing::shuttle(0.0, 0.0);
   const model::Appendage beam = d.appendages[0];
@@ -26,7 +27,7 @@ inline model::SpacecraftDescription synthetic(int appendages, int modes_each_way
     const double ang = 2 * M_PI * i / appendages;
     a.hinge_body_m = {2 * std::cos(ang), 2 * std::sin(ang), 0.5 * i};
     a.nominal_orientation = testing::rotZ(ang) * testing::rotY(M_PI / 2);
-    a.slew[2].mode = i % 3 == 0 ? model::AxisMode::Free : model::AxisMode::Held;
+    a.slew[0].mode = i % 3 == 0 ? model::AxisMode::Free : model::AxisMode::Held;
     d.appendages.push_back(a);
   }
   return d;

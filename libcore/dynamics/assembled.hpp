@@ -61,16 +61,22 @@ struct AppendageMoments {
   S K{0.0};
 };
 
+/// Fills `am` (its combinations keep their capacity from one call to the next, so that the
+/// right-hand side allocates nothing after its first call).
 template <class S>
-AppendageMoments<S> appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
-                                     const std::vector<S>& qd, const SystemSample<S>& body,
-                                     model::Regime regime) {
+void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                      const std::vector<S>& qd, const SystemSample<S>& body, model::Regime regime,
+                      AppendageMoments<S>& am) {
   const model::Appendage& a = sc.appendages()[i];
   const model::AppendageTables& tab = sc.tables(i);
   const model::AppendageCoordinates& coords = sc.layout().appendages[i];
   const Eigen::MatrixXd& G = tab.gram;
-  AppendageMoments<S> am;
   am.gram = &G;
+  for (int c = 0; c < 3; ++c) {
+    am.r[c].clear();
+    am.rate[c].clear();
+  }
+  am.K = S(0.0);
   am.frame = appendageFrame(sc, i, q, qd, body, regime);
   const AppendageFrame<S>& f = am.frame;
   const M3<S> Ct = transpose(f.C);
@@ -112,7 +118,6 @@ AppendageMoments<S> appendageMoments(const model::Spacecraft& sc, size_t i, cons
                  stowed * tab.width_moment_stowed_m2;
   for (int c = 0; c < 3; ++c)
     for (int d = 0; d < c; ++d) am.S2(c, d) = am.S2(d, c);
-  return am;
 }
 
 /// Adds one appendage's moments to the energy sums (body components):
@@ -142,14 +147,15 @@ void addAppendage(EnergySums<S>& sums, const AppendageMoments<S>& am) {
 /// The spacecraft at (q, q', theta) by moments: the sample and the energy sums, as
 /// sampleSystem with EnergySums gives them point by point. `visit(moments)` sees each
 /// appendage's moments (the equations of motion take the mass matrix from them).
+/// `am` is scratch space for one appendage at a time.
 template <class S, class Visitor>
 SystemSample<S> assembleSystem(const model::Spacecraft& sc, const std::vector<S>& q,
                                const std::vector<S>& qd, const S& theta, model::Regime regime,
-                               EnergySums<S>& sums, Visitor&& visit) {
+                               EnergySums<S>& sums, Visitor&& visit, AppendageMoments<S>& am) {
   SystemSample<S> out = sampleFrame(sc, q, qd, theta);
   sums.frame(out);
   for (size_t i = 0; i < sc.appendages().size(); ++i) {
-    const AppendageMoments<S> am = appendageMoments(sc, i, q, qd, out, regime);
+    appendageMoments(sc, i, q, qd, out, regime, am);
     addAppendage(sums, am);
     visit(am);
     out.strain_energy += strainEnergy(sc, i, q, am.frame.motion.length);

@@ -6,6 +6,15 @@
 
 namespace dsdsa::dynamics {
 
+/// atan2 of the value part (overloaded for Eigen's AD scalar in scalar.hpp, whose Eigen
+/// atan2 would return a heap-allocated dynamic-size derivative).
+inline double atan2Value(double y, double x) { return std::atan2(y, x); }
+template <class T>
+T atan2Value(const T& y, const T& x) {
+  using std::atan2;
+  return atan2(y, x);
+}
+
 template <class T>
 struct Dual {
   T a;  ///< value
@@ -73,9 +82,8 @@ struct Dual {
     return Dual(r, x.b / (2.0 * r));
   }
   friend Dual atan2(const Dual& y, const Dual& x) {
-    using std::atan2;
     const T r2 = x.a * x.a + y.a * y.a;
-    return Dual(atan2(y.a, x.a), (x.a * y.b - y.a * x.b) / r2);
+    return Dual(atan2Value(y.a, x.a), (x.a * y.b - y.a * x.b) / r2);
   }
 };
 

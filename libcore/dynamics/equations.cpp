@@ -1,5 +1,6 @@
 #include "dynamics/equations.hpp"
 
+#include <sstream>
 #include <string>
 
 #include "dynamics/assembled.hpp"
@@ -11,29 +12,41 @@ namespace {
 
 using detail::AdState;
 using detail::finishEquations;
-using detail::rateGradient;
 
 /// M from the appendage moments. The inertial velocity of a point, C (v0 + Omega x r + r'),
 /// is linear in q', with Jacobian C (A + B x r + R_p): A = d v0/dq', B = d Omega/dq',
 /// R_p the Jacobian of the rate coefficients. sum_p m_p G_p^T G_p is then a bilinear form
 /// in (A, B, R) with the values of the moments, and sum_p m_p G_p = C (m A - [S1]x B + P1').
+/// Every intermediate is a member, sized once: no allocation at a repeated size. Each
+/// product is evaluated as Eigen evaluated it inside the expressions it came from, and the
+/// sums in the same order, so that M is the same to the last bit.
 template <int N>
 struct MassMatrixFromMoments {
   using D = Dual<Jet<N>>;
-  int n;
+  int n = 0;
   Eigen::MatrixXd M, Gsum;
-  explicit MassMatrixFromMoments(int dof)
-      : n(dof), M(Eigen::MatrixXd::Zero(dof, dof)), Gsum(Eigen::MatrixXd::Zero(3, dof)) {}
+  Eigen::Matrix3Xd A, B, P1, X, S1xB, W;
+  Eigen::MatrixXd R[3], K, AB, BX, AtA, BtRot, BtRotB, RtG;
+  Eigen::VectorXd r, Gr[3];
+  Eigen::RowVectorXd row1, row2;
+
+  /// Zero sums for a spacecraft of `dof` coordinates.
+  void reset(int dof) {
+    n = dof;
+    M.setZero(dof, dof);
+    Gsum.setZero(3, dof);
+  }
 
   void operator()(const AppendageMoments<D>& am) {
     const Eigen::MatrixXd& G = *am.gram;
     const int nb = static_cast<int>(G.rows());
-    Eigen::Matrix3Xd A(3, n), B(3, n);
+    A.resize(3, n);
+    B.resize(3, n);
     Eigen::Vector3d S1;
     Eigen::Matrix3d S2, C;
     for (int c = 0; c < 3; ++c) {
-      A.row(c) = rateGradient(am.v0[c], n).transpose();
-      B.row(c) = rateGradient(am.Omega[c], n).transpose();
+      A.row(c) = am.v0[c].a.derivatives().segment(n, n).transpose();
+      B.row(c) = am.Omega[c].a.derivatives().segment(n, n).transpose();
       S1[c] = scalarValue(am.S1[c]);
       for (int d = 0; d < 3; ++d) {
         S2(c, d) = scalarValue(am.S2(c, d));
@@ -42,65 +55,138 @@ struct MassMatrixFromMoments {
     }
     // Per component: the Jacobian of the rate coefficients (nb x n) and the Gram image of
     // the position coefficients' values.
-    Eigen::MatrixXd R[3];
-    Eigen::VectorXd Gr[3];
     for (int c = 0; c < 3; ++c) {
       R[c].setZero(nb, n);
-      for (const BasisTerm<D>& t : am.rate[c]) R[c].row(t.basis) += rateGradient(t.coeff, n);
-      Eigen::VectorXd r = Eigen::VectorXd::Zero(nb);
+      for (const BasisTerm<D>& t : am.rate[c])
+        R[c].row(t.basis) += t.coeff.a.derivatives().segment(n, n).transpose();
+      r.setZero(nb);
       for (const BasisTerm<D>& t : am.r[c]) r[t.basis] += scalarValue(t.coeff);
-      Gr[c] = G * r;
+      Gr[c].noalias() = G * r;
     }
     const double md = scalarValue(am.deployed_mass), m = scalarValue(am.mass);
-    Eigen::Matrix3Xd P1(3, n), X(3, n);
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n);
+    P1.resize(3, n);
+    X.resize(3, n);
+    K.setZero(n, n);
     for (int c = 0; c < 3; ++c) {
       const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-      P1.row(c) = md * G.row(model::kBasisOne) * R[c];
-      X.row(c) = md * (Gr[c1].transpose() * R[c2] - Gr[c2].transpose() * R[c1]);
-      K.noalias() += md * R[c].transpose() * G * R[c];
+      row1.noalias() = md * G.row(model::kBasisOne) * R[c];
+      P1.row(c) = row1;
+      row1.noalias() = Gr[c1].transpose() * R[c2];
+      row2.noalias() = Gr[c2].transpose() * R[c1];
+      X.row(c) = md * (row1 - row2);
+      RtG.noalias() = md * R[c].transpose() * G;
+      K.noalias() += RtG * R[c];
     }
     Eigen::Matrix3d S1x;
     S1x << 0.0, -S1.z(), S1.y(), S1.z(), 0.0, -S1.x(), -S1.y(), S1.x(), 0.0;
     const Eigen::Matrix3d rot = S2.trace() * Eigen::Matrix3d::Identity() - S2;
-    const Eigen::MatrixXd AB = A.transpose() * (P1 - S1x * B);
-    const Eigen::MatrixXd BX = B.transpose() * X;
-    M.noalias() += m * A.transpose() * A + AB + AB.transpose() + B.transpose() * rot * B + BX +
-                   BX.transpose() + K;
-    Gsum.noalias() += C * (m * A - S1x * B + P1);
+    S1xB.noalias() = S1x * B;
+    W = P1 - S1xB;
+    AB.noalias() = A.transpose() * W;
+    BX.noalias() = B.transpose() * X;
+    AtA.noalias() = m * A.transpose() * A;
+    BtRot.noalias() = B.transpose() * rot;
+    BtRotB.noalias() = BtRot * B;
+    M.noalias() += AtA + AB + AB.transpose() + BtRotB + BX + BX.transpose() + K;
+    W = m * A - S1xB + P1;
+    Gsum.noalias() += C * W;
   }
 };
 
+/// What one thread's right-hand sides reuse from call to call.
+template <int N>
+struct Workspace {
+  AdState<N> ad;
+  MassMatrixFromMoments<N> mass;
+  AppendageMoments<Dual<Jet<N>>> moments;
+  Equations eq;
+};
+
+template <int N>
+Workspace<N>& workspace() {
+  thread_local Workspace<N> ws;
+  return ws;
+}
+
 /// The AD route with Jet<N>: gradient over (q, q') of L, with a dual direction
 /// (q', 0, theta = 1) on top; the energies from the appendage moments (assembled.hpp).
+/// The result lives in this thread's workspace until the next call.
 template <int N>
-Equations computeEquations(const model::Spacecraft& sc, const State& st, model::Regime regime) {
+const Equations& computeEquations(const model::Spacecraft& sc, const State& st,
+                                  model::Regime regime) {
   using D = Dual<Jet<N>>;
+  Workspace<N>& ws = workspace<N>();
   const int n = sc.dof();
-  const AdState<N> ad(st, n);
+  ws.ad.set(st, n);
   EnergySums<D> sums;
-  MassMatrixFromMoments<N> mass(n);
-  const SystemSample<D> s = assembleSystem(sc, ad.q, ad.qd, ad.theta, regime, sums, mass);
-  const D L = lagrangian(sc, s, sums, ad.theta);
-  return finishEquations<N>(sc, st, s, L, std::move(mass.M), mass.Gsum);
+  ws.mass.reset(n);
+  const SystemSample<D> s =
+      assembleSystem(sc, ws.ad.q, ws.ad.qd, ws.ad.theta, regime, sums, ws.mass, ws.moments);
+  const D L = lagrangian(sc, s, sums, ws.ad.theta);
+  ws.eq.M.swap(ws.mass.M);
+  finishEquations<N>(sc, st, s, L, ws.mass.Gsum, ws.eq);
+  return ws.eq;
 }
 
 template <int N>
 struct Assembled {
-  static Equations run(const model::Spacecraft& sc, const State& s, model::Regime r) {
+  static const Equations& run(const model::Spacecraft& sc, const State& s, model::Regime r) {
     return computeEquations<N>(sc, s, r);
   }
 };
+
+/// The state in words for an error message: theta [deg] and each coordinate and rate.
+std::string describeState(const model::Spacecraft& sc, const State& s) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "theta = " << s.theta * 180.0 / M_PI << " deg;";
+  const model::CoordinateLayout& lay = sc.layout();
+  for (int i = 0; i < sc.dof(); ++i)
+    os << " " << lay.columnName(i) << " = " << lay.toColumnUnit(i, s.q[i]) << " (rate "
+       << lay.toColumnUnit(i, s.qd[i]) << " per rad)";
+  return os.str();
+}
+
+/// Cholesky factorisation of M, checked: EvaluationError naming the state when M is not
+/// positive definite.
+const Eigen::LLT<Eigen::MatrixXd>& factorize(const model::Spacecraft& sc, const State& s,
+                                             const Eigen::MatrixXd& M) {
+  thread_local Eigen::LLT<Eigen::MatrixXd> llt;
+  llt.compute(M);
+  if (llt.info() != Eigen::Success)
+    throw EvaluationError("mass matrix not positive definite (Cholesky failed) at " +
+                          describeState(sc, s));
+  return llt;
+}
+
 }  // namespace
 
 Equations equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime) {
-  return detail::dispatch<Assembled>(sc, s, regime);
+  return detail::dispatch<Assembled, 96, true>(sc, s, regime);
+}
+
+void equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime,
+                       Equations& out) {
+  const Equations& eq = detail::dispatch<Assembled, 96, true>(sc, s, regime);
+  out.M = eq.M;
+  out.f = eq.f;
+  out.momentum = eq.momentum;
+  out.lagrangian = eq.lagrangian;
+}
+
+void accelerations(const model::Spacecraft& sc, const State& s, model::Regime regime,
+                   Eigen::VectorXd& qdd) {
+  const Equations& eq = detail::dispatch<Assembled, 96, true>(sc, s, regime);
+  qdd = eq.f;
+  factorize(sc, s, eq.M).solveInPlace(qdd);
+  if (!qdd.allFinite())
+    throw EvaluationError("non-finite acceleration (mass matrix singular?) at " +
+                          describeState(sc, s));
 }
 
 Eigen::VectorXd accelerations(const model::Spacecraft& sc, const State& s, model::Regime regime) {
-  const Equations eq = equationsOfMotion(sc, s, regime);
-  Eigen::VectorXd qdd = eq.M.llt().solve(eq.f);
-  if (!qdd.allFinite()) throw EvaluationError("non-finite acceleration (mass matrix singular?)");
+  Eigen::VectorXd qdd;
+  accelerations(sc, s, regime, qdd);
   return qdd;
 }
 
@@ -122,7 +208,7 @@ Eigen::VectorXd ratesAfterJump(const model::Spacecraft& sc, const State& at_brea
   State rest = at_break;
   rest.qd.setZero();
   const Equations eq_after = equationsOfMotion(sc, rest, after);  // p = M q' + N
-  return eq_after.M.llt().solve(p_before - eq_after.momentum);
+  return factorize(sc, at_break, eq_after.M).solve(p_before - eq_after.momentum);
 }
 
 double runTime_s(const model::Spacecraft& sc, double theta) { return runTime(sc, theta); }

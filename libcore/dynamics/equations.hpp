@@ -23,14 +23,23 @@ struct Equations {
 /// EvaluationError at the Bryant singularity.
 Equations equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime = {});
 
+/// The same into `out`, whose storage is reused: no heap allocation per call once `out`
+/// has the spacecraft's size (for callers that evaluate many right-hand sides).
+void equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime,
+                       Equations& out);
+
 /// The same, point by point over the material (kinematics.hpp) rather than from the
 /// appendage moments (assembled.hpp): the reference route, slower, for tests and benchmarks.
 Equations equationsOfMotionPointwise(const model::Spacecraft& sc, const State& s,
                                      model::Regime regime = {});
 
-/// q'' = M^-1 f.
+/// q'' = M^-1 f. Throws EvaluationError naming the state (theta in deg, the coordinates
+/// and rates) when the Cholesky factorisation of M fails or q'' is not finite.
 Eigen::VectorXd accelerations(const model::Spacecraft& sc, const State& s,
                               model::Regime regime = {});
+/// The same into `qdd`: no heap allocation per call once `qdd` has the spacecraft's size.
+void accelerations(const model::Spacecraft& sc, const State& s, model::Regime regime,
+                   Eigen::VectorXd& qdd);
 
 /// The Lagrangian in double precision (the second route for tests).
 double lagrangianValue(const model::Spacecraft& sc, const State& s, model::Regime regime = {});

@@ -14,14 +14,18 @@
 namespace dsdsa::dynamics::detail {
 
 /// The AD variables: q with derivative slot i and dual part q', q' with slot n + i, and
-/// theta with dual part 1.
+/// theta with dual part 1. `set` reuses the storage (no allocation after the first state).
 template <int N>
 struct AdState {
   std::vector<Dual<Jet<N>>> q, qd;
   Dual<Jet<N>> theta;
-  AdState(const State& st, int n) : q(n), qd(n) {
+  AdState() = default;
+  AdState(const State& st, int n) { set(st, n); }
+  void set(const State& st, int n) {
     using J = Jet<N>;
     using D = Dual<J>;
+    q.resize(static_cast<size_t>(n));
+    qd.resize(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
       q[i] = D(J(st.q[i], N, i), J(st.qd[i]));
       qd[i] = D(J(st.qd[i], N, n + i), J(0.0));
@@ -38,21 +42,20 @@ Eigen::VectorXd rateGradient(const Dual<Jet<N>>& x, int n) {
 
 /// Lagrange's equations from L and the material part of M (sum over the material of
 /// m G^T G and sum m G, G = d w / dq'): adds the central body's J0 terms and the centre-of-
-/// mass (Koenig) term to M, scales by nu, and adds the generalized forces.
+/// mass (Koenig) term to M, scales by nu, and adds the generalized forces. On entry eq.M
+/// holds the material part; eq's storage is reused (no allocation at a repeated size).
 template <int N>
-Equations finishEquations(const model::Spacecraft& sc, const State& st,
-                          const SystemSample<Dual<Jet<N>>>& s, const Dual<Jet<N>>& L,
-                          Eigen::MatrixXd M, const Eigen::MatrixXd& Gsum) {
+void finishEquations(const model::Spacecraft& sc, const State& st,
+                     const SystemSample<Dual<Jet<N>>>& s, const Dual<Jet<N>>& L,
+                     const Eigen::MatrixXd& Gsum, Equations& eq) {
   const int n = sc.dof();
-  Equations eq;
   eq.lagrangian = L.a.value();
   eq.momentum = L.a.derivatives().segment(n, n);
   eq.f = L.a.derivatives().head(n) - L.b.derivatives().segment(n, n);
 
   const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
-  eq.M = std::move(M);
   for (int a = 0; a < 3; ++a) {
-    const Eigen::VectorXd g = rateGradient(s.omega[a], n);
+    const auto g = s.omega[a].a.derivatives().segment(n, n);
     eq.M.noalias() += J0[a] * g * g.transpose();
   }
   eq.M.noalias() -= (1.0 / sc.totalMass_kg()) * Gsum.transpose() * Gsum;
@@ -67,13 +70,14 @@ Equations finishEquations(const model::Spacecraft& sc, const State& st,
     const double mm = sc.meanMotion();
     eq.f += Q / (mm * mm * s.nu.a.value());
   }
-  return eq;
 }
 
 /// Checks the state and picks the derivative size N >= 2 dof of the AD route.
-/// `max_size` bounds the sizes instantiated (the reference route needs fewer).
-template <template <int> class Route, int max_size = 96>
-Equations dispatch(const model::Spacecraft& sc, const State& s, model::Regime regime) {
+/// `max_size` bounds the sizes instantiated (the reference route needs fewer);
+/// `exact_small` adds the sizes 10, 12 and 14 (every AD operation costs in proportion to
+/// N: the SFU, 5 DOF, and the Shuttle beam, 7 DOF, need exactly 10 and 14).
+template <template <int> class Route, int max_size = 96, bool exact_small = false>
+decltype(auto) dispatch(const model::Spacecraft& sc, const State& s, model::Regime regime) {
   const int n = sc.dof();
   if (s.q.size() != n || s.qd.size() != n)
     throw EvaluationError("state has " + std::to_string(s.q.size()) +
@@ -85,6 +89,11 @@ Equations dispatch(const model::Spacecraft& sc, const State& s, model::Regime re
                      std::to_string(max_size / 2) + " are supported" +
                      (max_size < 96 ? " by the point-by-point reference route" : ""));
   if (need <= 8) return Route<8>::run(sc, s, regime);
+  if constexpr (exact_small) {
+    if (need <= 10) return Route<10>::run(sc, s, regime);
+    if (need <= 12) return Route<12>::run(sc, s, regime);
+    if (need <= 14) return Route<14>::run(sc, s, regime);
+  }
   if (need <= 16) return Route<16>::run(sc, s, regime);
   if constexpr (max_size <= 32) {
     return Route<32>::run(sc, s, regime);

@@ -46,7 +46,10 @@ Equations computeEquationsPointwise(const model::Spacecraft& sc, const State& st
   EquationsVisitor<N> visit(n);
   const SystemSample<D> s = sampleSystem(sc, ad.q, ad.qd, ad.theta, regime, visit);
   const D L = lagrangian(sc, s, visit.sums, ad.theta);
-  return finishEquations<N>(sc, st, s, L, std::move(visit.M), visit.Gsum);
+  Equations eq;
+  eq.M = std::move(visit.M);
+  finishEquations<N>(sc, st, s, L, visit.Gsum, eq);
+  return eq;
 }
 
 template <int N>

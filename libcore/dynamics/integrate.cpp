@@ -62,14 +62,19 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   // Each segment between break points evaluates the profiles' pieces of its own interior
   // (model::Regime), so a step that overshoots the segment end continues smoothly.
   model::Regime regime;
+  // The state and q'' keep their storage from one evaluation to the next (no allocation).
+  State rhs_state;
+  Eigen::VectorXd rhs_qdd;
   auto rhs = [&](const Vec& x, Vec& dxdt, double theta) {
-    const State s = toState(x, theta, n);
-    const Eigen::VectorXd qdd = accelerations(sc, s, regime);
+    rhs_state.theta = theta;
+    rhs_state.q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+    rhs_state.qd = Eigen::Map<const Eigen::VectorXd>(x.data() + n, n);
+    accelerations(sc, rhs_state, regime, rhs_qdd);
     ++res.rhs_evaluations;
     dxdt.resize(2 * static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
-      dxdt[i] = s.qd[i];
-      dxdt[n + i] = qdd[i];
+      dxdt[i] = rhs_state.qd[i];
+      dxdt[n + i] = rhs_qdd[i];
     }
   };
   // The stiff stepper integrates the autonomous system of y = (q, q', theta), theta' = 1

@@ -53,6 +53,13 @@ M3<S> toScalar(const Eigen::Matrix3d& C) {
 }
 
 template <class S>
+M3<S> toScalar(const M3<double>& C) {
+  M3<S> R;
+  for (int k = 0; k < 9; ++k) R.m[k] = S(C.m[k]);
+  return R;
+}
+
+template <class S>
 V3<S> toScalar(const Eigen::Vector3d& v) {
   return {S(v[0]), S(v[1]), S(v[2])};
 }
@@ -70,10 +77,11 @@ S runTime(const model::Spacecraft& sc, const S& theta) {
 /// at time t, rates converted with dt/dtheta) or held.
 template <class S>
 AppendageMotion<S> appendageMotion(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
-                                   const std::vector<S>& qd, const S& t, const S& dt_dtheta,
-                                   model::Regime regime) {
+                                   const std::vector<S>& qd, const ThetaScalar<S>& t,
+                                   const ThetaScalar<S>& dt_dtheta, model::Regime regime) {
   const model::Appendage& a = sc.appendages()[i];
   const model::AppendageCoordinates& c = sc.layout().appendages[i];
+  using Th = ThetaScalarOf<S>;
   AppendageMotion<S> m;
   for (int k = 0; k < 3; ++k) {
     const model::SlewAxis& ax = a.slew[k];
@@ -81,15 +89,15 @@ AppendageMotion<S> appendageMotion(const model::Spacecraft& sc, size_t i, const 
       m.alpha[k] = q[c.slew_index[k]];
       m.alpha_rate[k] = qd[c.slew_index[k]];
     } else if (ax.mode == model::AxisMode::Prescribed) {
-      m.alpha[k] = ax.profile.value(t, regime);
-      m.alpha_rate[k] = ax.profile.rate(t, regime) * dt_dtheta;
+      m.alpha[k] = Th::lift(ax.profile.value(t, regime));
+      m.alpha_rate[k] = Th::lift(ax.profile.rate(t, regime) * dt_dtheta);
     } else {
       m.alpha[k] = S(ax.profile.value0);
       m.alpha_rate[k] = S(0.0);
     }
   }
-  m.length = a.length.value(t, regime);
-  m.length_rate = a.length.rate(t, regime) * dt_dtheta;
+  m.length = Th::lift(a.length.value(t, regime));
+  m.length_rate = Th::lift(a.length.rate(t, regime) * dt_dtheta);
   return m;
 }
 
@@ -103,12 +111,14 @@ SystemSample<S> sampleFrame(const model::Spacecraft& sc, const std::vector<S>& q
                             const std::vector<S>& qd, const S& theta) {
   const model::Orbit& o = sc.orbit();
   SystemSample<S> out;
-  out.nu = orbitalRateRatio(o.eccentricity, theta);
-  out.time_s = runTime(sc, theta);
+  using Th = ThetaScalarOf<S>;
+  const ThetaScalar<S> th = Th::part(theta);
+  out.nu = Th::lift(orbitalRateRatio(o.eccentricity, th));
+  out.time_s = Th::lift(runTime(sc, th));
   // Central body: A = A_s A_B(yaw, roll, pitch); omega = omega_rel + orbital rate along Z.
-  const M3<S> As = toScalar<S>(sc.body().reference_orientation);
-  out.A = As * bryantMatrix(q[0], q[1], q[2]);
-  out.omega = As * bryantRate(q[1], q[2], qd[0], qd[1], qd[2]) + out.A.col(2);
+  const Eigen::Matrix3d& As = sc.body().reference_orientation;
+  out.A = constTimes(As, bryantMatrix(q[0], q[1], q[2]));
+  out.omega = constTimes(As, bryantRate(q[1], q[2], qd[0], qd[1], qd[2])) + out.A.col(2);
   return out;
 }
 
@@ -128,12 +138,21 @@ AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const st
                                  const std::vector<S>& qd, const SystemSample<S>& frame,
                                  model::Regime regime) {
   const model::Appendage& a = sc.appendages()[i];
-  const S dt_dtheta = 1.0 / (sc.meanMotion() * frame.nu);
+  using Th = ThetaScalarOf<S>;
+  const ThetaScalar<S> dt_dtheta = 1.0 / (sc.meanMotion() * Th::part(frame.nu));
   AppendageFrame<S> f;
-  f.motion = appendageMotion(sc, i, q, qd, frame.time_s, dt_dtheta, regime);
+  f.motion = appendageMotion(sc, i, q, qd, Th::part(frame.time_s), dt_dtheta, regime);
   const AppendageMotion<S>& mo = f.motion;
-  f.C = toScalar<S>(a.nominal_orientation) *
-        transpose(bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2]));
+  bool held = true;
+  for (const model::SlewAxis& ax : a.slew) held = held && ax.mode == model::AxisMode::Held;
+  if (held) {  // a constant frame: the same products in double precision
+    const M3<double> S_alpha =
+        bryantMatrix(a.slew[0].profile.value0, a.slew[1].profile.value0, a.slew[2].profile.value0);
+    f.C = toScalar<S>(constTimes(a.nominal_orientation, transpose(S_alpha)));
+  } else {
+    f.C = constTimes(a.nominal_orientation,
+                     transpose(bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2])));
+  }
   f.w_rel =
       bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1], mo.alpha_rate[2]);
   f.hinge = toScalar<S>(a.hinge_body_m);
@@ -148,15 +167,17 @@ S strainEnergy(const model::Spacecraft& sc, size_t i, const std::vector<S>& q, c
   const model::AppendageCoordinates& coords = sc.layout().appendages[i];
   const int nm = coords.modal_count;
   const int off = coords.modal_offset;
-  const S inv_l = 1.0 / length;
-  const S c3 = inv_l * inv_l * inv_l;
+  using T = ThetaScalar<S>;
+  const T l = ThetaScalarOf<S>::part(length);
+  const T inv_l = 1.0 / l;
+  const T c3 = inv_l * inv_l * inv_l;
   S energy(0.0);
   for (int m = 0; m < nm; ++m)
     for (int k = 0; k < nm; ++k) {
       const double k3 = tab.K_l3(m, k), k1 = tab.K_l1(m, k), km1 = tab.K_lm1(m, k);
       if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
-      const S stiff = k3 * c3 + k1 * inv_l + km1 * length;
-      energy += 0.5 * stiff * (q[off + m] * q[off + k]);
+      const T stiff = k3 * c3 + k1 * inv_l + km1 * l;
+      energy += thetaTimes<S>(0.5 * stiff, q[off + m] * q[off + k]);
     }
   return energy;
 }

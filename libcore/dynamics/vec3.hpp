@@ -60,6 +60,22 @@ M3<S> operator*(const M3<S>& A, const M3<S>& B) {
     for (int c = 0; c < 3; ++c) C(r, c) = A(r, 0) * B(0, c) + A(r, 1) * B(1, c) + A(r, 2) * B(2, c);
   return C;
 }
+/// A B and A v for a constant A: the products of M3 * M3 and M3 * V3 without the AD
+/// multiplications by constants (the same sums; the values agree to the bit).
+template <class S>
+M3<S> constTimes(const Eigen::Matrix3d& A, const M3<S>& B) {
+  M3<S> C;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) C(r, c) = A(r, 0) * B(0, c) + A(r, 1) * B(1, c) + A(r, 2) * B(2, c);
+  return C;
+}
+template <class S>
+V3<S> constTimes(const Eigen::Matrix3d& A, const V3<S>& v) {
+  return {A(0, 0) * v.x + A(0, 1) * v.y + A(0, 2) * v.z,
+          A(1, 0) * v.x + A(1, 1) * v.y + A(1, 2) * v.z,
+          A(2, 0) * v.x + A(2, 1) * v.y + A(2, 2) * v.z};
+}
+
 template <class S>
 M3<S> transpose(const M3<S>& A) {
   M3<S> T;

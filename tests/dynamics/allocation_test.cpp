@@ -1,0 +1,136 @@
+// Heap allocations per right-hand side: none after the first call (issue 14). This test
+// executable's malloc, calloc and realloc count every allocation (operator new and Eigen's
+// aligned allocations both come through malloc) and forward to glibc's. Not under the
+// sanitizers, which replace the allocator themselves.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstddef>
+
+#include "dynamics/equations.hpp"
+#include "fixtures.hpp"
+#include "io/spacecraft_file.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define DSDSA_COUNT_ALLOCATIONS 0
+#else
+#define DSDSA_COUNT_ALLOCATIONS 1
+#endif
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+#if DSDSA_COUNT_ALLOCATIONS
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void* malloc(std::size_t size) {
+  ++g_allocations;
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  ++g_allocations;
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  ++g_allocations;
+  return __libc_realloc(p, size);
+}
+}
+#endif
+
+namespace dsdsa {
+namespace {
+
+model::State someState(const model::Spacecraft& sc, double theta) {
+  model::State s;
+  s.theta = theta;
+  s.q = Eigen::VectorXd::LinSpaced(sc.dof(), -0.1, 0.1);
+  s.qd = Eigen::VectorXd::LinSpaced(sc.dof(), 0.05, -0.05);
+  return s;
+}
+
+/// Allocations of `count` right-hand sides after a first call, into reused outputs.
+long allocationsPerRhs(const model::Spacecraft& sc, int count) {
+  model::State s = someState(sc, 0.3);
+  Eigen::VectorXd qdd;
+  dynamics::Equations eq;
+  dynamics::accelerations(sc, s, {}, qdd);
+  dynamics::equationsOfMotion(sc, s, {}, eq);
+  const long before = g_allocations.load();
+  for (int k = 0; k < count; ++k) {
+    s.theta = 0.3 + 1e-3 * k;
+    s.q[0] = 0.01 * k;
+    dynamics::accelerations(sc, s, {}, qdd);
+    dynamics::equationsOfMotion(sc, s, {}, eq);
+  }
+  return g_allocations.load() - before;
+}
+
+TEST(Allocations, CounterSeesAllocations) {
+  if (!DSDSA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under the sanitizers";
+  const long before = g_allocations.load();
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(100);
+  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_EQ(v.size(), 100);
+}
+
+TEST(Allocations, NoneAfterTheFirstRhsShuttle) {
+  if (!DSDSA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under the sanitizers";
+  const model::Spacecraft sc(testing::shuttle(30 * testing::kDeg));
+  EXPECT_EQ(allocationsPerRhs(sc, 20), 0);
+}
+
+TEST(Allocations, NoneAfterTheFirstRhsSfuDeployment) {
+  if (!DSDSA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under the sanitizers";
+  const auto f =
+      io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch6/sfu/fig6-06a.toml");
+  const model::Spacecraft sc(f.description);
+  EXPECT_EQ(allocationsPerRhs(sc, 20), 0);
+}
+
+TEST(Allocations, NoneAfterTheFirstRhsShuttleReferenceFile) {
+  if (!DSDSA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under the sanitizers";
+  const auto f =
+      io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch6/shuttle/reference.toml");
+  const model::Spacecraft sc(f.description);
+  EXPECT_EQ(allocationsPerRhs(sc, 20), 0);
+}
+
+/// The value-returning interface allocates only what it returns.
+TEST(Allocations, ValueInterfaceAllocatesOnlyItsResult) {
+  if (!DSDSA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under the sanitizers";
+  const model::Spacecraft sc(testing::shuttle(30 * testing::kDeg));
+  const model::State s = someState(sc, 0.3);
+  (void)dynamics::accelerations(sc, s);
+  const long before = g_allocations.load();
+  const Eigen::VectorXd qdd = dynamics::accelerations(sc, s);
+  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_TRUE(qdd.allFinite());
+}
+
+/// A mass matrix that is not positive definite stops the evaluation with the state named.
+TEST(Allocations, SingularMassMatrixNamesTheState) {
+  // A thin beam free to slew about its own axis has no inertia about it when undeflected.
+  model::SpacecraftDescription d = testing::shuttle(0.0, 0.0);
+  d.appendages[0].slew[2].mode = model::AxisMode::Free;
+  const model::Spacecraft sc(d);
+  model::State s;
+  s.theta = 0.5;
+  s.q = Eigen::VectorXd::Zero(sc.dof());
+  s.qd = Eigen::VectorXd::Zero(sc.dof());
+  try {
+    (void)dynamics::accelerations(sc, s);
+    FAIL() << "expected EvaluationError";
+  } catch (const EvaluationError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("not positive definite"), std::string::npos) << what;
+    EXPECT_NE(what.find("theta = 28.6478"), std::string::npos) << what;
+    EXPECT_NE(what.find("alpha1_z_deg = 0"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace dsdsa
