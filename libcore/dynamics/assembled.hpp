@@ -55,6 +55,7 @@ struct AppendageMoments {
   AppendageFrame<S> frame;
   V3<S> v0, Omega;
   S deployed_mass{0.0}, mass{0.0};
+  double mass_kg = 0.0;  ///< the value of mass
   Combination<S> r[3], rate[3];
   V3<S> S1, P1, X;
   M3<S> S2;
@@ -79,14 +80,23 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
   am.K = S(0.0);
   am.frame = appendageFrame(sc, i, q, qd, body, regime);
   const AppendageFrame<S>& f = am.frame;
-  const M3<S> Ct = transpose(f.C);
-  am.v0 = Ct * cross(body.omega, f.hinge);
-  am.Omega = Ct * body.omega + f.w_rel;
+  const V3<S> omega_x_hinge = crossConst(body.omega, a.hinge_body_m);
+  if (f.constant_C) {
+    const Eigen::Matrix3d Ct = f.C_const.transpose();
+    am.v0 = constTimes(Ct, omega_x_hinge);
+    am.Omega = constTimes(Ct, body.omega) + f.w_rel;
+  } else {
+    const M3<S> Ct = transpose(f.C);
+    am.v0 = Ct * omega_x_hinge;
+    am.Omega = Ct * body.omega + f.w_rel;
+  }
 
   // Coefficients of the deployed points (kinematics.hpp's sampleSystem, point by point).
   const int nm = coords.modal_count;
   const int off = coords.modal_offset;
-  const S stretch = f.motion.length_rate / f.motion.length;
+  using Th = ThetaScalarOf<S>;
+  const ThetaScalar<S> length = Th::part(f.motion.length);
+  const ThetaScalar<S> stretch = Th::part(f.motion.length_rate) / length;
   am.r[1].push_back({model::kBasisY, S(1.0)});
   am.r[2].push_back({model::kBasisXi, f.motion.length});
   am.rate[2].push_back({model::kBasisOne, f.motion.length_rate});
@@ -94,22 +104,26 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
     const int ax = tab.mode_axis[m];
     am.r[ax].push_back({model::basisShape(m), q[off + m]});
     am.rate[ax].push_back({model::basisShape(m), qd[off + m]});
-    am.rate[ax].push_back({model::basisStretch(nm, m), stretch * q[off + m]});
+    am.rate[ax].push_back({model::basisStretch(nm, m), thetaTimes<S>(stretch, q[off + m])});
   }
 
-  const S deployed = S(a.mass_kg / a.length_m) * f.motion.length;
-  const S stowed = a.mass_kg - deployed;
+  // The masses depend on theta alone (thetaTimes: no AD products by them).
+  const ThetaScalar<S> dep = (a.mass_kg / a.length_m) * length;
+  const S deployed = Th::lift(dep);
+  const S stowed = Th::lift(a.mass_kg - dep);
   am.deployed_mass = deployed;
   am.mass = S(a.mass_kg);
+  am.mass_kg = a.mass_kg;
   for (int c = 0; c < 3; ++c) {
-    am.S1[c] = deployed * gramMean(G, am.r[c]);
-    am.P1[c] = deployed * gramMean(G, am.rate[c]);
-    for (int d = c; d < 3; ++d) am.S2(c, d) = deployed * gramForm(G, am.r[c], am.r[d]);
-    am.K += deployed * gramForm(G, am.rate[c], am.rate[c]);
+    am.S1[c] = thetaTimes<S>(dep, gramMean(G, am.r[c]));
+    am.P1[c] = thetaTimes<S>(dep, gramMean(G, am.rate[c]));
+    for (int d = c; d < 3; ++d) am.S2(c, d) = thetaTimes<S>(dep, gramForm(G, am.r[c], am.r[d]));
+    am.K += thetaTimes<S>(dep, gramForm(G, am.rate[c], am.rate[c]));
   }
   for (int c = 0; c < 3; ++c) {
     const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-    am.X[c] = deployed * (gramForm(G, am.r[c1], am.rate[c2]) - gramForm(G, am.r[c2], am.rate[c1]));
+    am.X[c] =
+        thetaTimes<S>(dep, gramForm(G, am.r[c1], am.rate[c2]) - gramForm(G, am.r[c2], am.rate[c1]));
   }
   // Stowed material at (0, y_s, 0), at rest in the appendage frame; a rigid plate's spread
   // across the width as the second moment I_y along y (no first moment, no mass).
@@ -124,23 +138,37 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
 ///   sum m |w|^2 = m |v0|^2 + Omega^T (tr S2 - S2) Omega + K + 2 v0.(Omega x S1 + P1) + 2 Omega.X,
 ///   sum m w = C (m v0 + Omega x S1 + P1),  sum m pos = m h + C S1,
 ///   sum m (|pos|^2 - 3 (e.pos)^2) with pos = h + C r.
+/// The appendage's mass and hinge are constants, and so is C when every slew axis is
+/// held: their products are taken in double precision (the same sums, fewer operations).
 template <class S>
 void addAppendage(EnergySums<S>& sums, const AppendageMoments<S>& am) {
   const M3<S>& C = am.frame.C;
   const V3<S>& h = am.frame.hinge;
   const M3<S>& S2 = am.S2;
   const V3<S>& W = am.Omega;
+  const double m = am.mass_kg;
   const S trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
   const V3<S> S2W = S2 * W;
   const V3<S> WxS1 = cross(W, am.S1);
-  sums.kinetic += am.mass * dot(am.v0, am.v0) + (trS2 * dot(W, W) - dot(W, S2W)) + am.K +
+  sums.kinetic += m * dot(am.v0, am.v0) + (trS2 * dot(W, W) - dot(W, S2W)) + am.K +
                   2.0 * (dot(am.v0, WxS1 + am.P1) + dot(W, am.X));
-  sums.m_vel += C * (am.mass * am.v0 + WxS1 + am.P1);
-  sums.m_pos += am.mass * h + C * am.S1;
-  const V3<S> ea = transpose(C) * sums.e_R;
+  const V3<S> mv = scale(m, am.v0) + WxS1 + am.P1;
+  V3<S> ea, Ct_h;
+  if (am.frame.constant_C) {
+    const Eigen::Matrix3d& Cd = am.frame.C_const;
+    sums.m_vel += constTimes(Cd, mv);
+    sums.m_pos += scale(m, h) + constTimes(Cd, am.S1);
+    ea = constTimes(Cd.transpose().eval(), sums.e_R);
+    Ct_h = constTimes(Cd.transpose().eval(), h);
+  } else {
+    sums.m_vel += C * mv;
+    sums.m_pos += scale(m, h) + C * am.S1;
+    ea = transpose(C) * sums.e_R;
+    Ct_h = transpose(C) * h;
+  }
   const S eh = dot(sums.e_R, h);
-  const S r2 = am.mass * dot(h, h) + 2.0 * dot(transpose(C) * h, am.S1) + trS2;
-  const S er2 = am.mass * (eh * eh) + 2.0 * eh * dot(ea, am.S1) + dot(ea, S2 * ea);
+  const S r2 = m * dot(h, h) + 2.0 * dot(Ct_h, am.S1) + trS2;
+  const S er2 = m * (eh * eh) + 2.0 * eh * dot(ea, am.S1) + dot(ea, S2 * ea);
   sums.gravity += r2 - 3.0 * er2;
 }
 

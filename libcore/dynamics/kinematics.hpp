@@ -131,6 +131,10 @@ struct AppendageFrame {
   M3<S> C;
   V3<S> w_rel;
   V3<S> hinge;
+  /// Every slew axis held: C is constant, C_const its value (products by C then need no
+  /// AD multiplications).
+  bool constant_C = false;
+  Eigen::Matrix3d C_const;
 };
 
 template <class S>
@@ -148,7 +152,11 @@ AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const st
   if (held) {  // a constant frame: the same products in double precision
     const M3<double> S_alpha =
         bryantMatrix(a.slew[0].profile.value0, a.slew[1].profile.value0, a.slew[2].profile.value0);
-    f.C = toScalar<S>(constTimes(a.nominal_orientation, transpose(S_alpha)));
+    const M3<double> C = constTimes(a.nominal_orientation, transpose(S_alpha));
+    f.C = toScalar<S>(C);
+    f.constant_C = true;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) f.C_const(r, c) = C(r, c);
   } else {
     f.C = constTimes(a.nominal_orientation,
                      transpose(bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2])));

@@ -76,6 +76,12 @@ V3<S> constTimes(const Eigen::Matrix3d& A, const V3<S>& v) {
           A(2, 0) * v.x + A(2, 1) * v.y + A(2, 2) * v.z};
 }
 
+/// a x h for a constant h (the same sums as cross without the AD multiplications).
+template <class S>
+V3<S> crossConst(const V3<S>& a, const Eigen::Vector3d& h) {
+  return {a.y * h.z() - a.z * h.y(), a.z * h.x() - a.x * h.z(), a.x * h.y() - a.y * h.x()};
+}
+
 template <class S>
 M3<S> transpose(const M3<S>& A) {
   M3<S> T;

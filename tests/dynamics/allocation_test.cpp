@@ -52,21 +52,27 @@ model::State someState(const model::Spacecraft& sc, double theta) {
   return s;
 }
 
-/// Allocations of `count` right-hand sides after a first call, into reused outputs.
+/// Allocations of `count` right-hand sides after a first call (into reused outputs), then
+/// of `count` evaluations of M and f after theirs.
 long allocationsPerRhs(const model::Spacecraft& sc, int count) {
   model::State s = someState(sc, 0.3);
   Eigen::VectorXd qdd;
-  dynamics::Equations eq;
   dynamics::accelerations(sc, s, {}, qdd);
-  dynamics::equationsOfMotion(sc, s, {}, eq);
-  const long before = g_allocations.load();
+  long before = g_allocations.load();
   for (int k = 0; k < count; ++k) {
     s.theta = 0.3 + 1e-3 * k;
     s.q[0] = 0.01 * k;
     dynamics::accelerations(sc, s, {}, qdd);
+  }
+  long allocations = g_allocations.load() - before;
+  dynamics::Equations eq;
+  dynamics::equationsOfMotion(sc, s, {}, eq);
+  before = g_allocations.load();
+  for (int k = 0; k < count; ++k) {
+    s.theta = 0.2 - 1e-3 * k;
     dynamics::equationsOfMotion(sc, s, {}, eq);
   }
-  return g_allocations.load() - before;
+  return allocations + g_allocations.load() - before;
 }
 
 TEST(Allocations, CounterSeesAllocations) {
