@@ -18,6 +18,9 @@ find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
+# SUNDIALS 6.4 (Debian libsundials-dev): CVODE (BDF) and ARKODE (explicit 8th order).
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode arkode nvecserial sunmatrixdense
+             sunlinsoldense)
 
 # Warnings on everywhere, errors in project code.
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
@@ -38,6 +41,9 @@ add_library(dsdsa_core STATIC ${DSDSA_CORE_SOURCES})
 target_include_directories(dsdsa_core PUBLIC ${CMAKE_SOURCE_DIR}/libcore ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(dsdsa_core PRIVATE ${DSDSA_WARNINGS})
 target_link_libraries(dsdsa_core PUBLIC Eigen3::Eigen Boost::headers NLopt::nlopt tomlplusplus::tomlplusplus)
+target_link_libraries(dsdsa_core PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared
+                      SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+                      SUNDIALS::sunlinsoldense_shared)
 # Boost 1.74's uBLAS (Odeint's Rosenbrock stepper) calls std::allocator::construct, removed
 # in C++20: that one translation unit, with a uBLAS-free interface, is C++17.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/libcore/dynamics/stiff_stepper.cpp

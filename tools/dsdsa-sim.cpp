@@ -77,8 +77,9 @@ int run(int argc, char** argv) {
   auto* o_atol = app.add_option("--atol", atol, "absolute tolerance of the integrator");
   auto* o_meth =
       app.add_option("--method", method,
-                     "dopri5 (dense output), rkf78, or rosenbrock4 (stiff: short appendages)")
-          ->check(CLI::IsMember({"dopri5", "rkf78", "rosenbrock4"}));
+                     "auto (default: bdf when stiff, else erk8), bdf (CVODE), erk8 (ARKODE "
+                     "Fehlberg 7(8), dense output), dopri5, rkf78, rosenbrock4")
+          ->check(CLI::IsMember({"auto", "bdf", "erk8", "dopri5", "rkf78", "rosenbrock4"}));
   auto* o_lim = app.add_option("--angle-limit", angle_limit,
                                "stop when |yaw|, |roll| or |pitch| exceeds DEG (0: no limit)");
   app.add_option("--set", sets, "override a file key before interpretation: key.path=TOML value")
@@ -147,6 +148,7 @@ int run(int argc, char** argv) {
     const dsdsa::io::SimResult res =
         dsdsa::io::simulate(f, r, [&](double frac) { progress(frac); });
     progress.done();
+    meta.push_back("method_used: " + res.method_report);
     meta.push_back(res.jacobi_conserved
                        ? "jacobi_rel: (H - H0)/|H0|, Jacobi integral H = T2 - T0 + V"
                        : "jacobi_rel: empty (H is not conserved: elliptic orbit, prescribed motion "

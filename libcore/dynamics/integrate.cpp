@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "dsdsa_error.hpp"
+#include "dynamics/arkode_cvode.hpp"
+#include "dynamics/method_choice.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/stiff_stepper.hpp"
 
@@ -32,6 +34,29 @@ Vec toVec(const State& s) {
   Vec x(s.q.data(), s.q.data() + s.q.size());
   x.insert(x.end(), s.qd.data(), s.qd.data() + s.qd.size());
   return x;
+}
+
+/// One absolute tolerance per component of x = (q, q'), by the kind of coordinate; the
+/// rate of a modal coordinate gets its tolerance times the mode's frequency per rad of true
+/// anomaly (`modal_rates`), the rate amplitude of a vibration at the tolerance. For BDF
+/// (`stiff`), which does not follow the vibration, the angle rates' tolerance is widened by
+/// sqrt(omega_max): the attitude's reaction to the paddles' vibration (rates of omega times
+/// its amplitude) must not set the steps. Measured on Figure 6-11 (omega_max 1e5 per rad):
+/// factor 1 takes 60k evaluations to 90 deg, sqrt(omega_max) 30k to 180 deg with pitch within
+/// 4.4e-4 deg of the resolved run, omega_max itself 2.8k but 1e-2 deg.
+Vec atolPerComponent(const model::Spacecraft& sc, const IntegratorOptions& opt,
+                     const Eigen::VectorXd& modal_rates, bool stiff) {
+  const double max_rate = modal_rates.size() > 0 ? modal_rates.maxCoeff() : 0.0;
+  const double angle = opt.atol_angle_rad > 0 ? opt.atol_angle_rad : opt.atol;
+  const double modal = opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol;
+  const int n = sc.dof();
+  Vec atol(2 * static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    atol[i] = sc.layout().isAngle(i) ? angle : modal;
+    atol[n + i] = atol[i] * std::max(1.0, modal_rates[i]);
+    if (stiff && sc.layout().isAngle(i)) atol[n + i] *= std::sqrt(std::max(1.0, max_rate));
+  }
+  return atol;
 }
 
 std::string where(double theta) {
@@ -135,6 +160,28 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   }
   bounds.push_back(samples.back());
 
+  Method method = opt.method;
+  if (method == Method::Auto) {
+    const MethodChoice c = chooseMethod(sc, opt, initial.theta, samples.back());
+    method = c.method;
+    res.method_report = c.reason;
+  } else {
+    res.method_report = methodName(method);
+  }
+  SegmentProblem sundials;
+  sundials.rtol = opt.rtol;
+  sundials.atol = atolPerComponent(sc, opt, modalRatesPerRad(sc, initial.theta, samples.back()),
+                                   method == Method::Bdf);
+  sundials.rhs = [&](double theta, const double* xs, double* dxdt) {
+    const State s = toState(Vec(xs, xs + 2 * n), theta, n);
+    const Eigen::VectorXd qdd = accelerations(sc, s, regime);
+    ++res.rhs_evaluations;
+    for (int i = 0; i < n; ++i) {
+      dxdt[i] = s.qd[i];
+      dxdt[n + i] = qdd[i];
+    }
+  };
+
   Vec x = toVec(initial);
   size_t next = 0;  // next sample to emit
   try {
@@ -158,21 +205,24 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
         if (emit[idx++]) observe(xs, th);
       };
       const double dt0 = std::max(1e-9, std::min(1e-3, (b - a) / 10.0));
-      if (opt.method == Method::Dopri5) {
+      if (method == Method::Dopri5) {
         auto stepper =
             odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
         odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
-      } else if (opt.method == Method::Rkf78) {
+      } else if (method == Method::Rkf78) {
         auto stepper =
             odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
         odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
-      } else {
+      } else if (method == Method::Rosenbrock4) {
         Vec y = x;
         y.push_back(a);
         integrateStiff(
             {stiff_rhs, stiff_jacobian}, y, times, dt0, opt.atol, opt.rtol,
             [&](const Vec& ys, double th) { seg_observer(Vec(ys.begin(), ys.end() - 1), th); });
         x.assign(y.begin(), y.end() - 1);
+      } else {
+        (method == Method::Bdf ? integrateBdfCvode : integrateErk8Arkode)(sundials, x, times,
+                                                                          seg_observer);
       }
       if (j + 2 < bounds.size()) {  // crossing a break point
         const model::Regime next = model::Regime::of(runTime_s(sc, 0.5 * (b + bounds[j + 2])));

@@ -1,8 +1,9 @@
 #pragma once
-// Numerical integration of M q'' = f over the true anomaly, behind one seam:
-// Boost.Odeint adaptive Runge-Kutta (dense output for dopri5), samples at exactly the
-// requested true anomalies, and break points where a prescribed rate jumps handled by
-// carrying the generalized momenta over (docs/model.md section 1).
+// Numerical integration of M q'' = f over the true anomaly, behind one seam: SUNDIALS
+// (CVODE BDF, ARKODE Fehlberg 7(8) with dense output) and Boost.Odeint adaptive Runge-Kutta,
+// chosen by the run (Method::Auto) or by the user; samples at exactly the requested true
+// anomalies, and break points where a prescribed rate jumps handled by carrying the
+// generalized momenta over (docs/model.md section 1).
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,14 +18,28 @@ namespace dsdsa::dynamics {
 /// (4 dof + 2 evaluations a step) of the autonomous system with theta as a state. Vibration it does
 /// not resolve within the tolerances is damped, not followed: the Jacobi integral of such a run
 /// measures what that costs.
-enum class Method { Dopri5, Rkf78, Rosenbrock4 };
+///
+/// Bdf is CVODE's variable-order BDF (stiff runs; Newton with a difference-quotient
+/// Jacobian), Erk8 ARKODE's Fehlberg 7(8) with Hermite dense output (smooth runs, tight
+/// tolerances). Both weigh errors per kind of coordinate (atol_angle_rad, atol_modal_m);
+/// the Odeint methods take the one atol. Auto picks Bdf or Erk8 (dynamics/method_choice.hpp).
+enum class Method { Dopri5, Rkf78, Rosenbrock4, Bdf, Erk8, Auto };
 
 struct IntegratorOptions {
   double rtol = 1e-10;
   double atol = 1e-12;
-  Method method = Method::Dopri5;
+  Method method = Method::Auto;
   /// Stop when any libration angle exceeds this [rad] in magnitude (0: no limit).
   double angle_limit_rad = 0.0;
+  /// Absolute tolerance of the angles (libration, free slews) and their rates per rad of
+  /// true anomaly, for Bdf and Erk8 [rad]; 0: atol.
+  double atol_angle_rad = 0.0;
+  /// Absolute tolerance of the modal coordinates and their rates per rad of true anomaly,
+  /// for Bdf and Erk8 [m] (their rates: times the mode's frequency per rad of true anomaly);
+  /// 0: atol. Vibration smaller than this (a micrometre by default) is not followed by Bdf.
+  double atol_modal_m = kDefaultAtolModal_m;
+
+  static constexpr double kDefaultAtolModal_m = 1e-6;
 };
 
 struct IntegrationResult {
@@ -32,6 +47,7 @@ struct IntegrationResult {
   bool stopped = false;        ///< true when the run diverged or could not go on
   std::string stop_reason;     ///< where and why
   long rhs_evaluations = 0;
+  std::string method_report;  ///< the method used, and for Auto why (for the metadata)
 };
 
 /// Integrates from `initial` through the increasing true anomalies `sample_thetas`

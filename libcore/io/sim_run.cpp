@@ -20,7 +20,12 @@ dynamics::Method parseMethod(const std::string& name) {
   if (name == "dopri5") return dynamics::Method::Dopri5;
   if (name == "rkf78") return dynamics::Method::Rkf78;
   if (name == "rosenbrock4") return dynamics::Method::Rosenbrock4;
-  throw InputError("method \"" + name + "\" is not one of \"dopri5\", \"rkf78\", \"rosenbrock4\"");
+  if (name == "bdf") return dynamics::Method::Bdf;
+  if (name == "erk8") return dynamics::Method::Erk8;
+  if (name == "auto") return dynamics::Method::Auto;
+  throw InputError("method \"" + name +
+                   "\" is not one of \"auto\", \"bdf\", \"erk8\", \"dopri5\", \"rkf78\", "
+                   "\"rosenbrock4\"");
 }
 
 std::vector<std::string> simColumns(const model::Spacecraft& sc) {
@@ -64,6 +69,8 @@ SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
   opt.atol = run.atol;
   opt.method = parseMethod(run.method);
   opt.angle_limit_rad = run.angle_limit_deg * kDeg;
+  opt.atol_angle_rad = run.atol_angle;
+  opt.atol_modal_m = run.atol_modal_m;
 
   SimResult r;
   r.columns = simColumns(sc);
@@ -97,6 +104,7 @@ SimResult simulate(const SpacecraftFile& f, const RunSettings& run,
     r.stopped = res.stopped;
     r.stop_reason = res.stop_reason;
     r.rhs_evaluations = res.rhs_evaluations;
+    r.method_report = res.method_report;
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& ex) {  // e.g. odeint's step-size underflow

@@ -16,6 +16,7 @@ struct SimResult {
   bool stopped = false;
   std::string stop_reason;
   long rhs_evaluations = 0;
+  std::string method_report;  ///< dynamics::IntegrationResult::method_report
   bool jacobi_conserved = false;  ///< jacobi_rel is filled (circular, nothing prescribed, Q = 0)
 };
 

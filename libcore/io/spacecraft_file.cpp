@@ -347,7 +347,8 @@ model::Appendage readAppendage(const Section& s) {
 }
 
 RunSettings readRun(const Section& s) {
-  s.allow({"theta_end_deg", "orbits", "step_deg", "rtol", "atol", "method", "angle_limit_deg"});
+  s.allow({"theta_end_deg", "orbits", "step_deg", "rtol", "atol", "method", "angle_limit_deg",
+           "atol_angle", "atol_modal_m"});
   RunSettings r;
   if (s.has("theta_end_deg") && s.has("orbits"))
     s.fail("orbits", "give either theta_end_deg or orbits, not both");
@@ -356,7 +357,14 @@ RunSettings readRun(const Section& s) {
   r.step_deg = s.number("step_deg", r.step_deg);
   r.rtol = s.number("rtol", r.rtol);
   r.atol = s.number("atol", r.atol);
-  r.method = s.choice("method", {"dopri5", "rkf78", "rosenbrock4"}, r.method);
+  r.method = s.choice("method", {"auto", "bdf", "erk8", "dopri5", "rkf78", "rosenbrock4"},
+                      r.method);
+  r.atol_angle = s.number("atol_angle", r.atol_angle);
+  r.atol_modal_m = s.number("atol_modal_m", r.atol_modal_m);
+  if (!(r.atol_angle >= 0) || !std::isfinite(r.atol_angle))
+    s.fail("atol_angle", num(r.atol_angle) + " is not allowed (must be >= 0; 0: atol)");
+  if (!(r.atol_modal_m > 0) || !std::isfinite(r.atol_modal_m))
+    s.fail("atol_modal_m", num(r.atol_modal_m) + " is not allowed (must be > 0)");
   r.angle_limit_deg = s.number("angle_limit_deg", r.angle_limit_deg);
   if (!(r.theta_end_deg > 0) || !std::isfinite(r.theta_end_deg))
     s.fail(s.has("orbits") ? "orbits" : "theta_end_deg",
