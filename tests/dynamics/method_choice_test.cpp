@@ -1,0 +1,130 @@
+// SUNDIALS behind dynamics::integrate: CVODE BDF on stiff runs, ARKODE Fehlberg 7(8) with
+// dense output, and Method::Auto's choice between them and Odeint.
+#include "dynamics/method_choice.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dynamics/integrate.hpp"
+#include "fixtures.hpp"
+
+namespace dsdsa {
+namespace {
+
+model::State rest(const model::Spacecraft& sc) {
+  model::State s;
+  s.q = Eigen::VectorXd::Zero(sc.dof());
+  s.qd = Eigen::VectorXd::Zero(sc.dof());
+  return s;
+}
+
+std::vector<double> span(double end, int n) {
+  std::vector<double> th;
+  for (int k = 0; k <= n; ++k) th.push_back(end * k / n);
+  return th;
+}
+
+double maxAngleDifference(const dynamics::IntegrationResult& a,
+                          const dynamics::IntegrationResult& b) {
+  double d = 0.0;
+  for (size_t k = 0; k < a.samples.size(); ++k)
+    d = std::max(d, (a.samples[k].q.head(3) - b.samples[k].q.head(3)).cwiseAbs().maxCoeff());
+  return d;
+}
+
+model::SpacecraftDescription sfuShortPaddles() {
+  auto d = testing::sfu('B', 1.0);
+  for (model::Appendage& a : d.appendages) {
+    a.mass_kg = 6.0;
+    a.length_m = 1.0;
+  }
+  return d;
+}
+
+// ARKODE's Fehlberg 7(8), samples from its interpolant, follows the Shuttle's deploying beam
+// (vibration included, a break point at the end of the deployment, e = 0.1) as dopri5 does.
+TEST(DynamicsSundials, Erk8AgreesWithDopri5OnANonStiffRun) {
+  auto d = testing::shuttle(20 * testing::kDeg, 0.1);
+  d.appendages[0].length = model::Profile::constantRate(30, 33, 0, 2 * 60);
+  const model::Spacecraft sc(d);
+  model::State s0 = rest(sc);
+  s0.q[2] = 0.1;
+  s0.q[3] = 0.05;  // u1_x1 [m]
+  dynamics::IntegratorOptions opt;
+  opt.rtol = 1e-10;
+  opt.atol = 1e-13;
+  opt.atol_modal_m = 1e-13;
+  opt.method = dynamics::Method::Dopri5;
+  const std::vector<double> th = span(0.4, 8);
+  const dynamics::IntegrationResult dopri = dynamics::integrate(sc, s0, th, opt);
+  opt.method = dynamics::Method::Erk8;
+  const dynamics::IntegrationResult erk = dynamics::integrate(sc, s0, th, opt);
+  ASSERT_FALSE(erk.stopped) << erk.stop_reason;
+  ASSERT_EQ(erk.samples.size(), th.size());
+  for (size_t k = 0; k < th.size(); ++k) EXPECT_EQ(erk.samples[k].theta, th[k]);
+  EXPECT_LT(maxAngleDifference(dopri, erk), 1e-8);
+  double du = 0.0;
+  for (size_t k = 0; k < th.size(); ++k)
+    du =
+        std::max(du, (dopri.samples[k].q.tail(4) - erk.samples[k].q.tail(4)).cwiseAbs().maxCoeff());
+  EXPECT_LT(du, 1e-7 * s0.q[3]) << "modal coordinates [m]";
+}
+
+// CVODE BDF on the SFU's 1 m paddles (modes ~1e5 times the orbital rate): the librations
+// of the explicit run that follows every cycle, with a small fraction of the evaluations.
+TEST(DynamicsSundials, BdfFollowsTheLibrationsOfAStiffSpacecraft) {
+  const model::Spacecraft sc(sfuShortPaddles());
+  model::State s0 = rest(sc);
+  s0.q[1] = 1.0 * testing::kDeg;
+  dynamics::IntegratorOptions opt;
+  opt.rtol = 1e-8;
+  opt.atol = 1e-11;
+  opt.method = dynamics::Method::Rkf78;
+  const std::vector<double> th = span(2 * testing::kDeg, 4);
+  const dynamics::IntegrationResult explicit_run = dynamics::integrate(sc, s0, th, opt);
+  opt.method = dynamics::Method::Bdf;
+  const dynamics::IntegrationResult stiff_run = dynamics::integrate(sc, s0, th, opt);
+  ASSERT_FALSE(stiff_run.stopped) << stiff_run.stop_reason;
+  EXPECT_LT(maxAngleDifference(explicit_run, stiff_run), 1e-5 * s0.q[1]);
+  EXPECT_LT(20 * stiff_run.rhs_evaluations, explicit_run.rhs_evaluations)
+      << "stiff " << stiff_run.rhs_evaluations << ", explicit " << explicit_run.rhs_evaluations;
+}
+
+// Auto: BDF for the stiff paddles under a prescribed motion (H not conserved), the explicit
+// method where the Jacobi integral must be conserved, dopri5 for a rigid body; the reason
+// names the numbers.
+TEST(DynamicsSundials, AutoPicksByStiffnessAndConservation) {
+  dynamics::IntegratorOptions opt;
+  opt.rtol = 1e-7;
+  auto retrieval = sfuShortPaddles();
+  for (model::Appendage& a : retrieval.appendages)
+    a.length = model::Profile::constantRate(1.0, 0.9, 0, 60);
+  const dynamics::MethodChoice stiff =
+      dynamics::chooseMethod(model::Spacecraft(retrieval), opt, 0.0, 1.0);
+  EXPECT_EQ(stiff.method, dynamics::Method::Bdf) << stiff.reason;
+  EXPECT_GT(stiff.max_modal_rate_per_rad, 1e4);
+  EXPECT_NE(stiff.reason.find("stiff"), std::string::npos);
+
+  const dynamics::MethodChoice conserved =
+      dynamics::chooseMethod(model::Spacecraft(sfuShortPaddles()), opt, 0.0, 1.0);
+  EXPECT_EQ(conserved.method, dynamics::Method::Dopri5) << conserved.reason;
+  EXPECT_NE(conserved.reason.find("Jacobi"), std::string::npos);
+
+  const dynamics::MethodChoice rigid =
+      dynamics::chooseMethod(model::Spacecraft(testing::rigidBody(300, 500, 700)), opt, 0, 1);
+  EXPECT_EQ(rigid.method, dynamics::Method::Dopri5);
+  EXPECT_EQ(rigid.max_modal_rate_per_rad, 0.0);
+}
+
+// The default options (Auto) report what they chose.
+TEST(DynamicsSundials, AutoReportsItsChoice) {
+  const model::Spacecraft sc(testing::rigidBody(300, 500, 700, 0.1));
+  model::State s0 = rest(sc);
+  s0.q[2] = 0.1;
+  const dynamics::IntegrationResult r = dynamics::integrate(sc, s0, span(1.0, 4), {});
+  EXPECT_EQ(r.method_report.rfind("auto -> dopri5", 0), 0u) << r.method_report;
+}
+
+}  // namespace
+}  // namespace dsdsa
