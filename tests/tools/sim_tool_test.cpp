@@ -37,7 +37,8 @@ TEST(SimTool, HeaderMetadataAndColumnsInOrder) {
     return std::ranges::any_of(
         t.meta, [&](const std::string& m) { return m.find(s) != std::string::npos; });
   };
-  EXPECT_TRUE(has("theta_end_deg=2 step_deg=1 method=dopri5 angle_limit_deg=0"));
+  EXPECT_TRUE(has("theta_end_deg=2 step_deg=1 method=auto angle_limit_deg=0"));
+  EXPECT_TRUE(has("method_used: auto -> dopri5 (rigid: no modes"));
   EXPECT_TRUE(has("tolerances: rtol=1e-06 atol=1e-12"));
   // Elliptic orbit: the Jacobi integral is not conserved, the column is empty.
   for (double v : t.values("jacobi_rel")) EXPECT_TRUE(std::isnan(v));
@@ -128,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"BadStep", "data/ch5/case1.toml --step 0", "",
                  "--step: 0 is not allowed (must be > 0)"},
         BadInput{"BadMethod", "data/ch5/case1.toml --method euler", "",
-                 "--method: euler not in {dopri5,rkf78,rosenbrock4}"},
+                 "--method: euler not in {auto,bdf,erk8,dopri5,rkf78,rosenbrock4}"},
         BadInput{"BadOutputDir", "data/ch5/case1.toml -o /no/such/dir/out.tsv", "",
                  "no directory"}),
     [](const ::testing::TestParamInfo<BadInput>& p) { return p.param.name; });
