@@ -65,6 +65,121 @@ std::string where(double theta) {
   return os.str();
 }
 
+/// One run: the spacecraft, the options, the result being filled, and the segment's regime.
+struct Run {
+  const model::Spacecraft& sc;
+  const IntegratorOptions& opt;
+  const std::function<void(const State&)>& on_sample;
+  IntegrationResult& res;
+  int n;
+  // Each segment between break points evaluates the profiles' pieces of its own interior
+  // (model::Regime), so a step that overshoots the segment end continues smoothly.
+  model::Regime regime;
+
+  void rhs(double theta, const double* x, double* dxdt) {
+    const State s = toState(Vec(x, x + 2 * n), theta, n);
+    const Eigen::VectorXd qdd = accelerations(sc, s, regime);
+    ++res.rhs_evaluations;
+    for (int i = 0; i < n; ++i) {
+      dxdt[i] = s.qd[i];
+      dxdt[n + i] = qdd[i];
+    }
+  }
+  void rhs(const Vec& x, Vec& dxdt, double theta) {
+    dxdt.resize(2 * static_cast<size_t>(n));
+    rhs(theta, x.data(), dxdt.data());
+  }
+  // The stiff stepper integrates the autonomous system of y = (q, q', theta), theta' = 1
+  // (Odeint's Rosenbrock 4 loses its order on a non-autonomous system: measured 5e-8 rad
+  // after 0.4 rad in an elliptic orbit at rtol 1e-9). Its Jacobian: central differences of
+  // q'' with steps 6e-6 max(|y_j|, 1), about eps^(1/3) (counted as evaluations).
+  void stiffRhs(const Vec& y, Vec& dydt) {
+    dydt.resize(y.size());
+    rhs(y.back(), y.data(), dydt.data());
+    dydt.back() = 1.0;
+  }
+  void stiffJacobian(const Vec& y, Vec& J, Vec& dfdt) {
+    const int m = 2 * n + 1;  // J is m x m, row-major
+    const State s = toState(y, y.back(), n);
+    std::fill(J.begin(), J.end(), 0.0);
+    std::fill(dfdt.begin(), dfdt.end(), 0.0);
+    for (int i = 0; i < n; ++i) J[i * m + n + i] = 1.0;
+    for (int j = 0; j < m; ++j) {
+      auto shifted = [&](double by) {
+        State p = s;
+        (j == m - 1 ? p.theta : (j < n ? p.q[j] : p.qd[j - n])) += by;
+        return accelerations(sc, p, regime);
+      };
+      const double h = 6e-6 * std::max(std::abs(y[j]), 1.0);
+      const Eigen::VectorXd d = (shifted(h) - shifted(-h)) / (2.0 * h);
+      for (int i = 0; i < n; ++i) J[(n + i) * m + j] = d[i];
+    }
+    res.rhs_evaluations += 2L * m;
+  }
+  void observe(const Vec& x, double theta) {
+    State s = toState(x, theta, n);
+    res.samples.push_back(s);
+    if (on_sample) on_sample(s);
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(s.q[k])) throw Diverged{"non-finite libration angle " + where(theta)};
+    if (opt.angle_limit_rad > 0)
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(s.q[k]) > opt.angle_limit_rad) {
+          static const char* names[3] = {"yaw", "roll", "pitch"};
+          std::ostringstream os;
+          os << names[k] << " = " << s.q[k] * 180.0 / M_PI << " deg exceeds the angle limit "
+             << opt.angle_limit_rad * 180.0 / M_PI << " deg " << where(theta);
+          throw Diverged{os.str()};
+        }
+  }
+  /// x through `times` (times[0] the segment start) with `method`, observer at each.
+  void segment(Method method, const SegmentProblem& sundials, Vec& x,
+               const std::vector<double>& times,
+               const std::function<void(const Vec&, double)>& observer) {
+    const double a = times.front(), b = times.back();
+    auto f = [this](const Vec& xs, Vec& dxdt, double theta) { rhs(xs, dxdt, theta); };
+    const double dt0 = std::max(1e-9, std::min(1e-3, (b - a) / 10.0));
+    if (method == Method::Dopri5) {
+      auto stepper =
+          odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
+      odeint::integrate_times(stepper, f, x, times.begin(), times.end(), dt0, observer);
+    } else if (method == Method::Rkf78) {
+      auto stepper =
+          odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
+      odeint::integrate_times(stepper, f, x, times.begin(), times.end(), dt0, observer);
+    } else if (method == Method::Rosenbrock4) {
+      Vec y = x;
+      y.push_back(a);
+      integrateStiff(
+          {[this](const Vec& ys, Vec& dydt, double) { stiffRhs(ys, dydt); },
+           [this](const Vec& ys, Vec& J, double, Vec& dfdt) { stiffJacobian(ys, J, dfdt); }},
+          y, times, dt0, opt.atol, opt.rtol,
+          [&](const Vec& ys, double th) { observer(Vec(ys.begin(), ys.end() - 1), th); });
+      x.assign(y.begin(), y.end() - 1);
+    } else {
+      (method == Method::Bdf ? integrateBdfCvode : integrateErk8Arkode)(sundials, x, times,
+                                                                        observer);
+    }
+  }
+};
+
+/// The segments' bounds: the start, the break points inside the run, the last sample. A
+/// break point within rounding of a sample (a maneuver ending on a sample) is the sample
+/// itself (moved onto it): segments shorter than kSnapRad would be degenerate for the steppers.
+std::vector<double> segmentBounds(const model::Spacecraft& sc, double theta0,
+                                  std::vector<double>& samples) {
+  constexpr double kSnapRad = 1e-10;
+  std::vector<double> bounds{theta0};
+  for (double b : breakPointAnomalies(sc)) {
+    if (b <= theta0 + kSnapRad || b >= samples.back() - kSnapRad) continue;
+    for (double& th : samples)
+      if (std::abs(th - b) < kSnapRad) th = b;
+    if (b - bounds.back() > kSnapRad) bounds.push_back(b);
+  }
+  bounds.push_back(samples.back());
+  return bounds;
+}
+
 }  // namespace
 
 std::vector<double> breakPointAnomalies(const model::Spacecraft& sc) {
@@ -84,81 +199,12 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
                             const std::function<void(const State&)>& on_sample) {
   const int n = sc.dof();
   IntegrationResult res;
-  // Each segment between break points evaluates the profiles' pieces of its own interior
-  // (model::Regime), so a step that overshoots the segment end continues smoothly.
-  model::Regime regime;
-  auto rhs = [&](const Vec& x, Vec& dxdt, double theta) {
-    const State s = toState(x, theta, n);
-    const Eigen::VectorXd qdd = accelerations(sc, s, regime);
-    ++res.rhs_evaluations;
-    dxdt.resize(2 * static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      dxdt[i] = s.qd[i];
-      dxdt[n + i] = qdd[i];
-    }
-  };
-  // The stiff stepper integrates the autonomous system of y = (q, q', theta), theta' = 1
-  // (Odeint's Rosenbrock 4 loses its order on a non-autonomous system: measured 5e-8 rad
-  // after 0.4 rad in an elliptic orbit at rtol 1e-9). Its Jacobian: central differences of
-  // q'' with steps 6e-6 max(|y_j|, 1), about eps^(1/3) (counted as evaluations).
-  auto stiff_rhs = [&](const Vec& y, Vec& dydt, double) {
-    const Vec x(y.begin(), y.end() - 1);
-    Vec dx;
-    rhs(x, dx, y.back());
-    dydt.assign(dx.begin(), dx.end());
-    dydt.push_back(1.0);
-  };
-  auto stiff_jacobian = [&](const Vec& y, Vec& J, double, Vec& dfdt) {
-    const int m = 2 * n + 1;  // J is m x m, row-major
-    const State s = toState(y, y.back(), n);
-    std::fill(J.begin(), J.end(), 0.0);
-    std::fill(dfdt.begin(), dfdt.end(), 0.0);
-    for (int i = 0; i < n; ++i) J[i * m + n + i] = 1.0;
-    for (int j = 0; j < m; ++j) {
-      auto shifted = [&](double by) {
-        State p = s;
-        (j == m - 1 ? p.theta : (j < n ? p.q[j] : p.qd[j - n])) += by;
-        return accelerations(sc, p, regime);
-      };
-      const double h = 6e-6 * std::max(std::abs(y[j]), 1.0);
-      const Eigen::VectorXd d = (shifted(h) - shifted(-h)) / (2.0 * h);
-      for (int i = 0; i < n; ++i) J[(n + i) * m + j] = d[i];
-    }
-    res.rhs_evaluations += 2L * m;
-  };
-  auto observe = [&](const Vec& x, double theta) {
-    State s = toState(x, theta, n);
-    res.samples.push_back(s);
-    if (on_sample) on_sample(s);
-    for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(s.q[k])) throw Diverged{"non-finite libration angle " + where(theta)};
-    if (opt.angle_limit_rad > 0)
-      for (int k = 0; k < 3; ++k)
-        if (std::abs(s.q[k]) > opt.angle_limit_rad) {
-          static const char* names[3] = {"yaw", "roll", "pitch"};
-          std::ostringstream os;
-          os << names[k] << " = " << s.q[k] * 180.0 / M_PI << " deg exceeds the angle limit "
-             << opt.angle_limit_rad * 180.0 / M_PI << " deg " << where(theta);
-          throw Diverged{os.str()};
-        }
-  };
-
-  // Segments between break points; at each one the momenta carry the rates over.
+  Run run{sc, opt, on_sample, res, n, {}};
   std::vector<double> samples;
   for (double th : sample_thetas)
     if (th >= initial.theta) samples.push_back(th);
   if (samples.empty()) return res;
-  // A break point within rounding of a sample (a maneuver ending on a sample) is the
-  // sample itself: segments shorter than kSnapRad would be degenerate for the steppers.
-  constexpr double kSnapRad = 1e-10;
-  std::vector<double> bounds{initial.theta};
-  for (double b : breakPointAnomalies(sc)) {
-    if (b <= initial.theta + kSnapRad || b >= samples.back() - kSnapRad) continue;
-    for (double& th : samples)
-      if (std::abs(th - b) < kSnapRad) th = b;
-    if (b - bounds.back() > kSnapRad) bounds.push_back(b);
-  }
-  bounds.push_back(samples.back());
+  const std::vector<double> bounds = segmentBounds(sc, initial.theta, samples);
 
   Method method = opt.method;
   if (method == Method::Auto) {
@@ -172,22 +218,15 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   sundials.rtol = opt.rtol;
   sundials.atol = atolPerComponent(sc, opt, modalRatesPerRad(sc, initial.theta, samples.back()),
                                    method == Method::Bdf);
-  sundials.rhs = [&](double theta, const double* xs, double* dxdt) {
-    const State s = toState(Vec(xs, xs + 2 * n), theta, n);
-    const Eigen::VectorXd qdd = accelerations(sc, s, regime);
-    ++res.rhs_evaluations;
-    for (int i = 0; i < n; ++i) {
-      dxdt[i] = s.qd[i];
-      dxdt[n + i] = qdd[i];
-    }
-  };
+  sundials.rhs = [&run](double theta, const double* xs, double* dxdt) { run.rhs(theta, xs, dxdt); };
 
+  // Segments between break points; at each one the momenta carry the rates over.
   Vec x = toVec(initial);
   size_t next = 0;  // next sample to emit
   try {
     for (size_t j = 0; j + 1 < bounds.size(); ++j) {
       const double a = bounds[j], b = bounds[j + 1];
-      regime = model::Regime::of(runTime_s(sc, 0.5 * (a + b)));
+      run.regime = model::Regime::of(runTime_s(sc, 0.5 * (a + b)));
       std::vector<double> times{a};
       std::vector<char> emit{static_cast<char>(next < samples.size() && samples[next] == a)};
       if (emit[0]) ++next;
@@ -201,32 +240,12 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
         emit.push_back(0);
       }
       size_t idx = 0;
-      auto seg_observer = [&](const Vec& xs, double th) {
-        if (emit[idx++]) observe(xs, th);
-      };
-      const double dt0 = std::max(1e-9, std::min(1e-3, (b - a) / 10.0));
-      if (method == Method::Dopri5) {
-        auto stepper =
-            odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
-        odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
-      } else if (method == Method::Rkf78) {
-        auto stepper =
-            odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
-        odeint::integrate_times(stepper, rhs, x, times.begin(), times.end(), dt0, seg_observer);
-      } else if (method == Method::Rosenbrock4) {
-        Vec y = x;
-        y.push_back(a);
-        integrateStiff(
-            {stiff_rhs, stiff_jacobian}, y, times, dt0, opt.atol, opt.rtol,
-            [&](const Vec& ys, double th) { seg_observer(Vec(ys.begin(), ys.end() - 1), th); });
-        x.assign(y.begin(), y.end() - 1);
-      } else {
-        (method == Method::Bdf ? integrateBdfCvode : integrateErk8Arkode)(sundials, x, times,
-                                                                          seg_observer);
-      }
+      run.segment(method, sundials, x, times, [&](const Vec& xs, double th) {
+        if (emit[idx++]) run.observe(xs, th);
+      });
       if (j + 2 < bounds.size()) {  // crossing a break point
-        const model::Regime next = model::Regime::of(runTime_s(sc, 0.5 * (b + bounds[j + 2])));
-        const Eigen::VectorXd qd_after = ratesAfterJump(sc, toState(x, b, n), regime, next);
+        const model::Regime after = model::Regime::of(runTime_s(sc, 0.5 * (b + bounds[j + 2])));
+        const Eigen::VectorXd qd_after = ratesAfterJump(sc, toState(x, b, n), run.regime, after);
         for (int i = 0; i < n; ++i) x[n + i] = qd_after[i];
       }
     }
