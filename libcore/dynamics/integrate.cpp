@@ -208,7 +208,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
 
   Method method = opt.method;
   if (method == Method::Auto) {
-    const MethodChoice c = chooseMethod(sc, opt, initial.theta, samples.back());
+    const MethodChoice c = chooseMethod(sc, opt, initial, samples.back());
     method = c.method;
     res.method_report = c.reason;
   } else {

@@ -17,6 +17,10 @@ namespace {
 /// evaluations with dopri5 against 94k with BDF; the SFU's 1 m paddles (ratio 1.3e4) 5.1M
 /// with rkf78 against 29k with BDF (Figure 6-11).
 constexpr double kStiffnessRatio = 100.0;
+/// Initial modal amplitude, in modal tolerances, above which the vibration is followed: BDF
+/// damps it (Figure 6-28, the Shuttle's beam deploying from 3 m with u1_x1 = 0.2 m: BDF's
+/// first mode ends 0.075 m from rkf78's, yaw 0.009 deg).
+constexpr double kFollowedVibration = 1e3;
 
 }  // namespace
 
@@ -40,14 +44,6 @@ Eigen::VectorXd modalRatesPerRad(const model::Spacecraft& sc, double theta_begin
   return rates;
 }
 
-namespace {
-double maxModalRatePerRad(const model::Spacecraft& sc, double theta_begin, double theta_end) {
-  const Eigen::VectorXd r = modalRatesPerRad(sc, theta_begin, theta_end);
-  return r.size() > 0 ? r.maxCoeff() : 0.0;
-}
-
-}  // namespace
-
 std::string methodName(Method m) {
   switch (m) {
     case Method::Auto:
@@ -66,14 +62,32 @@ std::string methodName(Method m) {
   return "?";
 }
 
+namespace {
+
+/// The largest initial modal amplitude relative to the modal tolerance: |u_j| and
+/// |u_j'| / omega_j (the amplitude of a vibration with that rate).
+double initialVibration(const model::Spacecraft& sc, const State& s0, const Eigen::VectorXd& rates,
+                        double atol_modal) {
+  double a = 0.0;
+  for (int i = 0; i < sc.dof(); ++i)
+    if (!sc.layout().isAngle(i))
+      a = std::max({a, std::abs(s0.q[i]), std::abs(s0.qd[i]) / std::max(1.0, rates[i])});
+  return a / atol_modal;
+}
+
+}  // namespace
+
 MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& opt,
-                          double theta_begin, double theta_end) {
+                          const State& initial, double theta_end) {
   MethodChoice c;
-  c.max_modal_rate_per_rad = maxModalRatePerRad(sc, theta_begin, theta_end);
+  const Eigen::VectorXd rates = modalRatesPerRad(sc, initial.theta, theta_end);
+  c.max_modal_rate_per_rad = rates.size() > 0 ? rates.maxCoeff() : 0.0;
   const double h_accuracy = std::pow(opt.rtol, 1.0 / 8.0);  // [rad of true anomaly]
   const double stiffness = c.max_modal_rate_per_rad * h_accuracy;
   const bool jacobi_conserved = sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() &&
                                 !sc.description().generalized_force;
+  const double vibration =
+      initialVibration(sc, initial, rates, opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol);
   std::ostringstream why;
   why.precision(3);
   if (c.max_modal_rate_per_rad == 0.0) {
@@ -83,20 +97,34 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
         << " per rad of true anomaly x accuracy step rtol^(1/8) = " << h_accuracy << " rad gives "
         << stiffness;
   }
-  if (stiffness > kStiffnessRatio && !jacobi_conserved) {
+  const bool stiff = stiffness > kStiffnessRatio;
+  if (stiff && !jacobi_conserved && vibration <= kFollowedVibration) {
     c.method = Method::Bdf;
     why << " > " << kStiffnessRatio << ": stiff, CVODE BDF (vibration below the modal "
         << "tolerance is not followed)";
-  } else {
-    // Not stiff: Odeint's dopri5 with its dense output. ARKODE's Fehlberg 7(8) with Hermite
-    // output was measured and does not pay: Ch5 Case 1 (360 deg, rtol 1e-10) 45.6k against
-    // dopri5's 82k but rkf78's 37k; the Shuttle reference 14.2k against dopri5's 8.8k.
-    c.method = Method::Dopri5;
-    if (stiffness > kStiffnessRatio)
+  } else if (c.max_modal_rate_per_rad > 0.0 && stiffness > 1.0 &&
+             (vibration > kFollowedVibration || sc.hasPrescribedMotion())) {
+    // The vibration is followed (started, or excited by the maneuvers) and sets the steps,
+    // shorter than the samples: rkf78 (measured: Ch5 Case 1, 37k evaluations against
+    // dopri5's 82k and ARKODE Fehlberg 7(8)'s 45.6k; Figure 6-28 183k).
+    c.method = Method::Rkf78;
+    if (stiff && vibration > kFollowedVibration)
+      why << " > " << kStiffnessRatio << " but the initial vibration is " << vibration
+          << " times the modal tolerance: followed, rkf78";
+    else if (stiff)
       why << " > " << kStiffnessRatio
-          << " but the Jacobi integral is conserved: vibration resolved, dopri5";
+          << " but the Jacobi integral is conserved: vibration followed, rkf78";
+    else
+      why << " in (1, " << kStiffnessRatio << "], vibration excited: followed, rkf78";
+  } else {
+    // Smooth: Odeint's dopri5 with its dense output (the Shuttle reference: 8.8k against
+    // rkf78's 23k and ARKODE Fehlberg 7(8)'s 14.2k; the samples end no steps).
+    c.method = Method::Dopri5;
+    if (stiff)
+      why << " > " << kStiffnessRatio
+          << " but the Jacobi integral is conserved: vibration followed, dopri5";
     else if (c.max_modal_rate_per_rad > 0.0)
-      why << " <= " << kStiffnessRatio << ": not stiff, dopri5";
+      why << ", no vibration to follow: dopri5";
     else
       why << ", dopri5";
   }

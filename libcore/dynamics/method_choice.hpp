@@ -20,10 +20,11 @@ struct MethodChoice {
 /// a bound (method_choice.cpp, measured). Stiff runs get CVODE BDF, which does not resolve
 /// vibration below the modal tolerance, except where the Jacobi integral is conserved
 /// (circular orbit, nothing prescribed, no generalized force): BDF's damping would show
-/// there as a drift of H, so the vibration is resolved by the explicit method. Other runs get
-/// Odeint's dopri5 (dense output), as before.
+/// there as a drift of H, and where the run starts vibrating (modal amplitude above 1e3 modal
+/// tolerances): then the vibration is followed by an explicit method, Odeint's rkf78 where it
+/// sets the steps (runs with maneuvers or initial vibration), else dopri5 (dense output).
 MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& opt,
-                          double theta_begin, double theta_end);
+                          const State& initial, double theta_end);
 
 /// Per coordinate of q: the clamped modal frequency of a modal coordinate over the run (at
 /// the shortest deployed length, the slowest orbital rate) per rad of true anomaly; 0 for

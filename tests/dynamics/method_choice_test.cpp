@@ -91,30 +91,40 @@ TEST(DynamicsSundials, BdfFollowsTheLibrationsOfAStiffSpacecraft) {
       << "stiff " << stiff_run.rhs_evaluations << ", explicit " << explicit_run.rhs_evaluations;
 }
 
-// Auto: BDF for the stiff paddles under a prescribed motion (H not conserved), the explicit
-// method where the Jacobi integral must be conserved, dopri5 for a rigid body; the reason
-// names the numbers.
-TEST(DynamicsSundials, AutoPicksByStiffnessAndConservation) {
+// Auto: BDF for the stiff paddles under a prescribed motion (H not conserved); an explicit
+// method where the Jacobi integral must be conserved or where the run starts vibrating
+// (BDF would damp what is asked for); dopri5 for a rigid body; the reason names the numbers.
+TEST(DynamicsSundials, AutoPicksByStiffnessConservationAndVibration) {
   dynamics::IntegratorOptions opt;
   opt.rtol = 1e-7;
   auto retrieval = sfuShortPaddles();
   for (model::Appendage& a : retrieval.appendages)
     a.length = model::Profile::constantRate(1.0, 0.9, 0, 60);
+  const model::Spacecraft retrieving(retrieval);
   const dynamics::MethodChoice stiff =
-      dynamics::chooseMethod(model::Spacecraft(retrieval), opt, 0.0, 1.0);
+      dynamics::chooseMethod(retrieving, opt, rest(retrieving), 1.0);
   EXPECT_EQ(stiff.method, dynamics::Method::Bdf) << stiff.reason;
   EXPECT_GT(stiff.max_modal_rate_per_rad, 1e4);
   EXPECT_NE(stiff.reason.find("stiff"), std::string::npos);
 
+  model::State vibrating = rest(retrieving);
+  vibrating.q[3] = 0.9e-3;  // u1_x1 [m], 900 modal tolerances
+  EXPECT_EQ(dynamics::chooseMethod(retrieving, opt, vibrating, 1.0).method, dynamics::Method::Bdf);
+  vibrating.q[3] = 2e-3;
+  const dynamics::MethodChoice followed = dynamics::chooseMethod(retrieving, opt, vibrating, 1.0);
+  EXPECT_EQ(followed.method, dynamics::Method::Rkf78) << followed.reason;
+  EXPECT_NE(followed.reason.find("initial vibration"), std::string::npos);
+
+  const model::Spacecraft free_paddles(sfuShortPaddles());
   const dynamics::MethodChoice conserved =
-      dynamics::chooseMethod(model::Spacecraft(sfuShortPaddles()), opt, 0.0, 1.0);
+      dynamics::chooseMethod(free_paddles, opt, rest(free_paddles), 1.0);
   EXPECT_EQ(conserved.method, dynamics::Method::Dopri5) << conserved.reason;
   EXPECT_NE(conserved.reason.find("Jacobi"), std::string::npos);
 
-  const dynamics::MethodChoice rigid =
-      dynamics::chooseMethod(model::Spacecraft(testing::rigidBody(300, 500, 700)), opt, 0, 1);
-  EXPECT_EQ(rigid.method, dynamics::Method::Dopri5);
-  EXPECT_EQ(rigid.max_modal_rate_per_rad, 0.0);
+  const model::Spacecraft rigid(testing::rigidBody(300, 500, 700));
+  const dynamics::MethodChoice r = dynamics::chooseMethod(rigid, opt, rest(rigid), 1.0);
+  EXPECT_EQ(r.method, dynamics::Method::Dopri5);
+  EXPECT_EQ(r.max_modal_rate_per_rad, 0.0);
 }
 
 // The default options (Auto) report what they chose.
