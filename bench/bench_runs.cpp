@@ -3,6 +3,7 @@
 //   cmake -DDSDSA_BENCH=ON ... && build/bench/bench_runs
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 
 #include "io/sim_run.hpp"
@@ -14,8 +15,8 @@ void run(benchmark::State& state, const std::string& file, double theta_end_deg)
   dsdsa::io::RunSettings r = f.run;
   r.theta_end_deg = theta_end_deg;
   r.step_deg = 1.0;
-  r.rtol = state.range(0) == 8 ? 1e-8 : 1e-10;
-  r.atol = 1e-12;
+  r.rtol = std::pow(10.0, -static_cast<double>(state.range(0)));
+  r.atol = state.range(0) == 7 ? 1e-10 : 1e-12;  // Chapter 6's figures: rtol 1e-7, atol 1e-10
   long rhs = 0;
   for (auto _ : state) {
     const auto res = dsdsa::io::simulate(f, r);
@@ -32,11 +33,16 @@ void run(benchmark::State& state, const std::string& file, double theta_end_deg)
 void Case1To30(benchmark::State& s) { run(s, "data/ch5/case1.toml", 30); }
 void Case1To360(benchmark::State& s) { run(s, "data/ch5/case1.toml", 360); }
 void SfuDeploymentA180(benchmark::State& s) { run(s, "data/ch6/sfu/fig6-06a.toml", 180); }
+// The SFU's paddle retrievals to 1 m (method auto: CVODE BDF; rkf78 took 5.1M evaluations).
+void Fig611Retrieval(benchmark::State& s) { run(s, "data/ch6/sfu/fig6-11.toml", 180); }
+void Fig612bRetrieval(benchmark::State& s) { run(s, "data/ch6/sfu/fig6-12b.toml", 180); }
 void ShuttleReference5Orbits(benchmark::State& s) {
   run(s, "data/ch6/shuttle/reference.toml", 1800);
 }
 
 // Arg: -log10(rtol).
+BENCHMARK(Fig611Retrieval)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(Fig612bRetrieval)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(Case1To30)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(Case1To360)->Arg(8)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(SfuDeploymentA180)
