@@ -25,6 +25,9 @@ find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
+# SUNDIALS 6.4 (Debian libsundials-dev): CVODE (BDF) and ARKODE (explicit 8th order).
+find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode arkode nvecserial sunmatrixdense
+             sunlinsoldense)
 
 # Warnings on everywhere, errors in project code.
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
@@ -58,6 +61,10 @@ foreach(t dsdsa_core_objects dsdsa_core dsdsa_core_shared)
     $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/libcore> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
     $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/dsdsa>)
   target_link_libraries(${t} PUBLIC Eigen3::Eigen Boost::headers NLopt::nlopt tomlplusplus::tomlplusplus)
+  # SUNDIALS (CVODE, ARKODE) behind dynamics::integrate; not in the public headers.
+  target_link_libraries(${t} PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared
+                        SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+                        SUNDIALS::sunlinsoldense_shared)
 endforeach()
 # Boost 1.74's uBLAS (Odeint's Rosenbrock stepper) calls std::allocator::construct, removed
 # in C++20: that one translation unit, with a uBLAS-free interface, is C++17.

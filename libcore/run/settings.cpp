@@ -34,6 +34,10 @@ void checkRunSettings(const io::RunSettings& run) {
   require(std::isfinite(run.atol) && run.atol > 0, "--atol", run.atol, "must be > 0");
   require(std::isfinite(run.angle_limit_deg) && run.angle_limit_deg >= 0, "--angle-limit",
           run.angle_limit_deg, "must be >= 0");
+  require(std::isfinite(run.atol_angle) && run.atol_angle >= 0, "run.atol_angle", run.atol_angle,
+          "must be >= 0 (0: atol)");
+  require(std::isfinite(run.atol_modal_m) && run.atol_modal_m > 0, "run.atol_modal_m",
+          run.atol_modal_m, "must be > 0");
   (void)parseMethod(run.method);
 }
 
@@ -53,9 +57,10 @@ struct MethodName {
   dynamics::Method method;
   const char* name;
 };
-constexpr MethodName kMethods[] = {{dynamics::Method::Dopri5, "dopri5"},
-                                   {dynamics::Method::Rkf78, "rkf78"},
-                                   {dynamics::Method::Rosenbrock4, "rosenbrock4"}};
+constexpr MethodName kMethods[] = {
+    {dynamics::Method::Auto, "auto"},   {dynamics::Method::Bdf, "bdf"},
+    {dynamics::Method::Erk8, "erk8"},   {dynamics::Method::Dopri5, "dopri5"},
+    {dynamics::Method::Rkf78, "rkf78"}, {dynamics::Method::Rosenbrock4, "rosenbrock4"}};
 }  // namespace
 
 const std::vector<std::string>& methodNames() {
@@ -88,6 +93,8 @@ dynamics::IntegratorOptions integratorOptions(const io::RunSettings& run) {
   opt.atol = run.atol;
   opt.method = parseMethod(run.method);
   opt.angle_limit_rad = run.angle_limit_deg * model::kDeg;
+  opt.atol_angle_rad = run.atol_angle;
+  opt.atol_modal_m = run.atol_modal_m;
   return opt;
 }
 

@@ -73,6 +73,7 @@ SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io
     r.stopped = res.stopped;
     r.stop_reason = res.stop_reason;
     r.rhs_evaluations = res.rhs_evaluations;
+    r.method_report = res.method_report;
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& ex) {  // e.g. odeint's step-size underflow
@@ -176,6 +177,7 @@ void writeSimTable(std::ostream& out, const std::vector<std::string>& meta, cons
   io::TableWriter w(out, meta, res.columns);
   for (const auto& row : res.rows) w.row(row);
   w.comment("rhs_evaluations: " + std::to_string(res.rhs_evaluations));
+  if (!res.method_report.empty()) w.comment("method_used: " + io::escapeText(res.method_report));
   if (res.stopped) w.comment("stopped: " + io::escapeText(res.stop_reason));
 }
 

@@ -18,6 +18,7 @@ struct SimResult {
   bool stopped = false;
   std::string stop_reason;
   long rhs_evaluations = 0;
+  std::string method_report;  ///< the method used and why (auto's choice), for the metadata
   bool jacobi_conserved = false;  ///< jacobi_rel is filled (circular, nothing prescribed, Q = 0)
 };
 

@@ -1,0 +1,135 @@
+#include "dynamics/method_choice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "dynamics/equations.hpp"
+#include "dynamics/orbit_time.hpp"
+#include "dynamics/system_properties.hpp"
+
+namespace dsdsa::dynamics {
+namespace {
+
+/// omega_max h_accuracy above which a run counts as stiff. The explicit Fehlberg 7(8) is
+/// stable up to |h lambda| ~ 4.5 on the imaginary axis, but modes up to ~20 times that are
+/// cheaper followed than damped: the Shuttle reference (223 per rad, ratio 12.6) takes 8.8k
+/// evaluations with dopri5 against 94k with BDF; the SFU's 1 m paddles (ratio 1.3e4) 5.1M
+/// with rkf78 against 29k with BDF (Figure 6-11).
+constexpr double kStiffnessRatio = 100.0;
+/// Initial modal amplitude, in modal tolerances, above which the vibration is followed: BDF
+/// damps it (Figure 6-28, the Shuttle's beam deploying from 3 m with u1_x1 = 0.2 m: BDF's
+/// first mode ends 0.075 m from rkf78's, yaw 0.009 deg).
+constexpr double kFollowedVibration = 1e3;
+
+}  // namespace
+
+Eigen::VectorXd modalRatesPerRad(const model::Spacecraft& sc, double theta_begin,
+                                 double theta_end) {
+  const double e = sc.orbit().eccentricity;
+  const double t_end = runTime_s(sc, theta_end);
+  // Slowest orbital rate over the run: at apoapsis if the run reaches it.
+  double nu_min = std::min(orbitalRateRatio(e, theta_begin), orbitalRateRatio(e, theta_end));
+  if (theta_end - theta_begin >= 2.0 * M_PI || std::cos(theta_begin) * std::cos(theta_end) <= 0)
+    nu_min = orbitalRateRatio(e, M_PI);
+  Eigen::VectorXd rates = Eigen::VectorXd::Zero(sc.dof());
+  for (size_t i = 0; i < sc.appendages().size(); ++i) {
+    const model::Appendage& a = sc.appendages()[i];
+    const model::AppendageCoordinates& c = sc.layout().appendages[i];
+    const double l = std::max(a.length.minValue(t_end), 1e-3 * a.length_m);
+    const Eigen::VectorXd w = clampedModalFrequencies(sc, i, l);  // [rad/s]
+    for (int m = 0; m < c.modal_count && m < w.size(); ++m)
+      rates[c.modal_offset + m] = w[m] / (sc.meanMotion() * nu_min);
+  }
+  return rates;
+}
+
+std::string methodName(Method m) {
+  switch (m) {
+    case Method::Auto:
+      return "auto";
+    case Method::Dopri5:
+      return "dopri5";
+    case Method::Rkf78:
+      return "rkf78";
+    case Method::Rosenbrock4:
+      return "rosenbrock4";
+    case Method::Bdf:
+      return "bdf";
+    case Method::Erk8:
+      return "erk8";
+  }
+  return "?";
+}
+
+namespace {
+
+/// The largest initial modal amplitude relative to the modal tolerance: |u_j| and
+/// |u_j'| / omega_j (the amplitude of a vibration with that rate).
+double initialVibration(const model::Spacecraft& sc, const State& s0, const Eigen::VectorXd& rates,
+                        double atol_modal) {
+  double a = 0.0;
+  for (int i = 0; i < sc.dof(); ++i)
+    if (!sc.layout().isAngle(i))
+      a = std::max({a, std::abs(s0.q[i]), std::abs(s0.qd[i]) / std::max(1.0, rates[i])});
+  return a / atol_modal;
+}
+
+}  // namespace
+
+MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& opt,
+                          const State& initial, double theta_end) {
+  MethodChoice c;
+  const Eigen::VectorXd rates = modalRatesPerRad(sc, initial.theta, theta_end);
+  c.max_modal_rate_per_rad = rates.size() > 0 ? rates.maxCoeff() : 0.0;
+  const double h_accuracy = std::pow(opt.rtol, 1.0 / 8.0);  // [rad of true anomaly]
+  const double stiffness = c.max_modal_rate_per_rad * h_accuracy;
+  const bool jacobi_conserved = sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() &&
+                                !sc.description().generalized_force;
+  const double vibration =
+      initialVibration(sc, initial, rates, opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol);
+  std::ostringstream why;
+  why.precision(3);
+  if (c.max_modal_rate_per_rad == 0.0) {
+    why << "rigid: no modes";
+  } else {
+    why << "largest clamped modal frequency " << c.max_modal_rate_per_rad
+        << " per rad of true anomaly x accuracy step rtol^(1/8) = " << h_accuracy << " rad gives "
+        << stiffness;
+  }
+  const bool stiff = stiffness > kStiffnessRatio;
+  if (stiff && !jacobi_conserved && vibration <= kFollowedVibration) {
+    c.method = Method::Bdf;
+    why << " > " << kStiffnessRatio << ": stiff, CVODE BDF (vibration below the modal "
+        << "tolerance is not followed)";
+  } else if (c.max_modal_rate_per_rad > 0.0 && stiffness > 1.0 &&
+             (vibration > kFollowedVibration || sc.hasPrescribedMotion())) {
+    // The vibration is followed (started, or excited by the maneuvers) and sets the steps,
+    // shorter than the samples: rkf78 (measured: Ch5 Case 1, 37k evaluations against
+    // dopri5's 82k and ARKODE Fehlberg 7(8)'s 45.6k; Figure 6-28 183k).
+    c.method = Method::Rkf78;
+    if (stiff && vibration > kFollowedVibration)
+      why << " > " << kStiffnessRatio << " but the initial vibration is " << vibration
+          << " times the modal tolerance: followed, rkf78";
+    else if (stiff)
+      why << " > " << kStiffnessRatio
+          << " but the Jacobi integral is conserved: vibration followed, rkf78";
+    else
+      why << " in (1, " << kStiffnessRatio << "], vibration excited: followed, rkf78";
+  } else {
+    // Smooth: Odeint's dopri5 with its dense output (the Shuttle reference: 8.8k against
+    // rkf78's 23k and ARKODE Fehlberg 7(8)'s 14.2k; the samples end no steps).
+    c.method = Method::Dopri5;
+    if (stiff)
+      why << " > " << kStiffnessRatio
+          << " but the Jacobi integral is conserved: vibration followed, dopri5";
+    else if (c.max_modal_rate_per_rad > 0.0)
+      why << ", no vibration to follow: dopri5";
+    else
+      why << ", dopri5";
+  }
+  c.reason = "auto -> " + methodName(c.method) + " (" + why.str() + ")";
+  return c;
+}
+
+}  // namespace dsdsa::dynamics
