@@ -272,45 +272,119 @@ Eigen::Matrix3d randomRotation(std::mt19937_64& rng) {
 
 }  // namespace
 
-std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen,
-                                        const SearchOptions& opt) {
+namespace {
+
+struct Start {
+  Eigen::Matrix3d chart;
+  Eigen::VectorXd q;
+};
+
+/// The free angles' values at the description's initial (nominal) values.
+void setNominalFreeAngles(const model::SpacecraftDescription& d, const model::Spacecraft& sc,
+                          Eigen::VectorXd& q) {
+  for (size_t i = 0; i < d.appendages.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (d.appendages[i].slew[k].mode == model::AxisMode::Free)
+        q[sc.layout().appendages[i].slew_index[k]] = d.appendages[i].slew[k].profile.value0;
+}
+
+/// The symmetric candidates: 24 signed axis permutations x free angles at multiples of
+/// 90 deg (or of 180 deg, or nominal; kMaxFreeAngleCombinations), modal coordinates zero.
+std::vector<Start> symmetricCandidates(const Solver& solver,
+                                       const model::SpacecraftDescription& d) {
+  const int n = solver.probe().dof();
+  const std::vector<int>& fr = solver.freeAngles();
+  const int k = static_cast<int>(fr.size());
+  int levels = 1;
+  if (k == 0 || std::pow(4.0, k) <= kMaxFreeAngleCombinations)
+    levels = 4;
+  else if (std::pow(2.0, k) <= kMaxFreeAngleCombinations)
+    levels = 2;
+  const int combos = levels == 1 ? 1 : static_cast<int>(std::lround(std::pow(levels, k)));
+  std::vector<Start> out;
+  for (const Eigen::Matrix3d& P : properSignedPermutations())
+    for (int c = 0; c < combos; ++c) {
+      Start s{d.body.reference_orientation * P, Eigen::VectorXd::Zero(n)};
+      if (levels == 1) {
+        setNominalFreeAngles(d, solver.probe(), s.q);
+      } else {
+        int code = c;
+        for (int j = 0; j < k; ++j, code /= levels)
+          s.q[fr[j]] = wrapAngle((code % levels) * 2.0 * M_PI / levels);
+      }
+      out.push_back(s);
+    }
+  return out;
+}
+
+/// Solves from a start and merges the point into `found`; true if it is new.
+bool accumulate(const Solver& solver, const Start& st, bool candidate,
+                std::vector<Equilibrium>& found) {
+  const Local l = solver.solve(st.chart, st.q);
+  if (!solver.stationary(l)) return false;
+  const Local f = solver.finalize(l);
+  if (!solver.stationary(f)) return false;
+  auto it = std::find_if(found.begin(), found.end(),
+                         [&](const Equilibrium& e) { return solver.same(e, f); });
+  if (it != found.end()) {
+    ++it->hits;
+    it->candidate_hits += candidate;
+    return false;
+  }
+  found.push_back(solver.classify(f));
+  found.back().candidate_hits = candidate;
+  return true;
+}
+
+}  // namespace
+
+EquilibriumSearch searchEquilibria(const model::SpacecraftDescription& frozen,
+                                   const SearchOptions& opt) {
   if (opt.starts < 1)
     throw InputError("starts must be at least 1, got " + std::to_string(opt.starts));
+  if (opt.rounds_until_stable < 1 || opt.max_rounds < opt.rounds_until_stable)
+    throw InputError("need 1 <= rounds_until_stable <= max_rounds, got " +
+                     std::to_string(opt.rounds_until_stable) + " and " +
+                     std::to_string(opt.max_rounds));
   const Solver solver(frozen, opt);
   const int n = solver.probe().dof();
+  EquilibriumSearch out;
+  std::vector<Equilibrium>& found = out.equilibria;
+  if (opt.symmetric_candidates) {
+    const std::vector<Start> cand = symmetricCandidates(solver, frozen);
+    out.candidate_starts = static_cast<int>(cand.size());
+    for (const Start& st : cand) accumulate(solver, st, true, found);
+  }
   std::mt19937_64 rng(opt.seed);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  std::vector<Equilibrium> found;
-  for (int s = 0; s < opt.starts; ++s) {
-    const Eigen::Matrix3d chart = randomRotation(rng);
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
-    for (int k : solver.freeAngles()) {
-      const double a = angle(rng);  // drawn always, so the orientations do not depend on the flag
-      q[k] = opt.random_free_angles ? a : 0.0;
+  int quiet = 0;
+  while (out.rounds < opt.max_rounds && quiet < opt.rounds_until_stable) {
+    bool news = false;
+    for (int s = 0; s < opt.starts; ++s) {
+      Start st{randomRotation(rng), Eigen::VectorXd::Zero(n)};
+      for (int k : solver.freeAngles()) {
+        const double a = angle(rng);  // drawn always: the orientations do not depend on the flag
+        st.q[k] = opt.random_free_angles ? a : 0.0;
+      }
+      if (!opt.random_free_angles) setNominalFreeAngles(frozen, solver.probe(), st.q);
+      news |= accumulate(solver, st, false, found);
     }
-    if (!opt.random_free_angles) {
-      // nominal: the description's initial values of the free axes
-      for (size_t i = 0; i < frozen.appendages.size(); ++i)
-        for (int k = 0; k < 3; ++k)
-          if (frozen.appendages[i].slew[k].mode == model::AxisMode::Free)
-            q[solver.probe().layout().appendages[i].slew_index[k]] =
-                frozen.appendages[i].slew[k].profile.value0;
-    }
-    const Local l = solver.solve(chart, q);
-    if (!solver.stationary(l)) continue;
-    const Local f = solver.finalize(l);
-    if (!solver.stationary(f)) continue;
-    auto it = std::find_if(found.begin(), found.end(),
-                           [&](const Equilibrium& e) { return solver.same(e, f); });
-    if (it != found.end()) {
-      ++it->hits;
-      continue;
-    }
-    found.push_back(solver.classify(f));
+    ++out.rounds;
+    out.random_starts += opt.starts;
+    quiet = news ? 0 : quiet + 1;
   }
+  out.stable = quiet >= opt.rounds_until_stable;
   std::sort(found.begin(), found.end(),
             [](const Equilibrium& a, const Equilibrium& b) { return a.potential < b.potential; });
-  return found;
+  for (size_t i = 0; i < found.size(); ++i)
+    if (found[i].hits == 1 && found[i].candidate_hits == 0)
+      out.reached_once.push_back(static_cast<int>(i));
+  return out;
+}
+
+std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen,
+                                        const SearchOptions& opt) {
+  return searchEquilibria(frozen, opt).equilibria;
 }
 
 std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription& frozen,

@@ -22,9 +22,19 @@
 
 namespace dsdsa::analysis {
 
+// Completeness. The search first starts from every symmetric candidate (each of the 24
+// proper signed permutations of the body axes onto the orbital axes, times the free
+// appendage angles at multiples of 90 deg), then adds rounds of `starts` random starts
+// until `rounds_until_stable` consecutive rounds find nothing new, at most `max_rounds`.
 struct SearchOptions {
-  int starts = 200;        ///< random starts
+  int starts = 200;        ///< random starts per round
   std::uint64_t seed = 1;  ///< of the start generator (std::mt19937_64)
+  /// Start from the symmetric candidates first (cheap: Newton converges at once there).
+  bool symmetric_candidates = true;
+  /// Stop after this many consecutive random rounds that found no new equilibrium.
+  int rounds_until_stable = 1;
+  /// Cap on the random rounds (the search then reports stable = false).
+  int max_rounds = 20;
   /// true: free appendage rotations start uniform in [-pi, pi); false: at their nominal
   /// (description) values. Modal coordinates always start at zero: the strain energy makes
   /// V_e convex in them near the undeformed shape, so one static deflection per orientation.
@@ -41,7 +51,8 @@ struct Equilibrium {
   double potential = 0.0;                               ///< V_e / n^2 [kg m^2]
   double gradient_norm = 0.0;                           ///< |dV_e/dq| after refinement
   int hits = 1;                                         ///< starts that converged here
-  StabilityReport stability;                            ///< in the chart above
+  int candidate_hits = 0;     ///< of those, symmetric candidates (the rest random starts)
+  StabilityReport stability;  ///< in the chart above
 };
 
 /// |dV_e/dq| below this times the inertia scale (trace of the system inertia) accepts a
@@ -52,15 +63,37 @@ inline constexpr double kStationaryRelative = 1e-8;
 /// this (Frobenius), their free angles modulo 2 pi and modal coordinates (m) too.
 inline constexpr double kSamePoint = 1e-6;
 
-/// All the stationary points found from `opt.starts` starts, sorted by V_e, each classified.
-/// `frozen` must describe a circular orbit with nothing prescribed (frozenDescription).
+/// Free angles take the four multiples of 90 deg in the symmetric candidates while
+/// 4^(free angles) is at most this, else {0, 180 deg} while 2^k is, else their nominal values.
+inline constexpr int kMaxFreeAngleCombinations = 64;
+
+/// A search and how it went.
+struct EquilibriumSearch {
+  std::vector<Equilibrium> equilibria;  ///< sorted by V_e, each classified
+  int candidate_starts = 0;             ///< symmetric candidates tried
+  int random_starts = 0;                ///< random starts tried (rounds x opt.starts)
+  int rounds = 0;                       ///< random rounds run
+  /// true when the last `rounds_until_stable` rounds found nothing new (false: max_rounds hit)
+  bool stable = false;
+  /// Indices into `equilibria` of those reached by one random start only and by no
+  /// symmetric candidate: found by luck, so others like them may have been missed.
+  std::vector<int> reached_once;
+};
+
+/// The search described above. `frozen` must describe a circular orbit with nothing
+/// prescribed (frozenDescription).
+EquilibriumSearch searchEquilibria(const model::SpacecraftDescription& frozen,
+                                   const SearchOptions& opt = {});
+
+/// searchEquilibria(...).equilibria: all the stationary points found, sorted by V_e.
 std::vector<Equilibrium> findEquilibria(const model::SpacecraftDescription& frozen,
                                         const SearchOptions& opt = {});
 
 /// The stationary point reached from q0 (coordinates in the description's own chart):
-/// the nominal equilibrium of a file's initial state. Newton steps first (they converge
-/// to the nearby stationary point), the NLopt + Newton solve if they fail. Empty when
-/// neither reaches a stationary point.
+/// the nominal equilibrium of a file's initial state (`--nominal`), fully classified
+/// (potential, stability), with no random search (hits = 1, candidate_hits = 0). Newton steps first
+/// (they converge to the nearby stationary point), the NLopt + Newton solve if they fail. Empty
+/// when neither reaches a stationary point.
 std::optional<Equilibrium> refineEquilibrium(const model::SpacecraftDescription& frozen,
                                              const Eigen::VectorXd& q0,
                                              const SearchOptions& opt = {});

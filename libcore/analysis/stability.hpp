@@ -43,7 +43,11 @@ struct StabilityReport {
   double max_real_part = 0.0;           ///< largest Re s (growth per rad of true anomaly)
   std::vector<double> frequencies_cpo;  ///< natural frequencies [cycles per orbit], ascending
   /// For each negative eigenvalue of K, the dominant coordinates of its eigenvector
-  /// (components >= half the largest), joined by '+'.
+  /// (components >= half the largest), joined by '+'. A K verdict only: the gyroscopic
+  /// (linear) verdict may still be stable with entries here (DeBra-Delp region).
+  std::vector<std::string> k_negative_coordinates;
+  /// Deprecated: the same list as k_negative_coordinates (the old name, kept so callers
+  /// compile until they use the new one).
   std::vector<std::string> unstable_coordinates;
 };
 

@@ -119,7 +119,7 @@ TEST(AnalysisTestConfig1, RandomParametersAgreeWithHandDerivedConditions) {
       stable_count[k] += stable;
       if (k % 2 == 1) {  // (b), (d), (f): a plate coordinate is among the unstable ones
         bool plate = false;
-        for (const std::string& s : r.unstable_coordinates)
+        for (const std::string& s : r.k_negative_coordinates)
           plate |= s.find("alpha") != std::string::npos;
         EXPECT_TRUE(plate) << kSix[k];
       }
@@ -180,7 +180,7 @@ TEST(AnalysisDeBraDelp, GyroscopicallyStableWithIndefiniteK) {
   EXPECT_LT(e->q.norm(), 1e-12);
   EXPECT_EQ(e->stability.k_verdict, analysis::KVerdict::Indefinite);
   EXPECT_EQ(e->stability.linear_verdict, analysis::LinearVerdict::Stable);
-  ASSERT_EQ(e->stability.unstable_coordinates.size(), 2u);  // yaw and roll stiffness negative
+  ASSERT_EQ(e->stability.k_negative_coordinates.size(), 2u);  // yaw and roll stiffness negative
 
   // Nonlinear check: 0.5 deg in each angle stays within 10 deg for 10 orbits.
   auto maxAngle = [](const model::SpacecraftDescription& desc, double orbits) {
