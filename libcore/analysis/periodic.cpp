@@ -166,65 +166,81 @@ model::SpacecraftDescription circularDescription(const model::SpacecraftDescript
   return c;
 }
 
-PeriodicSolution continuePeriodicSolution(const model::SpacecraftDescription& d,
-                                          const Equilibrium& origin, const PeriodicOptions& opt) {
+std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftDescription& d,
+                                                        const Equilibrium& origin,
+                                                        const std::vector<double>& eccentricities,
+                                                        const PeriodicOptions& opt) {
   requireEquilibriumProblem(model::Spacecraft(circularDescription(d)));  // nothing prescribed
-  const double e_target = d.orbit.eccentricity;
-  if (!(e_target >= 0.0 && e_target < 1.0))
-    throw InputError("periodic: eccentricity must be in [0, 1)");
+  for (size_t i = 0; i < eccentricities.size(); ++i)
+    if (!(eccentricities[i] >= 0.0 && eccentricities[i] < 1.0) ||
+        (i > 0 && eccentricities[i] < eccentricities[i - 1]))
+      throw InputError("periodic: eccentricities must be ascending in [0, 1)");
+  if (opt.segments < 1) throw InputError("periodic: segments must be at least 1");
   PeriodicSolution p;
   p.origin = origin;
   p.chart = origin.chart;
   p.theta0 = d.orbit.initial_true_anomaly_rad;
   const int n = static_cast<int>(origin.q.size());
-  if (opt.segments < 1) throw InputError("periodic: segments must be at least 1");
   Eigen::VectorXd x_eq = Eigen::VectorXd::Zero(2 * n);
   x_eq.head(n) = origin.q;
   // The arcs' initial states X_k at theta0 + 2 pi k / N, now and at the previous e.
   std::vector<Eigen::VectorXd> X(static_cast<size_t>(opt.segments), x_eq), X_prev = X;
-  double e = 0.0, e_prev = 0.0, step = std::min(opt.e_step, e_target);
+  double e = 0.0, e_prev = 0.0, step = opt.e_step;
   int halvings = 0;
-  Eigen::MatrixXd monodromy, last;
+  Eigen::MatrixXd monodromy;
   auto solveAt = [&](double ecc, std::vector<Eigen::VectorXd>& Xs) {
     model::SpacecraftDescription de = withChart(d, origin.chart);
     de.orbit.eccentricity = ecc;
     return shoot(model::Spacecraft(de), Xs, p.theta0, opt, monodromy);
   };
+  auto record = [&](bool converged) {
+    p.eccentricity = e;
+    p.converged = converged;
+    p.q0 = X[0].head(n);
+    p.qd0 = X[0].tail(n);
+    p.floquet = floquetReport(monodromy, opt.multiplier_tol);
+    return p;
+  };
+  std::vector<PeriodicSolution> out;
   // e = 0 first: the equilibrium is the periodic solution (polished, and its monodromy).
   p.closure = solveAt(0.0, X);
-  if (!(p.closure < opt.closure_tol)) return p;
-  last = monodromy;
-  while (e < e_target) {
-    const double e_next = std::min(e_target, e + step);
-    // Secant predictor along the branch (X linear in e between the last two solutions).
-    std::vector<Eigen::VectorXd> Xs = X;
-    if (e > e_prev)
-      for (size_t k = 0; k < X.size(); ++k)
-        Xs[k] = X[k] + (X[k] - X_prev[k]) * ((e_next - e) / (e - e_prev));
-    const double c = solveAt(e_next, Xs);
-    if (c < opt.closure_tol) {
-      X_prev = X;
-      e_prev = e;
-      X = Xs;
-      e = e_next;
-      p.closure = c;
-      last = monodromy;
-      ++p.continuation_steps;
-      halvings = std::max(0, halvings - 1);
-      step = std::min(opt.e_step, 1.5 * step);
-    } else if (++halvings > opt.max_step_halvings) {
-      break;
-    } else {
+  bool alive = p.closure < opt.closure_tol;
+  for (double target : eccentricities) {
+    while (alive && e < target) {
+      const double e_next = std::min(target, e + step);
+      // Secant predictor along the branch (X linear in e between the last two solutions).
+      std::vector<Eigen::VectorXd> Xs = X;
+      if (e > e_prev)
+        for (size_t k = 0; k < X.size(); ++k)
+          Xs[k] = X[k] + (X[k] - X_prev[k]) * ((e_next - e) / (e - e_prev));
+      const Eigen::MatrixXd kept = monodromy;
+      const double c = solveAt(e_next, Xs);
+      if (c < opt.closure_tol) {
+        X_prev = X;
+        e_prev = e;
+        X = Xs;
+        e = e_next;
+        p.closure = c;
+        ++p.continuation_steps;
+        halvings = std::max(0, halvings - 1);
+        step = std::min(opt.e_step, 1.5 * step);
+        continue;
+      }
+      monodromy = kept;  // of the last solution
+      if (++halvings > opt.max_step_halvings) alive = false;
       step *= 0.5;
     }
+    if (alive || monodromy.size() > 0)
+      out.push_back(record(alive));
+    else
+      out.push_back(p);  // not even e = 0 converged
   }
-  const Eigen::VectorXd x = X[0];
-  p.eccentricity = e;
-  p.converged = e >= e_target;
-  p.q0 = x.head(n);
-  p.qd0 = x.tail(n);
-  p.floquet = floquetReport(last, opt.multiplier_tol);
-  return p;
+  return out;
+}
+
+PeriodicSolution continuePeriodicSolution(const model::SpacecraftDescription& d,
+                                          const Equilibrium& origin, const PeriodicOptions& opt) {
+  return continuePeriodicSolutions(d, origin, {d.orbit.eccentricity}, opt).front();
 }
 
 std::vector<PeriodicSolution> findPeriodicSolutions(const model::SpacecraftDescription& d,

@@ -101,6 +101,14 @@ PeriodicSolution continuePeriodicSolution(const model::SpacecraftDescription& d,
                                           const Equilibrium& origin,
                                           const PeriodicOptions& opt = {});
 
+/// The same along one continuation, recorded at each of the ascending `eccentricities`
+/// (d.orbit.eccentricity is ignored): the rows of a chart in e. Past a failure every
+/// later entry has converged = false and holds the last e reached.
+std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftDescription& d,
+                                                        const Equilibrium& origin,
+                                                        const std::vector<double>& eccentricities,
+                                                        const PeriodicOptions& opt = {});
+
 /// `d` with a circular orbit (e = 0), for the equilibria the continuation starts from.
 model::SpacecraftDescription circularDescription(const model::SpacecraftDescription& d);
 
