@@ -213,9 +213,15 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
       if (e > e_prev)
         for (size_t k = 0; k < X.size(); ++k)
           Xs[k] = X[k] + (X[k] - X_prev[k]) * ((e_next - e) / (e - e_prev));
+      const std::vector<Eigen::VectorXd> predicted = Xs;
       const Eigen::MatrixXd kept = monodromy;
       const double c = solveAt(e_next, Xs);
-      if (c < opt.closure_tol) {
+      // A correction far beyond the predictor's error (O(step^2)) means Newton left for
+      // another branch (near a resonance several periodic solutions coexist): refused.
+      double correction = 0.0;
+      for (size_t k = 0; k < Xs.size(); ++k)
+        correction = std::max(correction, (Xs[k] - predicted[k]).cwiseAbs().maxCoeff());
+      if (c < opt.closure_tol && correction <= opt.max_correction) {
         X_prev = X;
         e_prev = e;
         X = Xs;

@@ -33,7 +33,10 @@
 namespace dsdsa::analysis {
 
 struct PeriodicOptions {
-  double e_step = 0.02;         ///< largest continuation step in e (halved on failure)
+  double e_step = 0.01;  ///< largest continuation step in e (halved on failure)
+  /// A step is refused (and halved) when Newton moves the predicted states by more than
+  /// this (max norm) [rad, m, per rad]: it then jumped to another branch.
+  double max_correction = 0.1;
   int max_step_halvings = 6;    ///< a step is halved at most this many times
   int newton_iterations = 15;   ///< per continuation step
   double closure_tol = 1e-11;   ///< accept when max |x(2 pi) - x(0)| is below this

@@ -64,7 +64,7 @@ TEST(AnalysisPeriodicChart, NonPhysicalKeyValuesAreInvalid) {
 TEST(AnalysisPeriodic, TestConfig1WithFreePlatesInAnEllipticOrbit) {
   // Orientation (a) with both plates free (data/ch4/orientation-a-stable's parameters).
   model::SpacecraftDescription d = testing::testConfig1();
-  d.orbit.eccentricity = 0.02;  // one continuation step: ~2 s of CPU per Newton iteration
+  d.orbit.eccentricity = 0.01;  // small: each Newton iteration costs ~1 s of CPU here
   const std::optional<analysis::Equilibrium> eq =
       analysis::refineEquilibrium(analysis::circularDescription(d), Eigen::VectorXd::Zero(5));
   ASSERT_TRUE(eq.has_value());
@@ -89,7 +89,14 @@ TEST(AnalysisPeriodic, TestConfig1WithFreePlatesInAnEllipticOrbit) {
   // Planar: yaw and roll stay zero by the symmetry of orientation (a) (the plates turn
   // about x0, in the orbit plane's normal plane only through roll, which is not excited).
   EXPECT_LT(p.q0.head(2).cwiseAbs().maxCoeff(), 1e-10);
-  EXPECT_GT(std::abs(p.qd0[2]), 1e-3);  // the eccentricity forcing drives pitch
+  // The eccentricity forcing drives pitch: at perigee pitch = 0 with rate near the linear
+  // forced response 2 e / (3 K - 1), K = (J2* - J1*) / J3* of the system moments (plates
+  // included; chapter4_test's J*): 3 K - 1 = 0.15, pitch near resonance, so only 20%.
+  const double Ip = 20 * 0.25 / 3, Iw = 20 * 9 / 12.0, D = 1 + 1.5;
+  const double J1 = 500 + 2 * Ip, J2 = 600 + 2 * (Iw + 20 * D * D),
+               J3 = 700 + 2 * (Iw + Ip + 20 * D * D), K = (J2 - J1) / J3;
+  EXPECT_LT(std::abs(p.q0[2]), 1e-10);
+  EXPECT_NEAR(p.qd0[2], 2 * 0.01 / (3 * K - 1), 0.2 * 2 * 0.01 / (3 * K - 1));
 }
 
 }  // namespace
