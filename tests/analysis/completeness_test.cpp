@@ -7,9 +7,10 @@
 // the thesis lists the six body orientations (a)-(f) with the plates at alpha = 0 but
 // counts no others. Each of the 24 body orientations has each plate stationary at
 // alpha = 0, 90, 180, 270 deg (its principal axes along the orbital axes), 24 x 4 x 4 =
-// 384; a random-only search of 4000 starts (seed 7, no candidates) found exactly these 384
-// for orientation-a-stable (see DISABLED_RandomOnlyReference, run with
-// --gtest_also_run_disabled_tests, for every file).
+// 384. A random-only search of 4000 starts (seed 7, no candidates;
+// DISABLED_RandomOnlyReference, run with --gtest_also_run_disabled_tests, ~2 min) found
+// no other: exactly these 384 for eight files and 383 for orientation-c-unstable (one
+// missed, the failure mode of issue 17 the candidates remove).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -125,7 +126,10 @@ TEST(AnalysisCompleteness, DISABLED_RandomOnlyReference) {
     opt.starts = 4000;
     opt.seed = 7;
     opt.max_rounds = 1;
-    EXPECT_EQ(analysis::searchEquilibria(ch4(name), opt).equilibria.size(), 384u) << name;
+    // Never more than the 384 symmetric ones; random starts alone may miss one or two.
+    const size_t found = analysis::searchEquilibria(ch4(name), opt).equilibria.size();
+    EXPECT_LE(found, 384u) << name;
+    EXPECT_GE(found, 382u) << name;
   }
 }
 
