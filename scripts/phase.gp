@@ -1,7 +1,8 @@
 # Tip-deflection phase plot of one appendage: the tip deflection along x_i against that along
 # y_i (thesis Figures 6-28(c), 6-30(b), 6-33). For a first mode the tip deflection is 2 u.
 #   gnuplot -e "in='run.tsv'; out='fig6-28c.png'; title='...'; xcol='u1_x1_m'; ycol='u1_y1_m'" scripts/phase.gp
-# Optional: scale=2 (tip deflection = scale * modal coordinate), note='...'.
+# Optional: scale=2 (tip deflection = scale * modal coordinate; 200 for cm), note='...',
+#           xlabel, ylabel (the axes' labels).
 if (!exists("in") || !exists("out")) { print "phase.gp: set in='TABLE' and out='PNG'"; exit status 2 }
 if (!exists("xcol")) xcol = "u1_x1_m"
 if (!exists("ycol")) ycol = "u1_y1_m"
@@ -12,8 +13,8 @@ set terminal pngcairo noenhanced size 900, 800 font "Sans,11"
 set output out
 set datafile separator "\t"
 set title (note eq "" ? title : title . "\n" . note)
-set xlabel sprintf("tip deflection %g x %s [m]", scale, xcol)
-set ylabel sprintf("tip deflection %g x %s [m]", scale, ycol)
+set xlabel (exists("xlabel") ? xlabel : sprintf("tip deflection %g x %s [m]", scale, xcol))
+set ylabel (exists("ylabel") ? ylabel : sprintf("tip deflection %g x %s [m]", scale, ycol))
 set grid
 
 set key outside bottom center horizontal

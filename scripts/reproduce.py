@@ -126,8 +126,42 @@ def read_statements():
     return st
 
 
+CAPTION_START = re.compile(r"^\s*-?\s*Figure (\d)[- ](\d+)\s+(\S.*)$")
+# prose that names a figure at the start of a line ("Figure 6-21 (a) shows ...") is not a caption
+PROSE = re.compile(r"^(\(\w\)\s*)?(through|to|and|shows|studies|corresponds|considers|pertain|presents|investigates)\b")
+
+
+def caption_block(lines, i, first):
+    """A caption's text from line i on: up to 6 lines, to an empty line or the next caption, or
+    where a finished sentence is followed by prose of the page ("case. On the other hand", a
+    short heading such as "Orientation B") or by the next panel's caption without its "Figure"."""
+    block = [first.strip()]
+    j = i + 1
+    while j < len(lines) and j < i + 6 and lines[j].strip() and not CAPTION_START.match(lines[j]):
+        nxt = lines[j].strip()
+        if block[-1].endswith(".") and (nxt[0].islower() or len(nxt.split()) < 4 or nxt.startswith(block[0][:30])):
+            break
+        block.append(nxt)
+        j += 1
+    text = re.sub(r"- (\w)", r"\1", " ".join(block))
+    return text, j
+
+
+def clean_caption(text):
+    """The OCR's degree signs (30", 60', +30•‹), spaced panel letters ("( a )") and fractions
+    ("112 orbit" for 1/2 orbit, "1112" for 1/12) as the thesis prints them."""
+    text = text.replace("•‹", "°")
+    text = re.sub(r"(\d)[\"']", r"\1°", text)
+    text = re.sub(r"\(\s*([a-c])\s*\)", r"(\1)", text)
+    text = re.sub(r"\b1112 orbit", "1/12 orbit", text)
+    text = re.sub(r"\b112 orbit", "1/2 orbit", text)
+    return re.sub(r"\s+", " ", text).strip()
+
+
 def thesis_captions():
-    """Caption blocks of the thesis OCR: {'6-19': [text, ...]}."""
+    """Caption blocks of the thesis OCR: {'6-19': [text, ...]}, the OCR's text (clean_caption()
+    tidies it for a title). A panel's caption that the OCR printed without its "Figure 6-29"
+    (line 3961) is found by the opening words of the figure's other captions."""
     caps = {}
     try:
         lines = open(THESIS, encoding="utf-8", errors="replace").read().splitlines()
@@ -135,19 +169,21 @@ def thesis_captions():
         return caps
     i = 0
     while i < len(lines):
-        m = re.match(r"^\s*Figure (\d+-\d+)\s+(\S.*)$", lines[i])
-        if m and not re.match(r"^(through|to|and|shows|studies|corresponds|considers)\b", m.group(2)):
-            block = [m.group(2).strip()]
-            j = i + 1
-            while j < len(lines) and j < i + 6 and lines[j].strip() and not re.match(r"^\s*Figure \d+-\d+", lines[j]):
-                block.append(lines[j].strip())
-                j += 1
-            text = " ".join(block)
-            text = re.sub(r"- (\w)", r"\1", text)
-            caps.setdefault(m.group(1), []).append(text)
-            i = j
+        m = CAPTION_START.match(lines[i])
+        if m and not PROSE.match(m.group(3)):
+            text, i = caption_block(lines, i, m.group(3))
+            caps.setdefault("%s-%s" % (m.group(1), m.group(2)), []).append(text)
         else:
             i += 1
+    for fig, blocks in caps.items():
+        lead = blocks[0].split(":")[0] + ":"
+        if len(lead) < 30:
+            continue
+        for k, line in enumerate(lines):
+            if line.strip().startswith(lead) and not CAPTION_START.match(line):
+                text, _ = caption_block(lines, k, line)
+                if text not in blocks:
+                    blocks.append(text)
     return caps
 
 
@@ -171,9 +207,9 @@ def caption_for(caps, fig, letter, fallback):
     if letter:
         for b in blocks:
             if re.search(r"\(\s*%s\s*\)" % letter, b):
-                return "Figure %s %s" % (fig, b)
+                return "Figure %s %s" % (fig, clean_caption(b))
     if blocks:
-        return "Figure %s %s" % (fig, blocks[0])
+        return "Figure %s %s" % (fig, clean_caption(blocks[0]))
     return fallback
 
 
@@ -311,7 +347,7 @@ def gnuplot(script, variables, log_to):
             lines = textwrap.wrap(str(v), 110) or [""]
             esc = [x.replace("\\", "\\\\").replace('"', '\\"') for x in lines]
             return '%s="%s"' % (k, "\\n".join(esc))
-        if k in ("scale",):
+        if k in ("scale",) or isinstance(v, (int, float)):
             return "%s=%s" % (k, float(v))
         return "%s='%s'" % (k, str(v).replace("'", "''"))
     variables = dict(variables)
@@ -328,6 +364,99 @@ def gnuplot(script, variables, log_to):
 
 def fig_png(ctx, f, suffix=""):
     return os.path.join(ctx.figures, "ch" + f["chapter"], f["id"] + suffix + ".png")
+
+
+# ---------------------------------------------------------------- presentation (issue 15 section 3)
+# What a reader of the thesis sees: its captions as titles (caption()), its symbols and units on
+# the axes, x over the run's span, time in orbits where the thesis counts orbits (Chapter 4's
+# "true anomaly (number of orbits)", lines 1955-2135; Figure 6-3's, line 2942; the Shuttle's
+# "in five orbits", "1/2 orbit", lines 3888-4099), the true anomaly in degrees elsewhere
+# (Chapter 5, lines 2599-2782; the SFU, lines 3365-3415; the array's "4 deg of true anomaly").
+ANGLE_LABELS = {"yaw_deg": "yaw λ [deg]", "roll_deg": "roll φ [deg]", "pitch_deg": "pitch ψ [deg]"}
+
+
+def in_orbits(run):
+    return run.startswith(("ch4/", "ch6/modi-ng/", "ch6/shuttle/"))
+
+
+def run_span_deg(ctx, run):
+    """The span the run was asked for [deg]: its --theta-end, else the file's."""
+    try:
+        cmd = json.load(open(tsv_path(ctx, run) + ".status.json")).get("command", "")
+    except (OSError, ValueError):
+        cmd = ""
+    m = re.search(r"--theta-end (\S+)", cmd)
+    return float(m.group(1)) if m else file_span(run)
+
+
+def panel_label(run, c):
+    """(y label, factor) of a column in the thesis' terms.
+
+    SFU: u1 (lower paddle), u2 (upper), half the tip deflections in m (lines 3175-3177); the
+    Shuttle: u_ij, direction i (1 local vertical plane, 2 local horizontal), mode j, in m (lines
+    3853-3865); the array: the tip deflection 2u in cm, the unit of its text (lines 4365, 4431)."""
+    if c in ANGLE_LABELS:
+        return ANGLE_LABELS[c], 1.0
+    m = re.match(r"^alpha(\d+)_([xyz])_deg$", c)
+    if m:
+        return "α%s (about %s%s) [deg]" % (m.group(1), m.group(2), m.group(1)), 1.0
+    m = re.match(r"^u(\d+)_([xy])(\d+)_m$", c)
+    if m:
+        i, d, j = m.groups()
+        if run.startswith("ch6/array/"):
+            return "tip deflection 2u%s [cm]" % i, 200.0
+        if run.startswith("ch6/sfu/"):
+            return "u%s (%s paddle) [m]" % (i, "lower" if i == "1" else "upper") + ("" if d == "x" else " (%s)" % c), 1.0
+        if run.startswith("ch6/shuttle/"):
+            return "u%s%s [m]" % ("1" if d == "x" else "2", j), 1.0
+        return "%s [m]" % c, 1.0
+    m = re.match(r"^l(\d+)_m$", c)
+    if m:
+        return "length l%s [m]" % m.group(1), 1.0
+    return c, 1.0
+
+
+def stacked_vars(ctx, f, cols):
+    """Variables of scripts/stacked.gp for these panels: x column, label and range; y labels."""
+    orbits = in_orbits(f["run"])
+    span = run_span_deg(ctx, f["run"])
+    v = {"x": "orbit" if orbits else "theta_deg",
+         "xlabel": "true anomaly θ (number of orbits)" if orbits else "true anomaly θ [deg]",
+         "xmin": 0.0, "xmax": span / 360.0 if orbits else span}
+    for k, c in enumerate(cols, 1):
+        v["label%d" % k], v["scale%d" % k] = panel_label(f["run"], c)
+    return v
+
+
+def phase_vars(f, xcol, ycol):
+    """Tip-path axes: in cm for Figures 6-30(b) and 6-33 (line 4018, "both in centimeter"), in m
+    for 6-28(c) (line 3918, "both in meters")."""
+    cm = f["fig"] in ("6-30", "6-33")
+    unit, scale = ("cm", 200.0) if cm else ("m", 2.0)
+    return {"scale": scale,
+            "xlabel": "tip deflection 2%s along x1 (local vertical plane) [%s]" % (xcol[:-2], unit),
+            "ylabel": "tip deflection 2%s along y1 (local horizontal plane) [%s]" % (ycol[:-2], unit)}
+
+
+def plot_ch5(ctx, f, table, ana, caption, note, logf, info):
+    """Figure 5-n: the numerical run (dots) against Butenin's solution (lines), pitch and U =
+    2 u1_x1 / l (scripts/ch5.gp); dsdsa-compare gives the numbers beside it."""
+    out = fig_png(ctx, f)
+    _, header, rows = read_table(table)
+    length = column(header, rows, "l1_m")[0]
+    ok, shown = gnuplot("ch5.gp", {"num": table, "ana": ana, "out": out, "title": caption, "note": note,
+                                   "len": length, "xmax": run_span_deg(ctx, f["run"])}, logf)
+    if ok and os.path.exists(out) and os.path.getsize(out) > 0:
+        info["pngs"].append(os.path.relpath(out, ctx.figures))
+    info["commands"].append(shown)
+    cols = ",".join(c for c in ("pitch_deg", "u1_x1_m") if c in header)
+    cmd = [ctx.tool("dsdsa-compare"), table, ana, "--columns", cols]
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    open(out + ".compare.tsv", "w").write(p.stdout)
+    info["commands"].append(" ".join(shlex.quote(c) for c in cmd).replace(ROOT + "/", ""))
+    if p.returncode not in (0, 1):
+        info["notes"].append("dsdsa-compare failed: " + p.stderr.strip()[-300:])
+    info["compare"] = p.stdout
 
 
 def do_plot(ctx, f, caption):
@@ -366,35 +495,27 @@ def do_plot(ctx, f, caption):
 
     kind = f["kind"]
     if kind == "ch4":
-        plot("ch4.gp", out, cols=" ".join(lib + free))
+        plot("ch4.gp", out, cols=" ".join(lib + free), **stacked_vars(ctx, f, lib + free))
     elif kind == "ch5":
         but = ctx.tool("dsdsa-butenin")
         if ctx.have("dsdsa-butenin"):
-            ana = tsv_path(ctx, run, ".butenin.tsv")
-            cols = ",".join(c for c in ("pitch_deg", "u1_x1_m") if c in header)
-            cmd = [ctx.tool("dsdsa-compare"), table, ana, "--columns", cols, "--plot", out]
-            p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-            open(out + ".compare.tsv", "w").write(p.stdout)
-            info["commands"].append(" ".join(shlex.quote(c) for c in cmd).replace(ROOT + "/", ""))
-            if p.returncode in (0, 1) and os.path.exists(out):
-                info["pngs"].append(os.path.relpath(out, ctx.figures))
-            else:
-                info["notes"].append("dsdsa-compare failed: " + p.stderr.strip()[-300:])
-            info["compare"] = p.stdout
+            plot_ch5(ctx, f, table, tsv_path(ctx, run, ".butenin.tsv"), caption, note, logf, info)
         else:
             info["notes"].append("analytical (Butenin) overlay not yet available: %s is not built" % os.path.basename(but))
             plot("stacked.gp", out, cols=" ".join(c for c in ("pitch_deg", "u1_x1_m") if c in header))
     elif kind in ("response", "libration"):
-        plot("libration.gp", out, cols=" ".join(lib))
+        plot("libration.gp", out, cols=" ".join(lib), **stacked_vars(ctx, f, lib))
         if kind == "response" and (modal or lengths or free):
-            plot("modal.gp", fig_png(ctx, f, "-modal"), cols=" ".join(free + modal + lengths))
+            plot("modal.gp", fig_png(ctx, f, "-modal"), cols=" ".join(free + modal + lengths),
+                 **stacked_vars(ctx, f, free + modal + lengths))
     elif kind == "modal":
-        plot("modal.gp", out, cols=" ".join(modal + lengths) or "pitch_deg")
+        plot("modal.gp", out, cols=" ".join(modal + lengths) or "pitch_deg",
+             **stacked_vars(ctx, f, modal + lengths or ["pitch_deg"]))
     elif kind == "phase":
         x = next((c for c in modal if c.startswith("u1_x1")), None)
         y = next((c for c in modal if c.startswith("u1_y1")), None)
         if x and y:
-            plot("phase.gp", out, xcol=x, ycol=y, scale="2")
+            plot("phase.gp", out, xcol=x, ycol=y, **phase_vars(f, x, y))
         else:
             info["notes"].append("no u1_x1/u1_y1 columns for a phase plot")
     json.dump(info, open(out + ".json", "w"), indent=1)
@@ -503,6 +624,23 @@ def write_fragment(ctx, figures, script_args):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     open(path, "w").write("\n".join(lines))
     return path, len(runs), len(figs)
+
+
+# ---------------------------------------------------------------- the fidelity table (issue 15)
+def fidelity_section(ctx):
+    """Write FIGURES/fidelity.tsv (scripts/fidelity.py: the thesis' statements held to the runs
+    under OUT/runs) and return its table for index.html; on an error, say so on the page."""
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    try:
+        import fidelity
+        rows = fidelity.assess(ctx.runs_dir())
+        fidelity.write_tsv(rows, os.path.join(ctx.figures, "fidelity.tsv"))
+    except (OSError, ValueError) as e:
+        log("fidelity table not written: %s" % e)
+        return "<h2 id='fidelity'>Fidelity to the thesis</h2><p class='bad'>not written: %s</p>" % html.escape(str(e))
+    c = fidelity.counts(rows)
+    log("fidelity: %d statements: %s" % (len(rows), ", ".join("%s %d" % (v, n) for v, n in c.items() if n)))
+    return fidelity.html_section(rows, html.escape)
 
 
 # ---------------------------------------------------------------- index.html
@@ -615,7 +753,8 @@ def write_index(ctx, figures):
                 body.append("<tr><th>measured</th><td>%d grid points, %d valid, %d stable by K, %d linearly stable</td></tr>" % (
                     len(r), len(valid), ks, sum(1 for x in valid if x[5] == 1)))
             body.append("</table>")
-    w("<p>" + " ".join(toc) + "</p>")
+    w("<p><a href='#fidelity'>fidelity table</a> " + " ".join(toc) + "</p>")
+    w(fidelity_section(ctx))
     if rowsum:
         w("<h2>Key numbers</h2><table><tr><th>figure</th><th>measured</th><th>thesis</th><th>run [s]</th><th></th></tr>")
         for r in rowsum:
