@@ -12,7 +12,8 @@ them), and writes OUT with the columns
 
 Verdicts (verdict()): `match` when the measured value is within 5% of the thesis' value, `near`
 within 20%, else `off`; `not-reproduced` when the run does not show the phenomenon at all (the
-thesis gives a nonzero value and the run exactly zero, or a ratio's reference is zero);
+thesis gives a nonzero value and the run exactly zero, or a ratio's reference is zero; a value
+under ZERO, round-off, counts as zero);
 `not-run` when the table is missing or shorter than the statement's window (a quick set). The
 distance is |measured - thesis| / max(|thesis|, scale): `scale` (a column of the statements) is
 the size a zero is judged against ("roll and yaw unexcited" against the pitch amplitude). For a
@@ -113,7 +114,8 @@ def column_unit(name):
 def file_span(run):
     """The span [deg] the data file asks for ([run] theta_end_deg or 360 x orbits)."""
     try:
-        text = open(os.path.join(ROOT, "data", run + ".toml"), encoding="utf-8").read()
+        with open(os.path.join(ROOT, "data", run + ".toml"), encoding="utf-8") as f:
+            text = f.read()
     except OSError:
         return None
     sec = text.split("[run]", 1)[1] if "[run]" in text else ""
@@ -223,21 +225,53 @@ def r_highpass(run, s, period_deg):
     return Series(low.theta, [at[t] - x for t, x in zip(low.theta, low.values)], s.unit)
 
 
+def _sine_residual(t, x, w):
+    """Residual sum of squares of the least-squares fit c + a sin(w t) + b cos(w t)."""
+    cols = [[1.0] * len(t), [math.sin(w * u) for u in t], [math.cos(w * u) for u in t]]
+    m = [[sum(p * q for p, q in zip(ci, cj)) for cj in cols] for ci in cols]
+    r = [sum(p * q for p, q in zip(ci, x)) for ci in cols]
+    for k in range(3):  # Gaussian elimination, 3 x 3 (the normal equations)
+        piv = m[k][k]
+        if abs(piv) < 1e-300:
+            return math.inf
+        for j in range(k + 1, 3):
+            f = m[j][k] / piv
+            m[j] = [a - f * b for a, b in zip(m[j], m[k])]
+            r[j] -= f * r[k]
+    coef = [0.0, 0.0, 0.0]
+    for k in (2, 1, 0):
+        coef[k] = (r[k] - sum(m[k][j] * coef[j] for j in range(k + 1, 3))) / m[k][k]
+    return sum((xi - coef[0] - coef[1] * c1 - coef[2] * c2) ** 2 for xi, c1, c2 in zip(x, cols[1], cols[2]))
+
+
 def r_freq(run, s, a=None, b=None):
-    """Frequency [rad per rad of true anomaly] from the crossings of the window's mean."""
+    """Frequency [rad per rad of true anomaly] of the window's dominant oscillation: a first
+    guess from the crossings of its mean (pi per half period), refined by the least-squares fit
+    of one sinusoid and a constant, scanned over +-30% of the guess and then bisected."""
     span = file_span(run.run)
     b = span if b is None else b
     run.need(b)
-    pts = [(t, x) for t, x in zip(s.theta, s.values) if a <= t <= b]
-    mean = sum(x for _, x in pts) / len(pts)
-    cross = []
-    for (t0, x0), (t1, x1) in zip(pts, pts[1:]):
-        if (x0 - mean) * (x1 - mean) < 0:
-            cross.append(t0 + (t1 - t0) * (mean - x0) / (x1 - x0))
-    if len(cross) < 3:
-        raise NotShown("fewer than 3 crossings in [%g, %g] deg" % (a, b))
-    half_periods = len(cross) - 1
-    return Value(math.pi * half_periods / math.radians(cross[-1] - cross[0]), "1")
+    a = 0.0 if a is None else a
+    pts = [(math.radians(t), x) for t, x in zip(s.theta, s.values) if a <= t <= b and not math.isnan(x)]
+    t, x = [p[0] for p in pts], [p[1] for p in pts]
+    mean = sum(x) / len(x)
+    cross = [t0 + (t1 - t0) * (mean - x0) / (x1 - x0)
+             for t0, x0, t1, x1 in zip(t, x, t[1:], x[1:]) if (x0 - mean) * (x1 - mean) < 0]
+    if len(cross) < 2:
+        raise NotShown("fewer than 2 crossings of the mean in [%g, %g] deg" % (a, b))
+    guess = math.pi * (len(cross) - 1) / (cross[-1] - cross[0])
+    resolution = 2.0 * math.pi / (t[-1] - t[0])  # the width of the fit's minimum
+    n = max(12, int(math.ceil(0.6 * guess / (0.2 * resolution))))
+    grid = [guess * (0.7 + 0.6 * k / n) for k in range(n + 1)]
+    best = min(grid, key=lambda w: _sine_residual(t, x, w))
+    lo, hi = best - 0.6 * guess / n, best + 0.6 * guess / n
+    for _ in range(40):  # golden-section search of the minimum between the grid's neighbours
+        m1, m2 = hi - 0.618 * (hi - lo), lo + 0.618 * (hi - lo)
+        if _sine_residual(t, x, m1) < _sine_residual(t, x, m2):
+            hi = m2
+        else:
+            lo = m1
+    return Value((lo + hi) / 2.0, "1")
 
 
 def r_count_over(run, limit_deg, *series):
@@ -320,6 +354,15 @@ def split_measure(measure):
     return out
 
 
+# Below these a value is round-off of an exact zero (a symmetric case's roll is ~1e-16 deg): far
+# under anything the thesis reads off a figure (its smallest, 0.01 deg and 0.0001 m).
+ZERO = {"deg": 1e-9, "rad": 1e-11, "m": 1e-12, "1": 0.0}
+
+
+def exact(v):
+    return Value(0.0, v.unit) if abs(v.x) < ZERO.get(v.unit, 0.0) else v
+
+
 def measure(runs_dir, st, cache):
     """The measured value of a statement in its unit: (value, None) or (None, why) (NotRun/NotShown)."""
     vals = []
@@ -332,7 +375,7 @@ def measure(runs_dir, st, cache):
         run = cache[run_key]
         if isinstance(run, NotRun):
             raise run
-        vals.append(evaluate(run, expr))
+        vals.append(exact(evaluate(run, expr)))
     if len(vals) == 2:
         num, den = vals
         if den.x == 0.0:

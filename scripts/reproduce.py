@@ -139,6 +139,8 @@ def caption_block(lines, i, first):
     j = i + 1
     while j < len(lines) and j < i + 6 and lines[j].strip() and not CAPTION_START.match(lines[j]):
         nxt = lines[j].strip()
+        if not re.search(r"[A-Za-z]{3}", nxt):  # an axis' tick labels ("0° 30° 60° ...")
+            break
         if block[-1].endswith(".") and (nxt[0].islower() or len(nxt.split()) < 4 or nxt.startswith(block[0][:30])):
             break
         block.append(nxt)
