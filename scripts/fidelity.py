@@ -476,7 +476,7 @@ def html_section(rows, esc):
            "from <code>scripts/fidelity-statements.tsv</code>): <b>%s</b>.</p>" % (
                len(rows), ", ".join("Chapter %s: %d" % (k, chap[k]) for k in sorted(chap)),
                ", ".join("%s %d" % (v, c[v]) for v in VERDICTS if c.get(v))),
-           "<p class='na'>match: within 5%% of the thesis' value; near: within 20%%; off: further; not-reproduced: the run does "
+           "<p class='na'>match: within 5% of the thesis' value; near: within 20%; off: further; not-reproduced: the run does "
            "not show the phenomenon at all; not-run: the table is missing or too short (the quick set). A relation &ge; "
            "(&le;) counts only a shortfall (excess). Every off and not-reproduced row says why.</p>",
            "<table><tr><th>figure</th><th>line</th><th>thesis</th><th>thesis value</th><th>measured</th>"
