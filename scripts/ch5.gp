@@ -4,16 +4,16 @@
 # the thesis' 30 deg U axis: U again over 0-30 deg).
 #   gnuplot -e "num='out/runs/ch5/case1.tsv'; ana='out/runs/ch5/case1.butenin.tsv'; out='fig5-02.png'; title='Figure 5-2 ...'; len=3; xmax=360" scripts/ch5.gp
 # Both tables have theta_deg, pitch_deg and u1_x1_m (metres); len is the beam's length l [m].
-# Optional: note='...', every=4 (the pitch panel plots every n-th numerical row).
+# Optional: note='...', every=1 (the pitch panel plots every n-th numerical row).
 if (!exists("num") || !exists("ana") || !exists("out") || !exists("len")) { print "ch5.gp: set num, ana, out and len"; exit status 2 }
 if (!exists("title")) title = ""
 if (!exists("note")) note = ""
 if (!exists("xmax")) xmax = 360
-if (!exists("every")) every = 4
+if (!exists("every")) every = 1
 if (!exists("tlines")) tlines = (note eq "") ? 1 : 2
 zoom = (xmax > 60) ? 1 : 0
 n = 2 + zoom
-height = 260 * n + 17 * tlines
+height = 290 * n + 17 * tlines
 set terminal pngcairo noenhanced size 900, height font "Sans,11"
 set output out
 set datafile separator "\t"
@@ -22,7 +22,7 @@ set grid
 set key top right opaque box
 set format y "%.3g"
 top = 1.0 - (25.0 + 17.0 * tlines) / height
-set multiplot layout n, 1 title (note eq "" ? title : title . "\n" . note) margins 0.12, 0.97, 0.07, top spacing 0, 0.09
+set multiplot layout n, 1 title (note eq "" ? title : title . "\n" . note) margins 0.12, 0.97, 55.0 / height, top spacing 0, 60.0 / height
 set xrange [0:xmax]
 set xlabel "true anomaly θ [deg]"
 set ylabel "pitch ψ [deg]"
