@@ -77,8 +77,8 @@ struct Run {
   model::Regime regime;
 
   // The state and q'' keep their storage from one evaluation to the next (no allocation).
-  State rhs_state;
-  Eigen::VectorXd rhs_qdd;
+  State rhs_state{};
+  Eigen::VectorXd rhs_qdd{};
 
   void rhs(double theta, const double* x, double* dxdt) {
     rhs_state.theta = theta;
