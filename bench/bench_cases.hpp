@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "../tests/dynamics/fixtures.hpp"
+#include "../tests/support/fixtures.hpp"
 #include "io/spacecraft_file.hpp"
 #include "model/spacecraft.hpp"
 

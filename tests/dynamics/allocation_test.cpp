@@ -8,7 +8,7 @@
 #include <cstddef>
 
 #include "dynamics/equations.hpp"
-#include "fixtures.hpp"
+#include "support/fixtures.hpp"
 #include "io/spacecraft_file.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)

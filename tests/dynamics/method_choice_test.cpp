@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "dynamics/integrate.hpp"
-#include "fixtures.hpp"
+#include "support/fixtures.hpp"
 
 namespace dsdsa {
 namespace {
