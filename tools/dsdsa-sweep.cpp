@@ -26,9 +26,8 @@ namespace {
 namespace fs = std::filesystem;
 using dsdsa::InputError;
 
-struct Options {
-  std::string file, folder = "sweep", sim;
-  std::vector<std::string> grid, sim_args;
+struct Options : dsdsa::run::SweepSpec {
+  std::string sim;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool slurm = false, collect = false;
 };
@@ -53,108 +52,18 @@ int spawnWait(const std::vector<std::string>& args) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
 
-/// The sweep's own description in its folder; a folder holding another sweep is refused.
-void writeDescription(const Options& o) {
-  std::string text = "file\t" + o.file + "\n";
-  for (const auto& g : o.grid) text += "grid\t" + g + "\n";
-  for (const auto& a : o.sim_args) text += "sim_arg\t" + a + "\n";
-  const fs::path p = fs::path(o.folder) / "sweep.txt";
-  if (fs::exists(p)) {
-    std::ifstream in(p);
-    const std::string old{std::istreambuf_iterator<char>(in), {}};
-    if (old != text)
-      throw InputError("--out " + o.folder +
-                       ": the folder holds another sweep (its sweep.txt differs); use a new folder");
-    return;
-  }
-  std::ofstream(p) << text;
-}
-
-Options readDescription(const std::string& folder) {
-  std::ifstream in(fs::path(folder) / "sweep.txt");
-  if (!in) throw InputError("--collect " + folder + ": no sweep.txt (not a dsdsa-sweep folder)");
-  Options o;
-  o.folder = folder;
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto tab = line.find('\t');
-    const std::string k = line.substr(0, tab), v = line.substr(tab + 1);
-    if (k == "file") o.file = v;
-    if (k == "grid") o.grid.push_back(v);
-    if (k == "sim_arg") o.sim_args.push_back(v);
-  }
-  return o;
-}
-
-/// Exit status per grid point: GNU parallel's job log, or the Slurm tasks' status files.
-std::vector<int> statuses(const Options& o, std::size_t n) {
-  std::vector<int> st = dsdsa::run::readJobLog(o.folder + "/joblog", n);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::ifstream s(o.folder + "/logs/" + std::to_string(i) + ".status");
-    if (st[i] < 0 && s) s >> st[i];
-  }
-  return st;
-}
-
-int collect(const Options& o, const dsdsa::run::SweepGrid& grid) {
-  const std::size_t n = grid.size();
-  const std::vector<int> st = statuses(o, n);
-  std::vector<dsdsa::run::RunSummary> sums(n);
-  int max_appendage = 0, failed = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    failed += st[i] != 0;
-    const fs::path t = fs::path(o.folder) / dsdsa::run::runTableName(i);
-    if (!fs::exists(t)) continue;
-    sums[i] = dsdsa::run::summarize(dsdsa::io::readTableFile(t));
-    for (const auto& [app, u] : sums[i].max_abs_u_m) max_appendage = std::max(max_appendage, app);
-  }
-  std::vector<std::string> cols = {"run"};
-  for (const auto& a : grid.axes) cols.push_back(a.key);
-  cols.insert(cols.end(), {"exit_status", "max_abs_yaw_deg", "max_abs_roll_deg", "max_abs_pitch_deg"});
-  for (int a = 1; a <= max_appendage; ++a) cols.push_back("max_abs_u" + std::to_string(a) + "_m");
-  cols.push_back("jacobi_rel_final");
-  std::vector<std::string> meta = {"dsdsa-sweep " + std::string(dsdsa::kVersion),
-                                   "input: " + dsdsa::io::escapeText(o.file),
-                                   "folder: " + dsdsa::io::escapeText(o.folder)};
-  for (const auto& g : o.grid) meta.push_back("grid: " + dsdsa::io::escapeText(g));
-  std::string args;
-  for (const auto& a : o.sim_args) args += " " + dsdsa::run::shellQuote(a);
-  meta.push_back("dsdsa-sim options:" + dsdsa::io::escapeText(args));
-  meta.push_back("exit_status: dsdsa-sim's (0 ok, 2 bad input, 3 stopped; -1 not run); the summary "
-                 "columns are empty for a run without a table");
-  std::ofstream file(fs::path(o.folder) / "summary.tsv");
-  for (std::ostream* os : {static_cast<std::ostream*>(&std::cout), static_cast<std::ostream*>(&file)}) {
-    dsdsa::io::TableWriter w(*os, meta, cols);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double nan = std::nan("");
-      const bool have = fs::exists(fs::path(o.folder) / dsdsa::run::runTableName(i));
-      std::vector<double> row = {static_cast<double>(i)};
-      for (const auto& [k, v] : grid.point(i)) row.push_back(v);
-      row.push_back(st[i]);
-      const auto& s = sums[i];
-      for (double v : {s.max_abs_yaw_deg, s.max_abs_roll_deg, s.max_abs_pitch_deg})
-        row.push_back(have ? v : nan);
-      for (int a = 1; a <= max_appendage; ++a) {
-        double u = nan;
-        for (const auto& [app, m] : s.max_abs_u_m)
-          if (app == a) u = m;
-        row.push_back(have ? u : nan);
-      }
-      row.push_back(have ? s.final_jacobi_rel : nan);
-      w.row(row);
-    }
-  }
-  if (failed) {
-    std::cerr << "dsdsa-sweep: " << failed << " of " << n
-              << " runs exited non-zero (column exit_status; their logs: joblog, logs/)\n";
-    return 3;
-  }
-  return 0;
+/// The summary on stdout; exit 3 when some run failed.
+int collect(const dsdsa::run::SweepSpec& s, const dsdsa::run::SweepGrid& grid) {
+  const int failed = dsdsa::run::writeSweepSummary(s, grid, std::cout);
+  if (failed == 0) return dsdsa::run::kExitOk;
+  std::cerr << "dsdsa-sweep: " << failed << " of " << grid.size()
+            << " runs exited non-zero (column exit_status; their logs: joblog, logs/)\n";
+  return dsdsa::run::kExitStopped;
 }
 
 int sweep(Options o) {
   if (o.collect) {
-    Options d = readDescription(o.folder);
+    const dsdsa::run::SweepSpec d = dsdsa::run::readSweepDescription(o.folder);
     return collect(d, dsdsa::run::parseSweepGrid(d.grid));
   }
   const dsdsa::run::SweepGrid grid = dsdsa::run::parseSweepGrid(o.grid);
@@ -167,7 +76,7 @@ int sweep(Options o) {
   fs::create_directories(fs::path(o.folder) / "runs");
   fs::create_directories(fs::path(o.folder) / "logs");
   o.folder = fs::absolute(o.folder).lexically_normal().string();
-  writeDescription(o);
+  dsdsa::run::writeSweepDescription(o);
   const std::string jobs = o.folder + "/jobs.txt";
   {
     std::ofstream j(jobs);
@@ -196,6 +105,7 @@ int sweep(Options o) {
 
 int main(int argc, char** argv) {
   Options o;
+  o.folder = "sweep";
   // Everything after "--" goes to dsdsa-sim unchanged.
   int split = argc;
   for (int i = 1; i < argc; ++i)

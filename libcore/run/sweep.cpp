@@ -1,15 +1,20 @@
 #include "run/sweep.hpp"
 
 #include <charconv>
+#include <filesystem>
+#include <iostream>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include "dsdsa/version.hpp"
 #include "dsdsa_error.hpp"
 
 namespace dsdsa::run {
+
+namespace fs = std::filesystem;
 
 std::size_t SweepGrid::size() const {
   std::size_t n = axes.empty() ? 0 : 1;
@@ -141,6 +146,100 @@ RunSummary summarize(const io::Table& t) {
   const int j = t.column("jacobi_rel");
   if (j >= 0 && !t.rows.empty()) s.final_jacobi_rel = t.rows.back()[static_cast<std::size_t>(j)];
   return s;
+}
+
+/// The sweep's own description in its folder; a folder holding another sweep is refused.
+void writeSweepDescription(const SweepSpec& o) {
+  std::string text = "file\t" + o.file + "\n";
+  for (const auto& g : o.grid) text += "grid\t" + g + "\n";
+  for (const auto& a : o.sim_args) text += "sim_arg\t" + a + "\n";
+  const fs::path p = fs::path(o.folder) / "sweep.txt";
+  if (fs::exists(p)) {
+    std::ifstream in(p);
+    const std::string old{std::istreambuf_iterator<char>(in), {}};
+    if (old != text)
+      throw InputError("--out " + o.folder +
+                       ": the folder holds another sweep (its sweep.txt differs); use a new folder");
+    return;
+  }
+  std::ofstream(p) << text;
+}
+
+SweepSpec readSweepDescription(const std::string& folder) {
+  std::ifstream in(fs::path(folder) / "sweep.txt");
+  if (!in) throw InputError("--collect " + folder + ": no sweep.txt (not a dsdsa-sweep folder)");
+  SweepSpec o;
+  o.folder = folder;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto tab = line.find('\t');
+    const std::string k = line.substr(0, tab), v = line.substr(tab + 1);
+    if (k == "file") o.file = v;
+    if (k == "grid") o.grid.push_back(v);
+    if (k == "sim_arg") o.sim_args.push_back(v);
+  }
+  return o;
+}
+
+/// Exit status per grid point: GNU parallel's job log, or the Slurm tasks' status files.
+std::vector<int> sweepStatuses(const SweepSpec& o, std::size_t n) {
+  std::vector<int> st = readJobLog(o.folder + "/joblog", n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::ifstream s(o.folder + "/logs/" + std::to_string(i) + ".status");
+    if (st[i] < 0 && s) s >> st[i];
+  }
+  return st;
+}
+
+int writeSweepSummary(const SweepSpec& o, const SweepGrid& grid, std::ostream& out) {
+  const std::size_t n = grid.size();
+  const std::vector<int> st = sweepStatuses(o, n);
+  std::vector<RunSummary> sums(n);
+  int max_appendage = 0, failed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    failed += st[i] != 0;
+    const fs::path t = fs::path(o.folder) / runTableName(i);
+    if (!fs::exists(t)) continue;
+    sums[i] = summarize(io::readTableFile(t));
+    for (const auto& [app, u] : sums[i].max_abs_u_m) max_appendage = std::max(max_appendage, app);
+  }
+  std::vector<std::string> cols = {"run"};
+  for (const auto& a : grid.axes) cols.push_back(a.key);
+  cols.insert(cols.end(), {"exit_status", "max_abs_yaw_deg", "max_abs_roll_deg", "max_abs_pitch_deg"});
+  for (int a = 1; a <= max_appendage; ++a) cols.push_back("max_abs_u" + std::to_string(a) + "_m");
+  cols.push_back("jacobi_rel_final");
+  std::vector<std::string> meta = {"dsdsa-sweep " + std::string(kVersion),
+                                   "input: " + io::escapeText(o.file),
+                                   "folder: " + io::escapeText(o.folder)};
+  for (const auto& g : o.grid) meta.push_back("grid: " + io::escapeText(g));
+  std::string args;
+  for (const auto& a : o.sim_args) args += " " + shellQuote(a);
+  meta.push_back("dsdsa-sim options:" + io::escapeText(args));
+  meta.push_back("exit_status: dsdsa-sim's (0 ok, 2 bad input, 3 stopped; -1 not run); the summary "
+                 "columns are empty for a run without a table");
+  std::ofstream file(fs::path(o.folder) / "summary.tsv");
+  for (std::ostream* os : {&out, static_cast<std::ostream*>(&file)}) {
+    io::TableWriter w(*os, meta, cols);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double nan = std::nan("");
+      const bool have = fs::exists(fs::path(o.folder) / runTableName(i));
+      std::vector<double> row = {static_cast<double>(i)};
+      for (const auto& [k, v] : grid.point(i)) row.push_back(v);
+      row.push_back(st[i]);
+      const auto& s = sums[i];
+      for (double v : {s.max_abs_yaw_deg, s.max_abs_roll_deg, s.max_abs_pitch_deg})
+        row.push_back(have ? v : nan);
+      for (int a = 1; a <= max_appendage; ++a) {
+        double u = nan;
+        for (const auto& [app, m] : s.max_abs_u_m)
+          if (app == a) u = m;
+        row.push_back(have ? u : nan);
+      }
+      row.push_back(have ? s.final_jacobi_rel : nan);
+      w.row(row);
+    }
+  }
+  return failed;
 }
 
 }  // namespace dsdsa::run

@@ -4,6 +4,7 @@
 // a Slurm job array on a cluster, each writes its own table under the sweep folder, and the
 // result is one table with a row per grid point (the keys and summary columns).
 #include <cstddef>
+#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -55,5 +56,21 @@ struct RunSummary {
 };
 
 RunSummary summarize(const io::Table& t);
+
+/// What a sweep is: the file, the grid specs, dsdsa-sim's options, and its folder.
+struct SweepSpec {
+  std::string file, folder;
+  std::vector<std::string> grid, sim_args;
+};
+
+/// Records the sweep in FOLDER/sweep.txt; InputError if the folder holds another sweep.
+void writeSweepDescription(const SweepSpec& s);
+/// The sweep recorded in `folder` (for --collect); InputError if there is none.
+SweepSpec readSweepDescription(const std::string& folder);
+/// Exit status per grid point: GNU parallel's job log, or the Slurm tasks' status files.
+std::vector<int> sweepStatuses(const SweepSpec& s, std::size_t count);
+/// The summary table, a row per grid point, to `out` and FOLDER/summary.tsv; returns how many
+/// runs exited non-zero.
+int writeSweepSummary(const SweepSpec& s, const SweepGrid& grid, std::ostream& out);
 
 }  // namespace dsdsa::run
