@@ -36,3 +36,11 @@ if(DSDSA_PYTHON)
   set_tests_properties(Python.Module PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT}
                        ENVIRONMENT PYTHONPATH=${CMAKE_BINARY_DIR}/python)
 endif()
+
+# The fidelity statements (scripts/fidelity-statements.tsv) and the verdict rules.
+find_program(DSDSA_PYTHON3 python3)
+if(DSDSA_PYTHON3)
+  add_test(NAME Scripts.FidelityStatements
+           COMMAND ${DSDSA_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/test_fidelity.py
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()

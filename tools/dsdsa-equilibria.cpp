@@ -54,11 +54,13 @@ int main(int argc, char** argv) {
     o.random_free_angles = free_start == "random";
     run::checkInputPath(o.file);
     std::ostringstream out;  // nothing reaches stdout unless the whole run succeeds
+    std::vector<std::string> warnings;
     if (o.chart.empty())
-      run::writeEquilibriaTable(o, out);
+      run::writeEquilibriaTable(o, out, &warnings);
     else
       run::writeStabilityChart(o, out);
     std::cout << out.str();
+    for (const std::string& w : warnings) run::printError("dsdsa-equilibria", "warning: " + w);
     return run::kExitOk;
   });
 }

@@ -60,7 +60,6 @@ StabilityReport analyseStability(const model::Spacecraft& sc, const Eigen::Vecto
       if (std::abs(v[i]) >= 0.5 * big) names += (names.empty() ? "" : "+") + sc.layout().names[i];
     if (seen.insert(names).second) r.k_negative_coordinates.push_back(names);
   }
-  r.unstable_coordinates = r.k_negative_coordinates;
 
   r.eigenvalues = linearEigenvalues(r.lin);
   const double smax = r.eigenvalues.cwiseAbs().maxCoeff();

@@ -46,9 +46,6 @@ struct StabilityReport {
   /// (components >= half the largest), joined by '+'. A K verdict only: the gyroscopic
   /// (linear) verdict may still be stable with entries here (DeBra-Delp region).
   std::vector<std::string> k_negative_coordinates;
-  /// Deprecated: the same list as k_negative_coordinates (the old name, kept so callers
-  /// compile until they use the new one).
-  std::vector<std::string> unstable_coordinates;
 };
 
 /// Classifies the relative equilibrium q of a frozen spacecraft in a circular orbit

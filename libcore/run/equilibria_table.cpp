@@ -32,7 +32,7 @@ std::vector<std::string> searchColumns(const model::Spacecraft& sc) {
   cols.push_back("grad_norm");
   for (int i = 0; i < n; ++i) cols.push_back("k_eig" + std::to_string(i + 1));
   cols.insert(cols.end(),
-              {"k_verdict", "linear_verdict", "max_re_per_rad", "unstable_coordinates"});
+              {"k_verdict", "linear_verdict", "max_re_per_rad", "k_negative_coordinates"});
   for (int i = 0; i < n; ++i) cols.push_back("freq" + std::to_string(i + 1) + "_cpo");
   cols.push_back("hits");
   return cols;
@@ -52,7 +52,7 @@ std::vector<std::string> searchCells(const model::Spacecraft& sc, const an::Equi
   cells.push_back(an::name(r.linear_verdict));
   cells.push_back(io::formatCell(r.max_real_part));
   std::string unstable;
-  for (const std::string& u : r.unstable_coordinates) unstable += (unstable.empty() ? "" : ",") + u;
+  for (const std::string& u : r.k_negative_coordinates) unstable += (unstable.empty() ? "" : ",") + u;
   cells.push_back(unstable.empty() ? "-" : unstable);
   for (int i = 0; i < n; ++i)
     cells.push_back(
@@ -63,7 +63,8 @@ std::vector<std::string> searchCells(const model::Spacecraft& sc, const an::Equi
 
 }  // namespace
 
-void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out) {
+void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out,
+                          std::vector<std::string>* warnings) {
   checkEquilibriaRun(r);
   const io::SpacecraftFile f = io::loadSpacecraftFile(r.file, r.sets);
   const model::Spacecraft nominal(f.description);  // validates
@@ -75,7 +76,8 @@ void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out) {
   so.seed = r.seed;
   so.random_free_angles = r.random_free_angles;
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<an::Equilibrium> eq = an::findEquilibria(frozen, so);
+  const an::EquilibriumSearch search = an::searchEquilibria(frozen, so);
+  const std::vector<an::Equilibrium>& eq = search.equilibria;
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const model::Spacecraft sc(frozen);
 
@@ -85,11 +87,22 @@ void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out) {
     k_stable += e.stability.k_verdict == an::KVerdict::Definite;
     lin_stable += e.stability.linear_verdict == an::LinearVerdict::Stable;
   }
-  meta.push_back("equilibria: " + std::to_string(eq.size()) + " from " + std::to_string(r.starts) +
-                 " starts (" + std::to_string(k_stable) + " stable by K, " +
+  meta.push_back("equilibria: " + std::to_string(eq.size()) + " from " +
+                 std::to_string(search.candidate_starts) + " symmetric candidates and " +
+                 std::to_string(search.random_starts) + " random starts in " +
+                 std::to_string(search.rounds) + " rounds (" + std::to_string(k_stable) +
+                 " stable by K, " +
                  std::to_string(lin_stable) + " linearly stable), search " +
                  io::formatNumber(secs) + " s");
   for (const std::string& line : searchColumnNotes()) meta.push_back(line);
+  if (warnings) {
+    if (!search.stable)
+      warnings->push_back("the search hit its cap of rounds while still finding new equilibria: "
+                          "some may be missing (raise --starts)");
+    for (const int i : search.reached_once)
+      warnings->push_back("equilibrium " + std::to_string(i + 1) +
+                          " was reached by one random start only: others like it may be missing");
+  }
 
   io::TableWriter w(out, meta, searchColumns(sc));
   int index = 0;

@@ -27,7 +27,10 @@ struct EquilibriaRun {
 void checkEquilibriaRun(const EquilibriaRun& r);
 
 /// The search: run::metadataHeader, the options and the counts, then one row per equilibrium.
-void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out);
+/// `warnings` (optional) receives what the user should know of the search's completeness: an
+/// equilibrium reached by one random start only, or the rounds' cap reached.
+void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out,
+                          std::vector<std::string>* warnings = nullptr);
 
 /// The stability chart over r.chart (two sweeps): the file is read once; each grid point
 /// applies the two values as overrides (an invalid combination is a row with valid = 0).

@@ -120,7 +120,7 @@ TEST_F(EquilibriaTool, RigidBodyTwentyFourEquilibriaFromStdin) {
       EXPECT_TRUE(o.find("z0=+Z") != std::string::npos || o.find("z0=-Z") != std::string::npos)
           << o;
       EXPECT_EQ(row.at("linear_verdict"), "stable");
-      EXPECT_EQ(row.at("unstable_coordinates"), "-");
+      EXPECT_EQ(row.at("k_negative_coordinates"), "-");
       // pitch frequency sqrt(3 (J2 - J1) / J3) cycles per orbit among the frequencies
       const double wp = std::sqrt(3.0 * 200 / 700);
       bool has = false;
