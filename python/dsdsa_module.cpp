@@ -9,7 +9,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include "io/spacecraft_file.hpp"
 #include "io/table.hpp"
 #include "model/spacecraft.hpp"
+#include "run/equilibria_table.hpp"
 #include "run/linearize.hpp"
 #include "run/settings.hpp"
 #include "run/sim_run.hpp"
@@ -88,6 +91,49 @@ py::dict simulate(const std::string& path, const std::vector<std::string>& set,
   meta["stop_reason"] = res.stop_reason;
   meta["rhs_evaluations"] = res.rhs_evaluations;
   meta["jacobi_conserved"] = res.jacobi_conserved;
+  out["metadata"] = meta;
+  return out;
+}
+
+/// A tool's table text as a dict: numeric columns as numpy arrays (empty cells NaN), text
+/// columns (orientations, verdicts) as lists of str, the '#' lines under 'metadata'.
+py::dict tableDict(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> meta, columns;
+  std::vector<std::vector<std::string>> cells;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("# ", 0) == 0) {
+      meta.push_back(line.substr(2));
+      continue;
+    }
+    std::vector<std::string> row;
+    std::istringstream ls(line);
+    for (std::string c; std::getline(ls, c, '\t');) row.push_back(c);
+    if (line.back() == '\t') row.emplace_back();
+    if (columns.empty())
+      columns = row;
+    else
+      cells.push_back(row);
+  }
+  py::dict out;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    std::vector<double> v;
+    bool numeric = true;
+    for (const auto& row : cells) {
+      const std::string& t = c < row.size() ? row[c] : std::string();
+      char* end = nullptr;
+      const double x = t.empty() ? std::nan("") : std::strtod(t.c_str(), &end);
+      if (!t.empty() && *end != '\0') numeric = false;
+      v.push_back(x);
+    }
+    if (numeric) {
+      out[py::str(columns[c])] = py::array_t<double>(static_cast<py::ssize_t>(v.size()), v.data());
+    } else {
+      py::list l;
+      for (const auto& row : cells) l.append(c < row.size() ? row[c] : std::string());
+      out[py::str(columns[c])] = l;
+    }
+  }
   out["metadata"] = meta;
   return out;
 }
@@ -170,6 +216,32 @@ PYBIND11_MODULE(dsdsa, m) {
       py::arg("starts") = 200, py::arg("seed") = 1,
       "x' = A x + B u about a relative equilibrium, as dsdsa-linearize: a dict with 'states', "
       "'inputs', 'A', 'B' (numpy arrays, per rad of true anomaly) and 'about'.");
+  m.def(
+      "equilibria",
+      [](const std::string& path, const std::vector<std::string>& set, double at_minute,
+         int starts, std::uint64_t seed, bool stable_only) {
+        dsdsa::run::EquilibriaRun r;
+        r.file = path;
+        r.sets = set;
+        r.at_minute = at_minute;
+        r.starts = starts;
+        r.seed = seed;
+        r.stable_only = stable_only;
+        std::ostringstream out;
+        std::vector<std::string> warnings;
+        {
+          py::gil_scoped_release release;
+          dsdsa::run::writeEquilibriaTable(r, out, &warnings);
+        }
+        py::dict d = tableDict(out.str());
+        d["warnings"] = warnings;
+        return d;
+      },
+      py::arg("path"), py::kw_only(), py::arg("set") = std::vector<std::string>{},
+      py::arg("at_minute") = 0.0, py::arg("starts") = 200, py::arg("seed") = 1,
+      py::arg("stable_only") = false,
+      "The relative equilibria as dsdsa-equilibria lists them: a dict by column name (numpy "
+      "arrays, lists of str for the orientations and verdicts), 'metadata' and 'warnings'.");
   m.def("format_cell", &dsdsa::io::formatCell,
         "A number as the tools print it (12 significant digits; NaN is empty).");
 }

@@ -75,6 +75,23 @@ class Load(unittest.TestCase):
         self.assertEqual("dsdsa-sim: " + str(e.exception), err.strip())
 
 
+class Equilibria(unittest.TestCase):
+    def test_same_rows_as_the_tool(self):
+        f = os.path.join(SOURCE, "data/ch4/orientation-a-stable.toml")
+        p = subprocess.run([os.path.join(BUILD, "dsdsa-equilibria"), f, "--starts", "20"],
+                           capture_output=True, text=True, check=True)
+        lines = [l.split("\t") for l in p.stdout.splitlines() if not l.startswith("#")]
+        header, rows = lines[0], lines[1:]
+        r = dsdsa.equilibria(f, starts=20)
+        self.assertEqual(len(r["index"]), len(rows))
+        for j, name in enumerate(header):
+            for i, row in enumerate(rows):
+                v = r[name][i]
+                text = v if isinstance(v, str) else dsdsa.format_cell(float(v))
+                self.assertEqual(text, row[j], f"{name} row {i}")
+        self.assertIn("stable", r["k_verdict"])
+
+
 class Linearize(unittest.TestCase):
     def test_tsv_and_json_load_directly_and_agree_with_the_module(self):
         import json
