@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
     run::checkRunSettings(r);  // before any output
     if (to_file) run::checkOutputTarget(out_path);
 
-    const dsdsa::model::Spacecraft sc(f.description);  // built once for the whole run
+    const dsdsa::model::Spacecraft& sc = *f.spacecraft;  // built once, by the reader
     const std::vector<std::string> meta = run::simMetadata(f, r, sets, run::jacobiConserved(sc));
     Progress progress(quiet);
     const run::SimResult res =

@@ -135,11 +135,12 @@ void readAppendages(const Section& top, std::vector<model::Appendage>& out) {
 
 /// The model's checks (model::Spacecraft), the initial coordinates' names and the initial
 /// state (model::validateInitialState), each InputError named by file and key.
-void checkLoaded(const SpacecraftFile& f, const std::vector<InitialKey>& initial_keys) {
+void checkLoaded(SpacecraftFile& f, const std::vector<InitialKey>& initial_keys) {
   try {
-    const model::Spacecraft sc(f.description);
-    checkInitialNames(f.source, initial_keys, sc.layout());
-    model::validateInitialState(sc, initialState(sc, f));
+    auto sc = std::make_shared<const model::Spacecraft>(f.description);
+    checkInitialNames(f.source, initial_keys, sc->layout());
+    model::validateInitialState(*sc, initialState(*sc, f));
+    f.spacecraft = std::move(sc);
   } catch (const InputError& e) {
     const std::string msg = e.what();
     if (msg.rfind(f.source + ":", 0) == 0) throw;
@@ -149,19 +150,28 @@ void checkLoaded(const SpacecraftFile& f, const std::vector<InitialKey>& initial
 
 }  // namespace
 
-SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& source,
-                                   const std::vector<std::string>& overrides) {
-  SpacecraftFile f;
-  f.source = source;
-  f.content_hash = fnv1a64Hex(text);
+struct SpacecraftDocument::Parsed {
   toml::table doc;
+};
+
+SpacecraftDocument::SpacecraftDocument(std::string_view text, std::string source)
+    : source_(std::move(source)), content_hash_(fnv1a64Hex(text)) {
+  auto parsed = std::make_shared<Parsed>();
   try {
-    doc = toml::parse(text, std::string_view(source));
+    parsed->doc = toml::parse(text, std::string_view(source_));
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
-    throw InputError(source + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": " +
-                     std::string(e.description()));
+    throw InputError(source_ + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                     ": " + std::string(e.description()));
   }
+  parsed_ = std::move(parsed);
+}
+
+SpacecraftFile SpacecraftDocument::interpret(const std::vector<std::string>& overrides) const {
+  SpacecraftFile f;
+  f.source = source_;
+  f.content_hash = content_hash_;
+  toml::table doc = parsed_->doc;  // a copy: the overrides change it
   for (const std::string& o : overrides) applyOverride(doc, o);
 
   const Section top(doc, "", f.source);
@@ -178,6 +188,11 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
   if (const toml::table* t = top.table("run")) f.run = readRun(top.sub(*t, "run"));
   checkLoaded(f, initial_keys);
   return f;
+}
+
+SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& source,
+                                   const std::vector<std::string>& overrides) {
+  return SpacecraftDocument(text, source).interpret(overrides);
 }
 
 SpacecraftFile loadSpacecraftFile(const std::string& path,

@@ -3,6 +3,7 @@
 // initial conditions and run settings, with units in the key names (degrees and
 // minutes at this edge only). Documented in docs/spacecraft-file.md.
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +35,9 @@ struct SpacecraftFile {
   std::string source;        ///< path, or "-" for stdin
   std::string content_hash;  ///< FNV-1a 64 of the file text, hex
   std::string title;         ///< optional case title (thesis figure)
+  /// The validated model::Spacecraft of `description` as read (with its quadrature tables),
+  /// built once by the reader for every user of the file; stale if `description` is changed.
+  std::shared_ptr<const model::Spacecraft> spacecraft;
 };
 
 /// Parses TOML text. `overrides` are "dotted.key=value" (TOML value syntax) applied to
@@ -42,6 +46,22 @@ struct SpacecraftFile {
 /// valid key suggested), a missing key, a wrong type or a nonphysical value.
 SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& source,
                                    const std::vector<std::string>& overrides = {});
+/// A spacecraft file's text parsed once (TOML syntax checked), to be interpreted with
+/// different overrides (e.g. at every point of a stability chart) without reading or parsing
+/// the text again. Cheap to copy; the parsed document is shared and never changed.
+class SpacecraftDocument {
+ public:
+  /// InputError "source:line:column: ..." for a syntax error.
+  SpacecraftDocument(std::string_view text, std::string source);
+  /// The file with `overrides` ("dotted.key=value") applied to a copy of the document.
+  SpacecraftFile interpret(const std::vector<std::string>& overrides = {}) const;
+
+ private:
+  struct Parsed;
+  std::shared_ptr<const Parsed> parsed_;
+  std::string source_, content_hash_;
+};
+
 /// Reads a path ("-": stdin) and parses it.
 SpacecraftFile loadSpacecraftFile(const std::string& path,
                                   const std::vector<std::string>& overrides = {});

@@ -32,7 +32,7 @@ std::string readText(const std::string& path) {
 }
 
 /// A swept value as a TOML float that reads back as the same double (17 digits; ".0" when
-/// the digits have no point): the override syntax of io::parseSpacecraftFile, not a cell.
+/// the digits have no point): the override syntax of io::SpacecraftDocument, not a cell.
 std::string tomlFloat(double v) {
   std::ostringstream s;
   s.precision(17);
@@ -44,9 +44,9 @@ std::string tomlFloat(double v) {
 
 /// The frozen description and the initial coordinates of the file with these overrides.
 std::pair<model::SpacecraftDescription, Eigen::VectorXd> nominalProblem(
-    const std::string& text, const std::string& source, const std::vector<std::string>& sets,
-    double at_minute, io::SpacecraftFile* file_out) {
-  const io::SpacecraftFile f = io::parseSpacecraftFile(text, source, sets);
+    const io::SpacecraftDocument& doc, const std::vector<std::string>& sets, double at_minute,
+    io::SpacecraftFile* file_out) {
+  const io::SpacecraftFile f = doc.interpret(sets);
   const model::Spacecraft sc(f.description);  // validates
   const model::State s0 = io::initialState(sc, f);
   if (file_out) *file_out = f;
@@ -77,17 +77,18 @@ void writeStabilityChart(const EquilibriaRun& r, std::ostream& out) {
   checkEquilibriaRun(r);
   if (r.chart.size() != 2) throw InputError("--chart takes two sweeps, KEY1=A:B:N KEY2=C:D:M");
   const an::ChartAxis a = an::parseChartAxis(r.chart[0]), b = an::parseChartAxis(r.chart[1]);
-  const std::string& source = r.file;
-  const std::string text = readText(r.file);
+  // The file is read and parsed once; each grid point interprets a copy of the document
+  // with its two values set.
+  const io::SpacecraftDocument doc(readText(r.file), r.file);
   io::SpacecraftFile f;
-  nominalProblem(text, source, r.sets, r.at_minute, &f);  // the nominal file must load as given
+  nominalProblem(doc, r.sets, r.at_minute, &f);  // the nominal file must load as given
   an::SearchOptions so;
   so.seed = r.seed;
   auto build = [&](double va, double vb) {
     std::vector<std::string> sets = r.sets;
     sets.push_back(a.key + "=" + tomlFloat(va));
     sets.push_back(b.key + "=" + tomlFloat(vb));
-    return nominalProblem(text, source, sets, r.at_minute, nullptr);
+    return nominalProblem(doc, sets, r.at_minute, nullptr);
   };
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<an::ChartPoint> pts = an::stabilityChart(a, b, build, so);

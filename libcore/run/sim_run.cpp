@@ -87,7 +87,11 @@ SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io
 
 SimResult simulate(const io::SpacecraftFile& f, const io::RunSettings& run,
                    const std::function<void(double fraction)>& progress) {
-  const model::Spacecraft sc(f.description);
+  if (!f.spacecraft) {  // a file made by hand, not by the reader
+    const model::Spacecraft sc(f.description);
+    return simulate(sc, io::initialState(sc, f), run, progress);
+  }
+  const model::Spacecraft& sc = *f.spacecraft;  // built once, by the reader
   return simulate(sc, io::initialState(sc, f), run, progress);
 }
 
