@@ -3,8 +3,6 @@
 #include <charconv>
 #include <iostream>
 #include <sstream>
-#include <string>
-#include <vector>
 
 #include "dsdsa_error.hpp"
 #include "io/spacecraft_file.hpp"

@@ -200,6 +200,12 @@ std::vector<double> breakPointAnomalies(const model::Spacecraft& sc) {
   return th;
 }
 
+const std::vector<std::string>& methodNames() {
+  static const std::vector<std::string> names = {"auto",  "bdf",   "erk8",
+                                                 "dopri5", "rkf78", "rosenbrock4"};
+  return names;
+}
+
 IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
                             const std::vector<double>& sample_thetas, const IntegratorOptions& opt,
                             const std::function<void(const State&)>& on_sample) {

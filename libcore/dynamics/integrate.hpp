@@ -25,6 +25,10 @@ namespace dsdsa::dynamics {
 /// the Odeint methods take the one atol. Auto picks Bdf or Erk8 (dynamics/method_choice.hpp).
 enum class Method { Dopri5, Rkf78, Rosenbrock4, Bdf, Erk8, Auto };
 
+/// The methods' names as the files and command lines spell them ("auto", "bdf", "erk8",
+/// "dopri5", "rkf78", "rosenbrock4"), in that order: the one list (run/settings parses them).
+const std::vector<std::string>& methodNames();
+
 struct IntegratorOptions {
   double rtol = 1e-10;
   double atol = 1e-12;

@@ -15,6 +15,8 @@
 #include <sstream>
 
 #include "dsdsa_error.hpp"
+#include "dynamics/initial_inertia.hpp"
+#include "dynamics/integrate.hpp"
 #include "io/appendage_reader.hpp"
 #include "io/initial_reader.hpp"
 #include "io/toml_override.hpp"
@@ -46,8 +48,7 @@ RunSettings readRun(const Section& s) {
   r.step_deg = s.number("step_deg", r.step_deg);
   r.rtol = s.number("rtol", r.rtol);
   r.atol = s.number("atol", r.atol);
-  r.method = s.choice("method", {"auto", "bdf", "erk8", "dopri5", "rkf78", "rosenbrock4"},
-                      r.method);
+  r.method = s.choice("method", dynamics::methodNames(), r.method);
   r.atol_angle = s.number("atol_angle", r.atol_angle);
   r.atol_modal_m = s.number("atol_modal_m", r.atol_modal_m);
   if (!(r.atol_angle >= 0) || !std::isfinite(r.atol_angle))
@@ -139,8 +140,12 @@ void checkLoaded(SpacecraftFile& f, const std::vector<InitialKey>& initial_keys)
   try {
     auto sc = std::make_shared<const model::Spacecraft>(f.description);
     checkInitialNames(f.source, initial_keys, sc->layout());
-    model::validateInitialState(*sc, initialState(*sc, f));
+    const model::State s0 = initialState(*sc, f);
+    model::validateInitialState(*sc, s0);  // the known cases, with the keys to blame
+    dynamics::checkInitialInertia(*sc, s0);  // M positive definite: every coordinate has inertia
     f.spacecraft = std::move(sc);
+  } catch (const EvaluationError& e) {  // the equations at the initial state: bad input
+    throw InputError(f.source + ": the initial state: " + e.what());
   } catch (const InputError& e) {
     const std::string msg = e.what();
     if (msg.rfind(f.source + ":", 0) == 0) throw;

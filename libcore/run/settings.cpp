@@ -53,36 +53,26 @@ std::vector<double> sampleOffsetsRad(const io::RunSettings& run) {
 }
 
 namespace {
-struct MethodName {
-  dynamics::Method method;
-  const char* name;
-};
-constexpr MethodName kMethods[] = {
-    {dynamics::Method::Auto, "auto"},   {dynamics::Method::Bdf, "bdf"},
-    {dynamics::Method::Erk8, "erk8"},   {dynamics::Method::Dopri5, "dopri5"},
-    {dynamics::Method::Rkf78, "rkf78"}, {dynamics::Method::Rosenbrock4, "rosenbrock4"}};
+/// dynamics::methodNames() in the order of dynamics::Method's enumerators.
+constexpr dynamics::Method kMethods[] = {dynamics::Method::Auto,   dynamics::Method::Bdf,
+                                         dynamics::Method::Erk8,   dynamics::Method::Dopri5,
+                                         dynamics::Method::Rkf78, dynamics::Method::Rosenbrock4};
 }  // namespace
 
-const std::vector<std::string>& methodNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> v;
-    for (const MethodName& m : kMethods) v.emplace_back(m.name);
-    return v;
-  }();
-  return names;
-}
+const std::vector<std::string>& methodNames() { return dynamics::methodNames(); }
 
 std::string methodName(dynamics::Method m) {
-  for (const MethodName& k : kMethods)
-    if (k.method == m) return k.name;
+  for (size_t k = 0; k < std::size(kMethods); ++k)
+    if (kMethods[k] == m) return dynamics::methodNames()[k];
   throw std::logic_error("methodName: a dynamics::Method without a name");
 }
 
 dynamics::Method parseMethod(std::string_view name) {
   std::string list;
-  for (const MethodName& k : kMethods) {
-    if (k.name == name) return k.method;
-    list += std::string(list.empty() ? "" : ", ") + "\"" + k.name + "\"";
+  for (size_t k = 0; k < std::size(kMethods); ++k) {
+    const std::string& n = dynamics::methodNames()[k];
+    if (n == name) return kMethods[k];
+    list += std::string(list.empty() ? "" : ", ") + "\"" + n + "\"";
   }
   throw InputError("method \"" + std::string(name) + "\" is not one of " + list);
 }
