@@ -201,7 +201,7 @@ def write_ch4():
 
 
 # ---------------------------------------------------------------- Chapter 5
-CH5 = {  # case: (eps_m, Dtheta deg, eps_l, Dalpha deg, r_s, alpha0 deg, psi0 deg, u0 (u/l)), figure
+CH5 = {  # case: (eps_m, Dtheta deg, eps_l, Dalpha deg, r_s, alpha0 deg, psi0 deg, U(0) = 2 u1_x1 / l), figure
     1: ((0.02, 10.0, 3.0, 30.0, 60.0, 0.0, 0.0, 0.0), "5-2"),
     2: ((0.02, 10.0, 3.0, 30.0, 60.0, 0.0, 5.7, 0.1), "5-3"),
     3: ((0.02, 5.0, 2.0, 30.0, 120.0, 0.0, 0.0, 0.0), "5-4"),
@@ -213,6 +213,18 @@ CH5 = {  # case: (eps_m, Dtheta deg, eps_l, Dalpha deg, r_s, alpha0 deg, psi0 de
 }
 
 
+CH5_U_NOTES = [  # why u1_x1(0) = U(0) l / 2 (issue 15 section 1, docs/butenin.md "The thesis' U")
+    "[reading] u(0) = 0.1 is the thesis' printed U(0) = 2 u1_x1 / l (tip deflection / l): u1_x1_m = U(0) l / 2.",
+    "The prose says U = u1 / l, 'half the tip deflection over its length' (lines 2270-2272), but every",
+    "printed U number is twice u1_x1 / l while the pitch terms and frequencies agree, and the pitch response",
+    "to the initial deflection (which does not depend on how U is scaled) decides it: Case 2 after the slew",
+    "(lines 2657-2658) 'psi = -0.0798 + 0.1257 sin(1.4376 theta ..) - 0.0082 sin(..)', 'U = .. 0.0821 sin(..)'",
+    "is dsdsa-butenin's 0.1259 / 1.4373 / 0.0078 / U 0.0808 with u1_x1(0) = 0.05 l, against 0.1358 / 1.4355 /",
+    "0.0174 / U 0.1798 with 0.1 l; Case 4 (lines 2735-2736: 0.1157 / 1.4332 / 0.0043 / 0.0783) gives",
+    "0.1152 / 1.4332 / 0.0041 / 0.0778 with 0.05 l, 0.1206 / 1.4323 / 0.0092 / 0.1754 with 0.1 l.",
+]
+
+
 def write_ch5():
     m0, L = 1000.0, 1.0
     n = 2 * math.pi / (PERIOD_MIN * 60)
@@ -222,11 +234,12 @@ def write_ch5():
         T = minutes_of_anomaly(dth)
         c = Case("ch5/case%d.toml" % case,
                  "Figure %s: Chapter 5 Case %d (slewing beam, Butenin comparison)" % (fig, case),
-                 ["eps_m %g, Dtheta %g deg, eps_l %g, Dalpha %g deg, r_s %g, alpha0 %g deg, psi(0) %g deg, u(0)/l %g."
+                 ["eps_m %g, Dtheta %g deg, eps_l %g, Dalpha %g deg, r_s %g, alpha0 %g deg, psi(0) %g deg, u(0) = U(0) %g."
                   % (em, dth, el, da, rs, a0, psi0, u0),
                   "[choice] m0 = 1000 kg, L = 1 m: J0 = (0.1, 0.5, 0.6) m0 L^2; m1 = eps_m m0; period 90 min.",
                   "EI = r_s^2 n^2 m1 l^3 / k1^4 with n = 2 pi / 5400 s, k1 = 1.87510407.",
-                  "Slew over Dtheta of true anomaly = %g min (circular orbit); u1_x1_m = u(0) l." % T])
+                  "Slew over Dtheta of true anomaly = %g min (circular orbit)." % T]
+                 + (CH5_U_NOTES if u0 else []))
         c.add(orbit())
         c.add(body(m0, [0.1 * m0 * L * L, 0.5 * m0 * L * L, 0.6 * m0 * L * L], length=2 * L))
         c.add(appendage({"name": "beam", "type": "beam", "mass_kg": m1, "length_m": l,
@@ -240,7 +253,7 @@ def write_ch5():
         if psi0:
             init["pitch_deg"] = psi0
         if u0:
-            init["u1_x1_m"] = u0 * l
+            init["u1_x1_m"] = 0.5 * u0 * l  # U(0) l / 2: CH5_U_NOTES
         c.add(initial(**init))
         c.add(run(theta_end_deg=360.0, step_deg=0.25))
         c.write()

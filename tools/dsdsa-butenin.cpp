@@ -19,8 +19,8 @@ int main(int argc, char** argv) {
       "during and after the slew, as a table with dsdsa-sim's first columns, or term by term."};
   std::string path;
   double theta_end = 0, step = 0;
-  bool coefficients = false, modal = false, exact = false, refined = false;
-  int order = 0;
+  bool coefficients = false, modal = false, exact = false, refined = false, literal = false;
+  int order = 1;
   std::vector<std::string> sets;
   app.add_option("FILE", path, "spacecraft file (TOML), or - for stdin")->required();
   const auto* end_opt =
@@ -29,17 +29,21 @@ int main(int argc, char** argv) {
   app.add_flag(
       "--coefficients", coefficients,
       "print the solution term by term (frequencies, phases, amplitudes) instead of the table");
-  app.add_option("--alpha-order", order,
-                 "Jacobi-Anger order of sin/cos(alpha) about alpha0 + s theta (0: thesis eq. 5.13)")
-      ->check(CLI::Range(0, 8));
-  app.add_flag(
-      "--modal-handoff", modal,
-      "carry the free modes' amplitudes over the end of the slew (default: the physical state)");
-  app.add_flag(
-      "--exact-rates", exact,
-      "match and hand over states with the closed form's own derivative (default: A w cos)");
+  const auto* order_opt =
+      app.add_option("--alpha-order", order,
+                     "Jacobi-Anger order of sin/cos(alpha) about alpha0 + s theta (default 1; 0: "
+                     "thesis eq. 5.13)")
+          ->check(CLI::Range(0, 8));
+  app.add_flag("--literal", literal,
+               "the thesis' Sections 5.2-5.3 read literally: --alpha-order 0, the physical-state "
+               "hand-off, rates A w cos(tau) (its printed terms during the slew, not after it)");
+  app.add_flag("--modal-handoff", modal,
+               "with --literal: carry the free modes' amplitudes over the end of the slew");
+  app.add_flag("--exact-rates", exact,
+               "with --literal: match and hand over states with the closed form's own derivative");
   app.add_flag("--refined", refined,
-               "--alpha-order 1 --modal-handoff --exact-rates (docs/butenin.md)");
+               "the default (--alpha-order 1, modal hand-off, exact rates; docs/butenin.md)")
+      ->excludes("--literal");
   app.add_option("--set", sets, "override a file key, key=value (TOML value syntax); repeatable");
   app.footer(
       "Example:\n"
@@ -57,10 +61,11 @@ int main(int argc, char** argv) {
     run::ButeninRun r;
     r.theta_end_deg = end_opt->count() ? theta_end : file.run.theta_end_deg;
     r.step_deg = step_opt->count() ? step : file.run.step_deg;
-    if (refined) order = std::max(order, 1), modal = exact = true;
-    r.method.alpha_expansion_order = order;
-    r.method.modal_handoff = modal;
-    r.method.exact_rates = exact;
+    r.method = literal ? dsdsa::analysis::literalButeninOptions()
+                       : dsdsa::analysis::refinedButeninOptions();
+    if (order_opt->count()) r.method.alpha_expansion_order = order;
+    if (modal) r.method.modal_handoff = true;
+    if (exact) r.method.exact_rates = true;
     const dsdsa::analysis::ButeninSolution sol(sc, s0, r.method);
     const std::vector<std::string> meta = run::buteninMetadata(file, r, coefficients, sets);
     std::ostringstream out;  // nothing reaches stdout unless the whole table is made

@@ -117,11 +117,13 @@ Eigen::Matrix2d stiffnessAt(const PlanarSlew& p, double psi0, double s1, double 
 
 }  // namespace
 
-ButeninOptions refinedButeninOptions() {
+ButeninOptions refinedButeninOptions() { return ButeninOptions{}; }
+
+ButeninOptions literalButeninOptions() {
   ButeninOptions o;
-  o.alpha_expansion_order = 1;
-  o.modal_handoff = true;
-  o.exact_rates = true;
+  o.alpha_expansion_order = 0;
+  o.modal_handoff = false;
+  o.exact_rates = false;
   return o;
 }
 

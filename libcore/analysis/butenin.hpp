@@ -18,30 +18,37 @@
 
 namespace dsdsa::analysis {
 
+/// The defaults are the variant that reproduces the thesis' printed post-slew solution
+/// (Cases 1-4, docs/butenin.md "Which variant is the default"): first-order Jacobi-Anger
+/// alpha, modal hand-off, exact rates. literalButeninOptions() is Sections 5.2-5.3 read
+/// literally (eq. 5.13, physical-state hand-off, eta' = A w cos tau), which reproduces the
+/// printed terms during the slew but not the amplitudes after it.
 struct ButeninOptions {
   /// Order K of the Jacobi-Anger expansion of sin/cos(alpha) about the secular part
   /// alpha0 + s theta (s = Dalpha / Dtheta). K = 0 is the thesis' eq. (5.13),
   /// sin(alpha) ~ sin(s theta + alpha0); K > 0 adds the terms J_k(b) of the profile's
   /// sinusoid b sin(2 pi theta / Dtheta), b = Dalpha / (2 pi).
-  int alpha_expansion_order = 0;
+  int alpha_expansion_order = 1;
   /// Grid of the averages (5.25): points per fast phase and per slew (true anomaly).
   int average_phase_points = 24;
   int average_theta_points = 16;
   /// false: the linear solution only (amplitudes and phases constant), for comparison.
   bool vary_parameters = true;
-  /// How the next phase starts. false (thesis, Section 5.3): from the physical state
-  /// (psi, u, psi', u') at the end of the previous phase. true: the free modes' amplitudes
-  /// and phases carry over and only the forced part is re-projected (docs/butenin.md).
-  bool modal_handoff = false;
-  /// false (thesis, Section 5.3): the rates take the form they have with constant
-  /// amplitudes and phases, eta' = A w cos(tau), when matching a state and handing it
-  /// over. true: the closed form's own derivative, A' sin(tau) + A (w + gamma') cos(tau).
-  bool exact_rates = false;
+  /// How the next phase starts. true: the free modes' amplitudes and phases carry over and
+  /// only the forced part is re-projected (docs/butenin.md). false (thesis, Section 5.3):
+  /// from the physical state (psi, u, psi', u') at the end of the previous phase.
+  bool modal_handoff = true;
+  /// true: the rates are the closed form's own derivative, A' sin(tau) + A (w + gamma')
+  /// cos(tau), when matching a state and handing it over. false (thesis, Section 5.3): the
+  /// form they have with constant amplitudes and phases, eta' = A w cos(tau).
+  bool exact_rates = true;
 };
 
-/// The refined variant measured in tests/analysis/butenin_solution_test.cpp: first-order
-/// Jacobi-Anger alpha, modal hand-off, exact rates.
+/// The default variant (kept by name for callers that want to say so).
 ButeninOptions refinedButeninOptions();
+/// The thesis' Sections 5.2-5.3 read literally: eq. (5.13) (order 0), the physical-state
+/// hand-off, eta' = A w cos(tau) (dsdsa-butenin --literal).
+ButeninOptions literalButeninOptions();
 
 /// A forcing component D1 sin(w theta + g) (pitch), D2 sin(w theta + g) (vibration);
 /// w >= 0, g in (-pi/2, pi/2]; w = 0, g = pi/2 is a constant.

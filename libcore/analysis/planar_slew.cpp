@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "dsdsa_error.hpp"
-#include "model/units.hpp"
 #include "model/appendage_tables.hpp"
+#include "model/units.hpp"
 #include "modes/mode_shapes.hpp"
 
 namespace dsdsa::analysis {
@@ -27,6 +27,7 @@ constexpr double kGeometryTol = 1e-9;
 
 PlanarSlewParameters chapter5Case(int k) {
   PlanarSlewParameters p;  // Case 1: eps_m .02, Dth 10, eps_l 3, Da 30, r_s 60, a0 0
+  // u(0) = 0.1 of Cases 2, 4-8 is the thesis' U(0) = 2 u1_x1 / l (PlanarSlewParameters::u0).
   const double psi57 = 5.7 * kDeg;
   switch (k) {
     case 1:
@@ -100,8 +101,8 @@ model::State planarSlewInitialState(const model::Spacecraft& sc, const PlanarSle
   s.qd = Eigen::VectorXd::Zero(sc.dof());
   s.q[ps.pitch_index] = p.psi0_rad;
   s.qd[ps.pitch_index] = p.psi_rate0;
-  s.q[ps.u_index] = p.u0 * ps.l;
-  s.qd[ps.u_index] = p.u_rate0 * ps.l;
+  s.q[ps.u_index] = 0.5 * p.u0 * ps.l;  // U = 2 u1_x1 / l (thesis' printed U)
+  s.qd[ps.u_index] = 0.5 * p.u_rate0 * ps.l;
   return s;
 }
 
@@ -116,8 +117,8 @@ PlanarSlewParameters planarSlewParameters(const PlanarSlew& p, const model::Stat
   r.alpha0_rad = p.alpha0;
   r.psi0_rad = s.q[p.pitch_index];
   r.psi_rate0 = s.qd[p.pitch_index];
-  r.u0 = s.q[p.u_index] / p.l;
-  r.u_rate0 = s.qd[p.u_index] / p.l;
+  r.u0 = 2 * s.q[p.u_index] / p.l;  // U = 2 u1_x1 / l
+  r.u_rate0 = 2 * s.qd[p.u_index] / p.l;
   return r;
 }
 

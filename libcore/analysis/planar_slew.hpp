@@ -26,9 +26,11 @@ struct PlanarSlewParameters {
   double dtheta_rad = 10.0 * M_PI / 180.0;  ///< slew duration in true anomaly
   double alpha0_rad = 0.0;                  ///< beam angle from x0 before the slew
   double psi0_rad = 0.0;                    ///< initial pitch
-  double u0 = 0.0;                          ///< initial u / l (half the tip deflection / l)
-  double psi_rate0 = 0.0;                   ///< initial dpsi/dtheta
-  double u_rate0 = 0.0;                     ///< initial d(u/l)/dtheta
+  /// Initial U = 2 u1_x1 / l, the thesis' printed U (tip deflection / l; docs/butenin.md,
+  /// "The thesis' U": every printed U number is twice u1_x1 / l while the pitch terms agree).
+  double u0 = 0.0;
+  double psi_rate0 = 0.0;  ///< initial dpsi/dtheta
+  double u_rate0 = 0.0;    ///< initial dU/dtheta
 };
 
 /// Thesis Chapter 5, Cases 1 to 8 (docs/model.md section 5). Throws InputError otherwise.
@@ -38,7 +40,7 @@ PlanarSlewParameters chapter5Case(int k);
 /// (L, 0, 0), z_i = +x0, x_i = +y0, y_i = +z0, modes_x = 1, slew about y_i, sinusoidal
 /// from alpha0 to alpha0 + dalpha over dtheta from the start of the run (theta = 0).
 model::SpacecraftDescription planarSlewDescription(const PlanarSlewParameters& p);
-/// The initial state [yaw roll pitch u1_x1] of a parameter set (u in metres).
+/// The initial state [yaw roll pitch u1_x1] of a parameter set (u1_x1 = U l / 2 in metres).
 model::State planarSlewInitialState(const model::Spacecraft& sc, const PlanarSlewParameters& p);
 
 class PlanarSlew;

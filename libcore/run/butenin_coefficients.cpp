@@ -15,6 +15,9 @@ using analysis::PhaseSolution;
 using analysis::PlanarSlew;
 using analysis::StandardForm;
 
+/// The thesis' U per metre of u1_x1: U = 2 u1_x1 / l (docs/butenin.md, "The thesis' U").
+double uScale(const PlanarSlew& p) { return 2.0 / p.l; }
+
 std::string num(double v, int prec = 4) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(prec) << v;
@@ -60,14 +63,14 @@ void describeStandardForm(std::ostream& os, const PlanarSlew& p, const StandardF
        << num(sf.slew_frequency, 6) << ", alpha expansion order " << sf.alpha_expansion_order
        << "\n";
   os << "  forcing components (frequency, phase, D1 [kg m^2], D2 [kg m]; forced psi [rad], "
-        "u/l):\n";
+        "U = 2 u1_x1 / l):\n";
   for (const ForcingComponent& c : sf.forcing)
     os << "    " << num(c.frequency, 6) << "  " << num(c.phase, 6) << "  " << std::scientific
-       << std::setprecision(5) << c.D1 << "  " << c.D2 << "  " << c.psi << "  " << c.u / p.l
+       << std::setprecision(5) << c.D1 << "  " << c.D2 << "  " << c.psi << "  " << c.u * uScale(p)
        << std::fixed << "\n";
 }
 
-/// The two free modes, then psi and u term by term (global theta).
+/// The two free modes, then psi and U term by term (global theta).
 void describeModesAndTerms(std::ostream& os, const PlanarSlew& p, const PhaseSolution& ph) {
   const StandardForm& sf = ph.sf;
   const double tb = sf.theta_begin;
@@ -76,10 +79,11 @@ void describeModesAndTerms(std::ostream& os, const PlanarSlew& p, const PhaseSol
   for (int k = 0; k < 2; ++k) {
     const FreeMode& m = *modes[k];
     os << "  " << names[k] << " mode: w " << num(m.omega, 6) << ", shape "
-       << (k == 0 ? "a_p (u/l per psi) " : "a_v (psi per u/l) ")
-       << num(k == 0 ? m.shape / p.l : m.shape * p.l, 6) << ", A(theta_b) "
-       << num(m.amplitude_begin / (k ? p.l : 1), 6) << ", A' "
-       << num(m.amplitude_rate / (k ? p.l : 1), 6) << ", gamma' " << num(m.phase_rate, 6) << "\n";
+       << (k == 0 ? "a_p (U per psi) " : "a_v (psi per U) ")
+       << num(k == 0 ? m.shape * uScale(p) : m.shape / uScale(p), 6) << ", A(theta_b) "
+       << num(m.amplitude_begin * (k ? uScale(p) : 1), 6) << ", A' "
+       << num(m.amplitude_rate * (k ? uScale(p) : 1), 6) << ", gamma' " << num(m.phase_rate, 6)
+       << "\n";
   }
   auto modeTerm = [&](const FreeMode& m, double coeff) {
     const double rate = coeff * m.amplitude_rate;
@@ -95,12 +99,13 @@ void describeModesAndTerms(std::ostream& os, const PlanarSlew& p, const PhaseSol
     if (c.frequency == 0.0) const_psi += c.psi, const_u += c.u;
   std::string psi = "  psi = " + num(const_psi) + modeTerm(ph.pitch, 1.0) +
                     modeTerm(ph.vibration, ph.vibration.shape);
-  std::string u = "  u   = " + num(const_u / p.l) + modeTerm(ph.pitch, ph.pitch.shape / p.l) +
-                  modeTerm(ph.vibration, 1.0 / p.l);
+  const double us = uScale(p);
+  std::string u = "  U   = " + num(const_u * us) + modeTerm(ph.pitch, ph.pitch.shape * us) +
+                  modeTerm(ph.vibration, us);
   for (const ForcingComponent& c : sf.forcing) {
     if (c.frequency == 0.0) continue;
     psi += signedTerm(c.psi) + " " + sinArg(c.frequency, c.phase);
-    u += signedTerm(c.u / p.l) + " " + sinArg(c.frequency, c.phase);
+    u += signedTerm(c.u * us) + " " + sinArg(c.frequency, c.phase);
   }
   os << psi << "\n" << u << "\n";
 }
@@ -111,8 +116,8 @@ std::string describeSolution(const analysis::ButeninSolution& s) {
   const PlanarSlew& p = s.problem();
   std::ostringstream os;
   os << std::fixed;
-  os << "# theta: true anomaly [rad]; psi: pitch [rad]; u: u1_x1 / l (half the tip deflection / "
-        "length)\n";
+  os << "# theta: true anomaly [rad]; psi: pitch [rad]; U = 2 u1_x1 / l: the thesis' printed U "
+        "(tip deflection / length; docs/butenin.md)\n";
   for (const PhaseSolution& ph : s.phases()) {
     describeStandardForm(os, p, ph.sf);
     describeModesAndTerms(os, p, ph);

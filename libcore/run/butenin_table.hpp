@@ -31,7 +31,7 @@ void writeButeninTable(const analysis::ButeninSolution& s, const model::State& i
                        std::ostream& out);
 
 /// The solution term by term as the thesis writes it (Figure 5-2 ff.): per phase, psi and
-/// u (nondimensional u/l, as the thesis) and the standard form's constants. Fixed-point
+/// U = 2 u1_x1 / l (the thesis' printed U) and the standard form's constants. Fixed-point
 /// numbers of 3 to 6 decimals: text for a reader, not a table (run/butenin_coefficients.cpp).
 std::string describeSolution(const analysis::ButeninSolution& s);
 

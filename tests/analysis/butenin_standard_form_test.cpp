@@ -105,8 +105,8 @@ TEST_P(AnalysisButeninStandardForm, ForcingIsTheExactEquationsAtTheOffsetForALin
   // Thesis eq. (5.13) (order 0): the error is that of sin(alpha) ~ sin(alpha0 + s theta),
   // at most Dalpha/(2 pi) in the angle. Measured 0.8 % (Case 5) to 3.5 % (Case 6) of the
   // largest forcing over the slew; bound 5 %.
-  const analysis::StandardForm sf0 =
-      analysis::standardForm(ps, ps.slew_begin, ps.slew_begin + ps.slew_duration, true);
+  const analysis::StandardForm sf0 = analysis::standardForm(
+      ps, ps.slew_begin, ps.slew_begin + ps.slew_duration, true, analysis::literalButeninOptions());
   double worst0 = 0;
   for (int k = 0; k <= 20; ++k) {
     const double th = ps.slew_begin + ps.slew_duration * k / 20.0;

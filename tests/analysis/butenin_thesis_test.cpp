@@ -22,11 +22,15 @@ double forcedPsi(const analysis::StandardForm& sf, double w, double g) {
   return a;
 }
 
-analysis::ButeninSolution solve(int k, double u0_over_l = -1) {
+/// Case k (U(0) = 2 u1_x1(0) / l replaced by U0 if >= 0) by the literal variant (eq. 5.13,
+/// physical-state hand-off: the thesis' printed terms during the slew) or the default.
+analysis::ButeninSolution solve(int k, double U0 = -1, bool literal = true) {
   auto p = analysis::chapter5Case(k);
-  if (u0_over_l >= 0) p.u0 = u0_over_l;
+  if (U0 >= 0) p.u0 = U0;
   const model::Spacecraft sc(analysis::planarSlewDescription(p));
-  return analysis::ButeninSolution(sc, analysis::planarSlewInitialState(sc, p));
+  return analysis::ButeninSolution(
+      sc, analysis::planarSlewInitialState(sc, p),
+      literal ? analysis::literalButeninOptions() : analysis::refinedButeninOptions());
 }
 
 TEST(AnalysisButeninThesis, Case1PrintedForcedTermsAndOffsets) {
@@ -77,16 +81,48 @@ TEST(AnalysisButeninThesis, PrintedInitialDeflectionIsTheTipDeflectionOverTheLen
   // Figure 5-3 (Case 2, u(0) = 0.1): psi = ... + (0.0037 theta + 0.1375) sin(1.5397 theta
   // + 2.0548) - 0.0995 (0.0007 theta + 0.1023) sin(66.0254 theta + 1.3585). The pitch
   // terms (physical: radians) are reproduced when the thesis' u(0) = 0.1 is read as
-  // u1_x1(0) = 0.05 l (tip deflection 0.1 l), not with u1_x1(0) = 0.1 l (docs/model.md's reading).
+  // U(0) = 2 u1_x1(0) / l = 0.1 (chapter5Case, the data files), not with the prose's
+  // U = u1_x1 / l (lines 2270-2272), i.e. 2 u1_x1(0) / l = 0.2.
   const double thesis_Ap = 0.1375, thesis_vib = -0.0995 * 0.1023;
-  const auto tip = solve(2, 0.05).phases().front();
+  const auto tip = solve(2).phases().front();
   EXPECT_NEAR(tip.pitch.amplitude_begin, thesis_Ap, 3e-3);
   EXPECT_NEAR(tip.pitch.phase_begin, 2.0548, 0.03);
   EXPECT_NEAR(tip.vibration.shape * tip.vibration.amplitude_begin, -std::abs(thesis_vib), 3e-4);
-  const auto half = solve(2).phases().front();
+  const auto half = solve(2, 0.2).phases().front();
   EXPECT_GT(std::abs(half.pitch.amplitude_begin - thesis_Ap), 5e-3);
   EXPECT_GT(std::abs(half.vibration.shape * half.vibration.amplitude_begin + std::abs(thesis_vib)),
             5e-3);
+}
+
+TEST(AnalysisButeninThesis, DefaultReproducesThePrintedSolutionAfterTheSlew) {
+  // Lines 2619-2621, 2657-2658, 2666, 2735-2736: after the slew psi = psi0 + A sin(w theta +
+  // g) - ..., U = ... + A_U sin(...). The default variant (docs/butenin.md "Which variant is
+  // the default") gives the pitch amplitudes within the fidelity table's 5 % (measured 0.5 %,
+  // 0.2 %, 1.5 %, 0.4 %) and the frequency to the printed digits; the literal variant's
+  // physical-state hand-off at the end of the slew does not (measured +16 % and +50 % in
+  // Cases 1 and 3: it hands the 3 % change of a_v times the vibration's share of psi' and
+  // the error of eq. 5.13 over the slew to the slow pitch mode).
+  const struct {
+    int k;
+    double A, w, U;  // thesis: pitch amplitude [rad], frequency, U amplitude (0: not printed)
+  } printed[] = {{1, 0.0190, 1.4431, 0},
+                 {2, 0.1257, 1.4376, 0.0821},
+                 {3, 0.0131, 1.4388, 0},
+                 {4, 0.1157, 1.4332, 0.0783}};
+  for (const auto& t : printed) {
+    const auto s = solve(t.k, -1, false);
+    const auto& post = s.phases().back();
+    EXPECT_NEAR(post.pitch.amplitude_begin, t.A, 0.05 * t.A) << "Case " << t.k;
+    EXPECT_NEAR(post.pitch.omega + post.pitch.phase_rate, t.w, 1e-3) << "Case " << t.k;
+    if (t.U > 0) {
+      EXPECT_NEAR(2 * post.vibration.amplitude_begin / s.problem().l, t.U, 0.05 * t.U)
+          << "Case " << t.k;
+    }
+  }
+  for (int k : {1, 3}) {
+    const double A = solve(k).phases().back().pitch.amplitude_begin;
+    EXPECT_GT(std::abs(A - printed[k - 1].A), 0.1 * printed[k - 1].A) << "Case " << k;
+  }
 }
 
 }  // namespace

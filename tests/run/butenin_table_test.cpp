@@ -29,6 +29,8 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
                                           "roll_deg",  "pitch_deg", "u1_x1_m"};
   ASSERT_GE(t.columns.size(), first.size());
   for (size_t i = 0; i < first.size(); ++i) EXPECT_EQ(t.columns[i], first[i]);
+  ASSERT_EQ(t.columns.size(), 9u);
+  EXPECT_EQ(t.columns[7], "U");
   ASSERT_EQ(t.rows.size(), 61u);
   EXPECT_EQ(t.meta.front(), "dsdsa-butenin test");
   const double kDeg = M_PI / 180;
@@ -38,11 +40,13 @@ TEST(AnalysisButeninTable, SameFirstColumnsAsTheSimulatorAndTheSolutionInTheRows
     EXPECT_EQ(r[4], 0.0);
     EXPECT_NEAR(r[5], x[0] / kDeg, 1e-9);  // 12 significant digits in the table
     EXPECT_NEAR(r[6], x[1], 1e-12);
+    EXPECT_NEAR(r[7], 2 * x[1] / sol.problem().l, 1e-12);  // the thesis' U = 2 u1_x1 / l
     EXPECT_NEAR(r[1], r[0] / 360.0, 1e-12);         // circular orbit: orbit = theta / 360 deg
     EXPECT_NEAR(r[2], r[1] * 5400.0 / 60.0, 1e-9);  // period 90 min
   }
-  EXPECT_NEAR(t.rows.front()[5], 5.7, 1e-9);  // Case 2: psi(0) = 5.7 deg
-  EXPECT_NEAR(t.rows.back()[8], 30.0, 1e-9);  // alpha after the slew
+  EXPECT_NEAR(t.rows.front()[5], 5.7, 1e-9);   // Case 2: psi(0) = 5.7 deg
+  EXPECT_NEAR(t.rows.front()[7], 0.1, 1e-12);  // Case 2: U(0) = 0.1
+  EXPECT_NEAR(t.rows.back()[8], 30.0, 1e-9);   // alpha after the slew
   // The end is included when it is not a multiple of the step.
   run.theta_end_deg = 1.2;
   std::stringstream out2;

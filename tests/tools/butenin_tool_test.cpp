@@ -91,15 +91,32 @@ TEST_F(ButeninTool, AgreesWithTheSimulatorOnTheDataFiles) {
 
 TEST_F(ButeninTool, MetadataAndCoefficients) {
   const std::string f = data("ch5/case2.toml");
-  const Result b = run("dsdsa-butenin", f + " --theta-end 2 --step 1 --refined");
+  const Result b = run("dsdsa-butenin", f + " --theta-end 2 --step 1", "b");
   ASSERT_EQ(b.status, 0) << b.err;
   EXPECT_NE(b.out.find("# dsdsa-butenin "), std::string::npos);
   EXPECT_NE(b.out.find("# input: " + f + " fnv1a64:"), std::string::npos);
-  EXPECT_NE(b.out.find("--alpha-order 1 --modal-handoff --exact-rates"), std::string::npos);
+  EXPECT_NE(b.out.find("# options: --theta-end 2 --step 1 --alpha-order 1\n"), std::string::npos);
+  EXPECT_NE(b.out.find("hand-off modal, rates exact"), std::string::npos);
+  EXPECT_NE(b.out.find("# U = 2 u1_x1 / l: the thesis' printed U"), std::string::npos);
+  // The U column is the thesis' U = 2 u1_x1 / l (issue 15): Case 2 starts at U(0) = 0.1.
+  const auto tb = dsdsa::io::readTableFile(path("b"));
+  const auto u = tb.values("u1_x1_m"), U = tb.values("U");
+  ASSERT_EQ(u.size(), U.size());
+  for (size_t i = 0; i < u.size(); ++i) EXPECT_NEAR(U[i], 2 * u[i] / 3.0, 1e-12);
+  EXPECT_NEAR(U.front(), 0.1, 1e-12);
+  // --refined is the default; --literal reads Sections 5.2-5.3 literally.
+  const Result r = run("dsdsa-butenin", f + " --theta-end 2 --step 1 --refined", "r");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, b.out);
+  const Result l = run("dsdsa-butenin", f + " --theta-end 2 --step 1 --literal", "l");
+  ASSERT_EQ(l.status, 0) << l.err;
+  EXPECT_NE(l.out.find("--literal --alpha-order 0\n"), std::string::npos);
+  EXPECT_NE(l.out.find("hand-off physical state, rates A w cos(tau)"), std::string::npos);
+  EXPECT_NE(l.out, b.out);
   const Result c = run("dsdsa-butenin", f + " --coefficients");
   ASSERT_EQ(c.status, 0) << c.err;
-  for (const char* s :
-       {"During slew", "After slew", "psi = ", "u   = ", "psi0 (5.8)", "forcing components"})
+  for (const char* s : {"During slew", "After slew", "psi = ", "U   = ", "psi0 (5.8)",
+                        "forcing components", "U = 2 u1_x1 / l"})
     EXPECT_NE(c.out.find(s), std::string::npos) << s;
 }
 
