@@ -60,32 +60,49 @@ double maxDiff(const dsdsa::io::Table& a, const dsdsa::io::Table& b, const std::
   return m;
 }
 
+/// Max |column| of a table.
+double maxAbs(const dsdsa::io::Table& t, const std::string& col) {
+  double m = 0;
+  for (const double v : t.values(col)) m = std::max(m, std::abs(v));
+  return m;
+}
+
 TEST_F(ButeninTool, AgreesWithTheSimulatorOnTheDataFiles) {
-  // Cases 1 and 8 over 0..30 deg; tolerances of tests/analysis/butenin_solution_test.cpp
-  // (thesis method): pitch 0.26 and 0.32 deg, u/l 5.3e-4 and 1.22e-2 (l = 3 m).
+  // Cases 1 and 8 over 0..30 deg. --literal: the tolerances the tool test was written with
+  // (pitch 0.26 and 0.32 deg, u/l 5.3e-4 and 1.22e-2, l = 3 m). The default: the orders of
+  // the neglected terms of tests/analysis/butenin_solution_test.cpp, Dalpha max |pitch| and
+  // Dalpha / (2 pi) max |u| of the numerical run (Dalpha = 30 deg in both).
   const struct {
     int k;
     double pitch_deg, u_m;
   } cases[] = {{1, 0.26, 5.3e-4 * 3}, {8, 0.32, 1.22e-2 * 3}};
+  const double dalpha = 30.0 * M_PI / 180.0;
   for (const auto& c : cases) {
     const std::string f = data("ch5/case" + std::to_string(c.k) + ".toml");
-    const Result b = run("dsdsa-butenin", f + " --theta-end 30 --step 0.25", "b");
-    ASSERT_EQ(b.status, 0) << b.err;
     const Result s = run("dsdsa-sim", f + " --theta-end 30 --step 0.25 -q", "s");
     ASSERT_EQ(s.status, 0) << s.err;
-    const auto tb = dsdsa::io::readTableFile(path("b"));
     const auto ts = dsdsa::io::readTableFile(path("s"));
-    for (const char* col : {"theta_deg", "orbit", "t_min", "pitch_deg", "u1_x1_m"}) {
-      EXPECT_GE(tb.column(col), 0) << col;
-      EXPECT_EQ(tb.column(col), ts.column(col)) << col;  // same first columns
+    for (const bool literal : {true, false}) {
+      const Result b = run("dsdsa-butenin",
+                           f + " --theta-end 30 --step 0.25" + (literal ? " --literal" : ""), "b");
+      ASSERT_EQ(b.status, 0) << b.err;
+      const auto tb = dsdsa::io::readTableFile(path("b"));
+      for (const char* col : {"theta_deg", "orbit", "t_min", "pitch_deg", "u1_x1_m"}) {
+        EXPECT_GE(tb.column(col), 0) << col;
+        EXPECT_EQ(tb.column(col), ts.column(col)) << col;  // same first columns
+      }
+      const double pitch_tol = literal ? c.pitch_deg : dalpha * maxAbs(ts, "pitch_deg");
+      const double u_tol = literal ? c.u_m : dalpha / (2 * M_PI) * maxAbs(ts, "u1_x1_m");
+      EXPECT_LT(maxDiff(tb, ts, "pitch_deg"), pitch_tol) << "Case " << c.k << " " << literal;
+      EXPECT_LT(maxDiff(tb, ts, "u1_x1_m"), u_tol) << "Case " << c.k << " " << literal;
+      EXPECT_LT(maxDiff(tb, ts, "t_min"), 1e-9);
+      // dsdsa-compare reads both directly: u1_x1_m [m] is in both, U only in dsdsa-butenin's.
+      const Result cmp = run("dsdsa-compare", path("s") + " " + path("b"), "c");
+      EXPECT_EQ(cmp.status, 0) << cmp.err;
+      EXPECT_NE(cmp.out.find("\npitch_deg\t"), std::string::npos) << cmp.out;
+      EXPECT_NE(cmp.out.find("\nu1_x1_m\t"), std::string::npos) << cmp.out;
+      EXPECT_EQ(cmp.out.find("\nU\t"), std::string::npos) << cmp.out;
     }
-    EXPECT_LT(maxDiff(tb, ts, "pitch_deg"), c.pitch_deg) << "Case " << c.k;
-    EXPECT_LT(maxDiff(tb, ts, "u1_x1_m"), c.u_m) << "Case " << c.k;
-    EXPECT_LT(maxDiff(tb, ts, "t_min"), 1e-9);
-    // dsdsa-compare reads both directly.
-    const Result cmp =
-        run("dsdsa-compare", path("s") + " " + path("b") + " --columns pitch_deg,u1_x1_m", "c");
-    EXPECT_EQ(cmp.status, 0) << cmp.err;
   }
 }
 
