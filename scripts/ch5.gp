@@ -28,7 +28,7 @@ set xlabel "true anomaly θ [deg]"
 set ylabel "pitch ψ [deg]"
 plot num every every using "theta_deg":"pitch_deg" with points pt 7 ps 0.45 lc rgb "#c0392b" title "numerical", \
      ana using "theta_deg":"pitch_deg" with lines lw 1.5 lc rgb "#1f4e9c" title "analytical (Butenin)"
-set ylabel "U = 2 u / l"
+set ylabel "U = 2 u1_x1 / l (tip deflection / l)"
 plot num using "theta_deg":(2 * column("u1_x1_m") / len) with points pt 7 ps 0.45 lc rgb "#c0392b" title "numerical", \
      ana using "theta_deg":(2 * column("u1_x1_m") / len) with lines lw 1.5 lc rgb "#1f4e9c" title "analytical (Butenin)"
 if (zoom) {
