@@ -9,6 +9,7 @@
 #include "analysis/butenin.hpp"
 #include "io/spacecraft_file.hpp"
 #include "run/butenin_table.hpp"
+#include "run/interrupt.hpp"
 #include "run/tool_cli.hpp"
 
 int main(int argc, char** argv) {
@@ -48,8 +49,10 @@ int main(int argc, char** argv) {
       "  dsdsa-butenin data/ch5/case2.toml --coefficients\n"
       "Exit status (docs/dsdsa-tools.md): 0 ok, 2 bad input (not a planar single-beam slew, bad\n"
       "option), 3 the method does not apply (resonance, unstable standard form), 70 an internal\n"
-      "error, 74 the output could not be written.");
+      "error, 74 the output could not be written, 130 Ctrl-C (nothing on stdout).");
   return run::runTool("dsdsa-butenin", app, argc, argv, [&]() -> int {
+    const run::InterruptScope on_ctrl_c(/*graceful=*/false,
+                                        "dsdsa-butenin");  // Ctrl-C: exit 130 at once
     run::checkInputPath(path);
     const dsdsa::io::SpacecraftFile file = dsdsa::io::loadSpacecraftFile(path, sets);
     const dsdsa::model::Spacecraft sc(file.description);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "run/equilibria_table.hpp"
+#include "run/interrupt.hpp"
 #include "run/tool_cli.hpp"
 
 int main(int argc, char** argv) {
@@ -49,8 +50,11 @@ int main(int argc, char** argv) {
   app.add_option("--chart", o.chart, "stability chart: KEY1=FROM:TO:N KEY2=FROM:TO:M")->expected(2);
   app.footer(
       "Exit status (docs/dsdsa-tools.md): 0 ok, 2 bad input or options (nothing on stdout),\n"
-      "3 an evaluation stopped, 70 an internal error, 74 the output could not be written.");
+      "3 an evaluation stopped, 70 an internal error, 74 the output could not be written,\n"
+      "130 Ctrl-C (nothing on stdout).");
   return run::runTool("dsdsa-equilibria", app, argc, argv, [&]() -> int {
+    const run::InterruptScope on_ctrl_c(/*graceful=*/false,
+                                        "dsdsa-equilibria");  // Ctrl-C: exit 130 at once
     o.random_free_angles = free_start == "random";
     run::checkInputPath(o.file);
     std::ostringstream out;  // nothing reaches stdout unless the whole run succeeds

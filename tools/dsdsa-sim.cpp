@@ -3,9 +3,12 @@
 
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "io/table.hpp"
+#include "run/interrupt.hpp"
 #include "run/output_file.hpp"
 #include "run/settings.hpp"
 #include "run/sim_run.hpp"
@@ -74,7 +77,9 @@ int main(int argc, char** argv) {
                                "stop when |yaw|, |roll| or |pitch| exceeds DEG (0: no limit)");
   app.add_option("--set", sets, "override a file key before interpretation: key.path=TOML value")
       ->take_all();
-  app.add_option("-o,--output", out_path, "write the table to OUT (whole or not at all)");
+  app.add_option("-o,--output", out_path,
+                 "write the table to OUT (whole or not at all: a temporary file beside it, "
+                 "renamed at the end)");
   app.add_flag("-q,--quiet", quiet, "no progress on stderr; the aliasing notes in one line");
   app.footer(
       "Example:\n"
@@ -83,7 +88,8 @@ int main(int argc, char** argv) {
       "Options override the file's [run] table; file overrides the defaults.\n"
       "Exit status (docs/dsdsa-tools.md): 0 ok, 2 bad input or options (nothing on stdout),\n"
       "3 the run stopped (angle limit, Bryant singularity, non-finite values): the rows so far\n"
-      "are kept; 70 an internal error; 74 the output could not be written.");
+      "are kept; 70 an internal error; 74 the output could not be written; 130 Ctrl-C: the\n"
+      "rows so far are kept on stdout (with -o: OUT untouched, no temporary file left).");
   return run::runTool("dsdsa-sim", app, argc, argv, [&]() -> int {
     const bool to_file = app.count("--output") > 0;
     if (to_file) run::checkOutputPath("-o", out_path);
@@ -102,11 +108,34 @@ int main(int argc, char** argv) {
 
     const dsdsa::model::Spacecraft& sc = *f.spacecraft;  // built once, by the reader
     const std::vector<std::string> meta = run::simMetadata(f, r, sets, run::jacobiConserved(sc));
+    // Rows are written as they come (docs/dsdsa-sim.md): the header first, the end-of-run
+    // lines after the rows. The first Ctrl-C ends the run after the current step.
+    const run::InterruptScope interrupt_scope(/*graceful=*/true, "dsdsa-sim");
     Progress progress(quiet);
-    const run::SimResult res =
-        run::simulate(sc, dsdsa::io::initialState(sc, f), r, [&](double frac) { progress(frac); });
-    progress.done();
-    auto write = [&](std::ostream& os) { run::writeSimTable(os, meta, res); };
+    run::SimResult res;
+    auto write = [&](std::ostream& os) {
+      // The header with the first row: a run refused at its start (InputError) prints nothing.
+      std::optional<dsdsa::io::TableWriter> w;
+      auto writer = [&]() -> dsdsa::io::TableWriter& {
+        if (!w) w.emplace(os, meta, run::simColumns(sc));
+        return *w;
+      };
+      run::SimStreaming stream;
+      stream.row = [&](const std::vector<double>& row) {
+        writer().row(row);
+        if (!os)
+          throw run::OutputError(to_file ? "cannot write " + out_path
+                                         : "cannot write the output to stdout");
+      };
+      stream.progress = [&](double frac) { progress(frac); };
+      stream.interrupt = run::interruptFlag();
+      res = run::simulateStreaming(sc, dsdsa::io::initialState(sc, f), r, stream);
+      progress.done();
+      for (const std::string& line : run::simTrailer(res)) writer().comment(line);
+      if (res.interrupted)  // -o: the temporary file is removed, OUT untouched
+        throw run::Interrupted("interrupted (SIGINT): " + std::to_string(res.row_count) + " rows " +
+                               (to_file ? "discarded" : "written") + ", " + res.stop_reason);
+    };
     if (to_file) {
       run::writeOutputFile(out_path, write);
     } else {

@@ -22,6 +22,9 @@ struct Diverged {
   std::string reason;
 };
 
+/// Thrown when IntegratorOptions::interrupt is set.
+struct InterruptedRun {};
+
 State toState(const Vec& x, double theta, int n) {
   State s;
   s.theta = theta;
@@ -79,8 +82,13 @@ struct Run {
   // The state and q'' keep their storage from one evaluation to the next (no allocation).
   State rhs_state{};
   Eigen::VectorXd rhs_qdd{};
+  double last_sample_theta;  ///< the start until the first sample
 
+  void checkInterrupt() const {
+    if (opt.interrupt != nullptr && *opt.interrupt != 0) throw InterruptedRun{};
+  }
   void rhs(double theta, const double* x, double* dxdt) {
+    checkInterrupt();
     rhs_state.theta = theta;
     rhs_state.q = Eigen::Map<const Eigen::VectorXd>(x, n);
     rhs_state.qd = Eigen::Map<const Eigen::VectorXd>(x + n, n);
@@ -124,8 +132,10 @@ struct Run {
   }
   void observe(const Vec& x, double theta) {
     State s = toState(x, theta, n);
-    res.samples.push_back(s);
+    last_sample_theta = theta;
+    if (opt.keep_samples) res.samples.push_back(s);
     if (on_sample) on_sample(s);
+    checkInterrupt();
     for (int k = 0; k < 3; ++k)
       if (!std::isfinite(s.q[k])) throw Diverged{"non-finite libration angle " + where(theta)};
     if (opt.angle_limit_rad > 0)
@@ -201,7 +211,7 @@ std::vector<double> breakPointAnomalies(const model::Spacecraft& sc) {
 }
 
 const std::vector<std::string>& methodNames() {
-  static const std::vector<std::string> names = {"auto",  "bdf",   "erk8",
+  static const std::vector<std::string> names = {"auto",   "bdf",   "erk8",
                                                  "dopri5", "rkf78", "rosenbrock4"};
   return names;
 }
@@ -211,7 +221,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
                             const std::function<void(const State&)>& on_sample) {
   const int n = sc.dof();
   IntegrationResult res;
-  Run run{sc, opt, on_sample, res, n, {}};
+  Run run{sc, opt, on_sample, res, n, {}, {}, {}, initial.theta};
   std::vector<double> samples;
   for (double th : sample_thetas)
     if (th >= initial.theta) samples.push_back(th);
@@ -264,13 +274,13 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   } catch (const Diverged& d) {
     res.stopped = true;
     res.stop_reason = d.reason;
+  } catch (const InterruptedRun&) {
+    res.stopped = res.interrupted = true;
+    res.stop_reason = "interrupted after the sample " + where(run.last_sample_theta);
   } catch (const EvaluationError& e) {
     res.stopped = true;
-    res.stop_reason =
-        std::string(e.what()) + " (last sample at theta = " +
-        std::to_string(res.samples.empty() ? initial.theta * 180.0 / M_PI
-                                           : res.samples.back().theta * 180.0 / M_PI) +
-        " deg)";
+    res.stop_reason = std::string(e.what()) + " (last sample at theta = " +
+                      std::to_string(run.last_sample_theta * 180.0 / M_PI) + " deg)";
   }
   return res;
 }

@@ -4,6 +4,7 @@
 // chosen by the run (Method::Auto) or by the user; samples at exactly the requested true
 // anomalies, and break points where a prescribed rate jumps handled by carrying the
 // generalized momenta over (docs/model.md section 1).
+#include <csignal>
 #include <functional>
 #include <string>
 #include <vector>
@@ -42,6 +43,12 @@ struct IntegratorOptions {
   /// for Bdf and Erk8 [m] (their rates: times the mode's frequency per rad of true anomaly);
   /// 0: atol. Vibration smaller than this (a micrometre by default) is not followed by Bdf.
   double atol_modal_m = kDefaultAtolModal_m;
+  /// Ends the run when it becomes non-zero (a SIGINT handler's flag, run/interrupt.hpp):
+  /// checked at every right-hand-side evaluation and sample; null: never.
+  const volatile std::sig_atomic_t* interrupt = nullptr;
+  /// Whether IntegrationResult::samples keeps the samples (false: on_sample alone sees them,
+  /// memory independent of their number).
+  bool keep_samples = true;
 
   static constexpr double kDefaultAtolModal_m = 1e-6;
 };
@@ -49,6 +56,7 @@ struct IntegratorOptions {
 struct IntegrationResult {
   std::vector<State> samples;  ///< at the requested true anomalies, up to a stop
   bool stopped = false;        ///< true when the run diverged or could not go on
+  bool interrupted = false;    ///< stopped by IntegratorOptions::interrupt
   std::string stop_reason;     ///< where and why
   long rhs_evaluations = 0;
   std::string method_report;  ///< the method used, and for Auto why (for the metadata)

@@ -3,30 +3,19 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "dsdsa_error.hpp"
+#include "run/interrupt.hpp"
 #include "run/tool_main.hpp"
 
 namespace dsdsa::run {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// The temporary file being written, for the signal handler (async-signal-safe: unlink only).
-char g_tmp_path[4096];
-std::atomic<bool> g_tmp_active{false};
-
-extern "C" void removeTmpAndDie(int sig) {
-  if (g_tmp_active.load()) ::unlink(g_tmp_path);
-  std::signal(sig, SIG_DFL);
-  std::raise(sig);
-}
 
 /// The file the table lands in: the target of a symlink (one level after another).
 fs::path resolvedTarget(const std::string& path) {
@@ -55,17 +44,10 @@ void writeOutputFile(const std::string& path, const std::function<void(std::ostr
   checkOutputTarget(path);
   const fs::path target = resolvedTarget(path);
   const std::string tmp = target.string() + ".tmp" + std::to_string(::getpid());
-  if (tmp.size() >= sizeof g_tmp_path) throw InputError("-o " + path + ": path too long");
-  std::memcpy(g_tmp_path, tmp.c_str(), tmp.size() + 1);
-  g_tmp_active = true;
-  auto old_int = std::signal(SIGINT, removeTmpAndDie);
-  auto old_term = std::signal(SIGTERM, removeTmpAndDie);
+  const TemporaryFileGuard guard(tmp);  // SIGINT, SIGTERM: removed (run/interrupt.hpp)
   auto cleanup = [&] {
     std::error_code ec;
     fs::remove(tmp, ec);
-    g_tmp_active = false;
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
   };
   try {
     {
@@ -87,9 +69,6 @@ void writeOutputFile(const std::string& path, const std::function<void(std::ostr
     cleanup();
     throw;
   }
-  g_tmp_active = false;
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
 }
 
 }  // namespace dsdsa::run

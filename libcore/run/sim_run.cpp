@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -32,14 +33,25 @@ bool jacobiConserved(const model::Spacecraft& sc) {
          !sc.description().generalized_force;
 }
 
-SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io::RunSettings& run,
-                   const std::function<void(double fraction)>& progress) {
+namespace {
+
+/// What SimStreaming::row threw, carried through the integrator unchanged.
+struct SinkFailure {
+  std::exception_ptr error;
+};
+
+}  // namespace
+
+SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
+                            const io::RunSettings& run, const SimStreaming& stream) {
   checkRunSettings(run);
   // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
   // = 48 deg) is handled by dynamics::integrate, which puts it on the break point.
   std::vector<double> thetas = sampleOffsetsRad(run);
   for (double& th : thetas) th = s0.theta + th;
-  const dynamics::IntegratorOptions opt = integratorOptions(run);
+  dynamics::IntegratorOptions opt = integratorOptions(run);
+  opt.keep_samples = false;  // the rows go to stream.row as they come
+  opt.interrupt = stream.interrupt;
 
   SimResult r;
   r.columns = simColumns(sc);
@@ -49,9 +61,10 @@ SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io
   const double t0 = dynamics::timeSincePerigee(e, n, s0.theta);
   const double span = thetas.back() - thetas.front();
 
+  std::vector<double>& v = r.last_row;  // one row's storage, reused
+  v.reserve(r.columns.size());
   auto row = [&](const model::State& s) {
-    std::vector<double> v;
-    v.reserve(r.columns.size());
+    v.clear();
     const double dth = s.theta - s0.theta;
     const double t = dynamics::timeSincePerigee(e, n, s.theta) - t0;
     v.push_back(dth / kDeg);
@@ -65,23 +78,40 @@ SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io
     } else {
       v.push_back(std::numeric_limits<double>::quiet_NaN());
     }
-    r.rows.push_back(std::move(v));
-    if (progress && span > 0) progress((s.theta - thetas.front()) / span);
+    ++r.row_count;
+    if (stream.row) try {
+        stream.row(v);
+      } catch (...) {
+        throw SinkFailure{std::current_exception()};
+      }
+    if (stream.progress && span > 0) stream.progress((s.theta - thetas.front()) / span);
   };
   try {
     const dynamics::IntegrationResult res = dynamics::integrate(sc, s0, thetas, opt, row);
     r.stopped = res.stopped;
+    r.interrupted = res.interrupted;
     r.stop_reason = res.stop_reason;
     r.rhs_evaluations = res.rhs_evaluations;
     r.method_report = res.method_report;
   } catch (const InputError&) {
     throw;
+  } catch (const SinkFailure& f) {  // e.g. a failed write: the caller's, unchanged
+    std::rethrow_exception(f.error);
   } catch (const std::exception& ex) {  // e.g. odeint's step-size underflow
     r.stopped = true;
-    const double last = r.rows.empty() ? 0.0 : r.rows.back()[0];
+    const double last = r.last_row.empty() ? 0.0 : r.last_row[0];
     r.stop_reason = std::string("the integrator gave up: ") + ex.what() +
                     " (last sample at theta_deg = " + io::formatNumber(last) + ")";
   }
+  return r;
+}
+
+SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io::RunSettings& run,
+                   const std::function<void(double fraction)>& progress) {
+  std::vector<std::vector<double>> rows;
+  SimResult r = simulateStreaming(
+      sc, s0, run, {[&](const std::vector<double>& row) { rows.push_back(row); }, progress});
+  r.rows = std::move(rows);
   return r;
 }
 
@@ -108,8 +138,10 @@ struct AliasedMode {
 std::vector<AliasedMode> aliasedModes(const model::Spacecraft& sc, const io::RunSettings& run,
                                       const SimResult& res) {
   std::vector<AliasedMode> out;
-  if (res.rows.empty() || run.step_deg <= 0.0) return out;
-  const std::vector<double>& last = res.rows.back();
+  // The last row: kept by a streamed run, else the last of the rows.
+  const std::vector<double>& last =
+      res.last_row.empty() && !res.rows.empty() ? res.rows.back() : res.last_row;
+  if (last.empty() || run.step_deg <= 0.0) return out;
   const double theta = last[0] * kDeg;
   // d theta / dt = n nu: a period of w [rad/s] spans 360 n nu / w deg of true anomaly.
   const double rate = sc.meanMotion() * dynamics::orbitalRateRatio(sc.orbit().eccentricity, theta);
@@ -177,12 +209,18 @@ std::vector<std::string> simMetadata(const io::SpacecraftFile& f, const io::RunS
   return meta;
 }
 
+std::vector<std::string> simTrailer(const SimResult& res) {
+  std::vector<std::string> lines = {"rhs_evaluations: " + std::to_string(res.rhs_evaluations)};
+  if (!res.method_report.empty())
+    lines.push_back("method_used: " + io::escapeText(res.method_report));
+  if (res.stopped) lines.push_back("stopped: " + io::escapeText(res.stop_reason));
+  return lines;
+}
+
 void writeSimTable(std::ostream& out, const std::vector<std::string>& meta, const SimResult& res) {
   io::TableWriter w(out, meta, res.columns);
   for (const auto& row : res.rows) w.row(row);
-  w.comment("rhs_evaluations: " + std::to_string(res.rhs_evaluations));
-  if (!res.method_report.empty()) w.comment("method_used: " + io::escapeText(res.method_report));
-  if (res.stopped) w.comment("stopped: " + io::escapeText(res.stop_reason));
+  for (const std::string& line : simTrailer(res)) w.comment(line);
 }
 
 }  // namespace dsdsa::run

@@ -1,6 +1,7 @@
 #pragma once
 // One dsdsa-sim run: a spacecraft and run settings in, a table out (columns as in
 // docs/dsdsa-sim.md). The tool's main only parses the command line and writes the result.
+#include <csignal>
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -14,11 +15,14 @@ namespace dsdsa::run {
 
 struct SimResult {
   std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
+  std::vector<std::vector<double>> rows;  ///< every row (simulate); empty when streamed
+  std::vector<double> last_row;           ///< the last row (empty: none)
+  long row_count = 0;
   bool stopped = false;
+  bool interrupted = false;  ///< stopped by SimStreaming::interrupt (SIGINT)
   std::string stop_reason;
   long rhs_evaluations = 0;
-  std::string method_report;  ///< the method used and why (auto's choice), for the metadata
+  std::string method_report;      ///< the method used and why (auto's choice), for the metadata
   bool jacobi_conserved = false;  ///< jacobi_rel is filled (circular, nothing prescribed, Q = 0)
 };
 
@@ -31,8 +35,22 @@ std::vector<std::string> simColumns(const model::Spacecraft& sc);
 /// section 3): circular orbit, nothing prescribed, no generalized force.
 bool jacobiConserved(const model::Spacecraft& sc);
 
-/// Integrates `sc` from `initial` with `run` (checked by checkRunSettings: InputError);
-/// `progress` (optional) sees the fraction done. A diverging run comes back with stopped = true.
+/// Where a streamed run's rows go, and what may end it early.
+struct SimStreaming {
+  std::function<void(const std::vector<double>& row)> row;  ///< each row as it is produced
+  std::function<void(double fraction)> progress;            ///< optional: the fraction done
+  /// Optional: ends the run (interrupted = true) once non-zero (run::interruptFlag()).
+  const volatile std::sig_atomic_t* interrupt = nullptr;
+};
+
+/// Integrates `sc` from `initial` with `run` (checked by checkRunSettings: InputError), handing
+/// each row to `stream.row` and keeping none (SimResult::rows empty, last_row the last): memory
+/// independent of the number of rows. A diverging run comes back with stopped = true.
+SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& initial,
+                            const io::RunSettings& run, const SimStreaming& stream);
+
+/// simulateStreaming keeping every row in SimResult::rows; `progress` (optional) sees the
+/// fraction done.
 SimResult simulate(const model::Spacecraft& sc, const model::State& initial,
                    const io::RunSettings& run,
                    const std::function<void(double fraction)>& progress = {});
@@ -58,8 +76,11 @@ std::string samplingSummary(const model::Spacecraft& sc, const io::RunSettings& 
 std::vector<std::string> simMetadata(const io::SpacecraftFile& f, const io::RunSettings& run,
                                      const std::vector<std::string>& sets, bool jacobi_conserved);
 
-/// The table: `meta`, the header, the rows, then "# rhs_evaluations: N" and, for a run that
-/// stopped, "# stopped: WHY".
+/// The '#' lines after the rows (docs/dsdsa-sim.md): "rhs_evaluations: N", "method_used: ..."
+/// and, for a run that stopped, "stopped: WHY".
+std::vector<std::string> simTrailer(const SimResult& res);
+
+/// The table: `meta`, the header, the rows, then simTrailer.
 void writeSimTable(std::ostream& out, const std::vector<std::string>& meta, const SimResult& res);
 
 }  // namespace dsdsa::run

@@ -8,6 +8,7 @@
 
 #include "dsdsa_error.hpp"
 #include "io/table.hpp"
+#include "run/interrupt.hpp"
 
 namespace dsdsa::run {
 
@@ -47,6 +48,9 @@ int runGuarded(std::string_view name, const std::function<int()>& body) {
   } catch (const OutputError& e) {
     printError(name, e.what());
     rc = kExitIoError;
+  } catch (const Interrupted& e) {
+    printError(name, e.what());
+    rc = kExitInterrupted;
   } catch (const std::exception& e) {
     printError(name, std::string("internal error (a bug, please report it): ") + e.what());
     rc = kExitSoftware;
@@ -61,7 +65,7 @@ int finishStdout(std::string_view name, int rc) {
   const std::string failed = closeStdout();
   if (failed.empty()) return rc;
   printError(name, failed);
-  return rc == kExitBadInput || rc == kExitSoftware ? rc : kExitIoError;
+  return rc == kExitBadInput || rc == kExitSoftware || rc == kExitInterrupted ? rc : kExitIoError;
 }
 
 void checkInputPath(const std::string& path) {

@@ -11,10 +11,11 @@ namespace dsdsa::run {
 /// Exit statuses of every tool.
 enum ExitStatus : int {
   kExitOk = 0,
-  kExitBadInput = 2,   ///< bad file or option: one line on stderr, nothing on stdout
-  kExitStopped = 3,    ///< the run stopped (divergence, the method does not apply)
-  kExitSoftware = 70,  ///< EX_SOFTWARE: an unexpected exception, a bug
-  kExitIoError = 74,   ///< EX_IOERR: the output could not be written
+  kExitBadInput = 2,       ///< bad file or option: one line on stderr, nothing on stdout
+  kExitStopped = 3,        ///< the run stopped (divergence, the method does not apply)
+  kExitSoftware = 70,      ///< EX_SOFTWARE: an unexpected exception, a bug
+  kExitIoError = 74,       ///< EX_IOERR: the output could not be written
+  kExitInterrupted = 130,  ///< 128 + SIGINT: Ctrl-C (run/interrupt.hpp)
 };
 
 /// The output (stdout, -o) could not be written: exit kExitIoError.
@@ -25,13 +26,14 @@ class OutputError : public std::runtime_error {
 
 /// Runs `body` and maps what it throws to the contract: InputError -> "NAME: what", exit 2;
 /// EvaluationError -> "NAME: stopped: what", exit 3; OutputError -> "NAME: what", exit 74;
+/// run::Interrupted -> "NAME: what", exit 130;
 /// any other exception -> "NAME: internal error (a bug, please report it): what", exit 70.
 /// Messages are one line (control characters escaped).
 int runGuarded(std::string_view name, const std::function<int()>& body);
 
 /// Flushes and closes stdout at the end of a tool: if that fails, "NAME: cannot write the
-/// output to stdout: ..." and kExitIoError (unless rc already says bad input or a bug);
-/// otherwise `rc`.
+/// output to stdout: ..." and kExitIoError (unless rc already says bad input, a bug or an
+/// interrupt); otherwise `rc`.
 int finishStdout(std::string_view name, int rc);
 
 /// Prints "NAME: message" as one line on stderr.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -193,3 +194,33 @@ TEST(SimTool, SampleOnABreakPoint) {
 }
 
 }  // namespace
+
+// Issue 12, quiet means quiet: ten paddles with two modes each, all aliased by a 1 deg step.
+// Without -q one note per column; with -q one line for the run, and nothing else.
+TEST(SimTool, QuietCollapsesTheNotesOfTenAppendagesIntoOneLine) {
+  std::ostringstream f;
+  f << "title = \"ten paddles\"\n[orbit]\neccentricity = 0.0\nperiod_min = 90.0\n"
+       "[central_body]\nmass_kg = 4000.0\nj1_kgm2 = 4250.0\nj2_kgm2 = 9290.0\n"
+       "j3_kgm2 = 11150.0\nlength_m = 5.0\n";
+  for (int i = 0; i < 10; ++i) {
+    const int side = i < 5 ? 1 : -1;
+    f << "[[appendage]]\nname = \"p" << i + 1 << "\"\ntype = \"plate\"\nmass_kg = 10.0\n"
+      << "length_m = 10.0\nwidth_m = 0.4\nd_nm = 2738.3\nhinge_m = [" << 2.5 * side << ", "
+      << 0.5 * (i % 5 - 2) << ", 0.0]\nz_axis = \"" << (side > 0 ? "+" : "-") << "x0\"\n"
+      << "y_axis = \"+z0\"\nplate_modes = [[1, 0], [2, 0]]\n";
+  }
+  const auto path = dsdsa::testing::scratchDir() / "ten.toml";
+  std::ofstream(path) << f.str();
+  const dsdsa::testing::ToolResult loud =
+      dsdsa::testing::runSim(path.string() + " --theta-end 2 --step 1");
+  ASSERT_EQ(loud.status, 0) << loud.err;
+  size_t notes = 0;
+  for (size_t p = 0; (p = loud.err.find("dsdsa-sim: note: ", p)) != std::string::npos; ++p) ++notes;
+  EXPECT_EQ(notes, 20u) << loud.err;
+  const dsdsa::testing::ToolResult quiet =
+      dsdsa::testing::runSim(path.string() + " --theta-end 2 --step 1 -q");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(std::count(quiet.err.begin(), quiet.err.end(), '\n'), 1) << quiet.err;
+  EXPECT_NE(quiet.err.find("20 modal columns are aliased"), std::string::npos) << quiet.err;
+  EXPECT_EQ(dsdsa::testing::parseTable(quiet.out).rows.size(), 3u);
+}
