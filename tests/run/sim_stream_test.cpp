@@ -37,8 +37,13 @@ TEST(SimStreaming, TheRowsAreSimulatesRowsAndNoneIsKept) {
   ASSERT_EQ(seen.size(), all.rows.size());
   for (size_t k = 0; k < seen.size(); ++k) {
     ASSERT_EQ(seen[k].size(), all.rows[k].size());
-    for (size_t c = 0; c < seen[k].size(); ++c)
-      if (!std::isnan(all.rows[k][c])) EXPECT_EQ(seen[k][c], all.rows[k][c]) << k << " " << c;
+    for (size_t c = 0; c < seen[k].size(); ++c) {
+      if (std::isnan(all.rows[k][c])) {
+        EXPECT_TRUE(std::isnan(seen[k][c])) << k << " " << c;
+      } else {
+        EXPECT_EQ(seen[k][c], all.rows[k][c]) << k << " " << c;
+      }
+    }
   }
   EXPECT_EQ(s.last_row.size(), all.rows.back().size());
   EXPECT_EQ(s.last_row[0], all.rows.back()[0]);

@@ -163,13 +163,14 @@ std::function<bool(const std::string&)> after(double seconds) {
 
 TEST(Interrupt, EquilibriaAndButeninExit130WithNothingOnStdout) {
   const fs::path dir = dsdsa::testing::scratchDir();
-  // Runs of minutes; SIGINT after 2 s (well past the command-line parsing).
+  // Runs of minutes (butenin: 9 million rows, more than 2.6 s of CPU before its first output);
+  // SIGINT after 1 s, well past the command-line parsing.
   const Outcome e = interruptWhen("dsdsa-equilibria",
-                                  kData + "ch4/orientation-b.toml --starts 1000000", dir, after(2));
+                                  kData + "ch4/orientation-b.toml --starts 1000000", dir, after(1));
   expectExit130OneLine(e, "dsdsa-equilibria");
   EXPECT_TRUE(e.out.empty());
   const Outcome b = interruptWhen(
-      "dsdsa-butenin", kData + "ch5/case1.toml --theta-end 1e6 --step 0.001", dir, after(2));
+      "dsdsa-butenin", kData + "ch5/case1.toml --theta-end 36000 --step 0.004", dir, after(1));
   expectExit130OneLine(b, "dsdsa-butenin");
   EXPECT_TRUE(b.out.empty());
   EXPECT_FALSE(anyTemporary(dir));
