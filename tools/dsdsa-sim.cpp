@@ -133,8 +133,9 @@ int main(int argc, char** argv) {
       progress.done();
       for (const std::string& line : run::simTrailer(res)) writer().comment(line);
       if (res.interrupted)  // -o: the temporary file is removed, OUT untouched
-        throw run::Interrupted("interrupted (SIGINT): " + std::to_string(res.row_count) + " rows " +
-                               (to_file ? "discarded" : "written") + ", " + res.stop_reason);
+        throw run::Interrupted(res.stop_reason + " (SIGINT): " + std::to_string(res.row_count) +
+                               " rows " +
+                               (to_file ? "discarded, " + out_path + " untouched" : "written"));
     };
     if (to_file) {
       run::writeOutputFile(out_path, write);

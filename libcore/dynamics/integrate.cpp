@@ -211,7 +211,7 @@ std::vector<double> breakPointAnomalies(const model::Spacecraft& sc) {
 }
 
 const std::vector<std::string>& methodNames() {
-  static const std::vector<std::string> names = {"auto",   "bdf",   "erk8",
+  static const std::vector<std::string> names = {"auto",  "bdf",   "erk8",
                                                  "dopri5", "rkf78", "rosenbrock4"};
   return names;
 }
