@@ -57,12 +57,13 @@ double slewAtStart(const Spacecraft& sc, const State& s, size_t a, int k) {
   return sc.appendages()[a].slew[static_cast<size_t>(k)].profile.value(0.0);
 }
 
-/// True when a prescribed slew reaches alpha = 90 deg + k 180 deg: a rotation profile with a
-/// rate always does; a maneuver from value0 to value1 when the interval holds one.
+/// True when a prescribed slew reaches alpha = 90 deg + k 180 deg: a rotation or spin-up profile
+/// with a rate always does; a maneuver from value0 to value1 when the interval holds one.
 bool prescribedThroughRightAngle(const SlewAxis& axis) {
   const Profile& pr = axis.profile;
   if (axis.mode != AxisMode::Prescribed || pr.isConstant()) return false;
-  if (pr.kind == ProfileKind::Rotation) return pr.rate_per_s != 0.0;
+  if (pr.kind == ProfileKind::Rotation || pr.kind == ProfileKind::SpinUp)
+    return pr.rate_per_s != 0.0;
   const double lo = std::min(pr.value0, pr.value1), hi = std::max(pr.value0, pr.value1);
   const double first = std::ceil((lo - 0.5 * M_PI) / M_PI) * M_PI + 0.5 * M_PI;
   return first <= hi;

@@ -23,7 +23,9 @@ void Profile::validate(const std::string& what) const {
     os << "maneuver start " << start_s / 60.0 << " min is before the run starts (allowed: >= 0)";
     fail(os.str());
   }
-  if ((kind == ProfileKind::Sinusoidal || kind == ProfileKind::ConstantRate) && !(duration_s > 0)) {
+  if ((kind == ProfileKind::Sinusoidal || kind == ProfileKind::ConstantRate ||
+       kind == ProfileKind::SpinUp) &&
+      !(duration_s > 0)) {
     std::ostringstream os;
     os << "maneuver duration " << duration_s / 60.0
        << " min: the profile ends before it starts (allowed: > 0)";
@@ -39,6 +41,7 @@ std::vector<double> Profile::breakPoints() const {
       return {start_s};
     case ProfileKind::Sinusoidal:
     case ProfileKind::ConstantRate:
+    case ProfileKind::SpinUp:
       return {start_s, start_s + duration_s};
   }
   return {};
@@ -46,13 +49,16 @@ std::vector<double> Profile::breakPoints() const {
 
 double Profile::maxValue(double t_end_s) const {
   const double end = std::max(t_end_s, 0.0);
-  if (kind == ProfileKind::Rotation) return std::max(value0, value(end));
+  // Monotonic in t: the extreme values are at the ends.
+  if (kind == ProfileKind::Rotation || kind == ProfileKind::SpinUp)
+    return std::max(value0, value(end));
   return std::max(value0, value1);
 }
 
 double Profile::minValue(double t_end_s) const {
   const double end = std::max(t_end_s, 0.0);
-  if (kind == ProfileKind::Rotation) return std::min(value0, value(end));
+  if (kind == ProfileKind::Rotation || kind == ProfileKind::SpinUp)
+    return std::min(value0, value(end));
   return std::min(value0, value1);
 }
 

@@ -25,8 +25,16 @@ constexpr double kStart_s = 120.0, kDuration_s = 900.0;
 const Profile kSlew = Profile::sinusoidal(-30 * kDeg, 30 * kDeg, kStart_s, kDuration_s);
 const Profile kDeploy = Profile::constantRate(1.0, 10.0, kStart_s, kDuration_s);
 const Profile kRotation = Profile::rotation(10 * kDeg, 4 * kDeg / 60.0, kStart_s);
+// A gentle spin-up to the same 4 deg/min over the same 15 min.
+const Profile kGentleSpinUp = Profile::spinUp(10 * kDeg, 4 * kDeg / 60.0, kStart_s, kDuration_s);
 
-std::vector<Profile> allKinds() { return {Profile::constant(0.3), kSlew, kDeploy, kRotation}; }
+// The spin-up of Kane, Ryan and Banerjee (1987): 6 rad/s in 15 s, from 20 deg at 3 s.
+constexpr double kOs = 6.0, kT = 15.0, kT0 = 3.0, kFrom = 20 * kDeg;
+const Profile kSpinUp = Profile::spinUp(kFrom, kOs, kT0, kT);
+
+std::vector<Profile> allKinds() {
+  return {Profile::constant(0.3), kSlew, kDeploy, kRotation, kGentleSpinUp};
+}
 
 // Central difference of the value: truncation h^2 |f'''| / 6 with |f'''| <= 2 slope (2 pi / T)^2
 // (sinusoidal), ~1e-11 of the slope at h = 10 ms; round-off 1e-16 |f| / h ~ 1e-13 [per s].
@@ -159,7 +167,7 @@ TEST(ModelProfile, RegimeContinuesItsSegmentPastABreakPoint) {
 
 TEST(ModelProfile, ExtremesBoundTheProfileOverTheRun) {
   const Profile back = Profile::rotation(0.5, -0.01, 100.0);
-  for (const Profile& p : {kSlew, kDeploy, kRotation, back, Profile::constant(-1.0)})
+  for (const Profile& p : {kSlew, kDeploy, kRotation, back, Profile::constant(-1.0), kSpinUp})
     for (double t_end : {50.0, 600.0, 3000.0}) {
       double lo = p.value(0.0), hi = lo;
       for (int i = 0; i <= 500; ++i) {
@@ -169,12 +177,77 @@ TEST(ModelProfile, ExtremesBoundTheProfileOverTheRun) {
       }
       EXPECT_GE(p.maxValue(t_end), hi - 1e-12);
       EXPECT_LE(p.minValue(t_end), lo + 1e-12);
-      if (p.kind == model::ProfileKind::Rotation) {
-        // The rotation's extremes are its ends: attained, not only bounds.
+      if (p.kind == model::ProfileKind::Rotation || p.kind == model::ProfileKind::SpinUp) {
+        // The rotation's and spin-up's extremes are their ends: attained, not only bounds.
         EXPECT_NEAR(p.maxValue(t_end), hi, 1e-12);
         EXPECT_NEAR(p.minValue(t_end), lo, 1e-12);
       }
     }
+}
+
+TEST(ModelProfile, SpinUpFollowsTheClosedForms) {
+  // During the ramp (tau = t - t0 in [0, T]): rate Os/T (tau - T/(2 pi) sin(2 pi tau/T)),
+  // angle its integral Os/T (tau^2/2 + (T/(2 pi))^2 (cos(2 pi tau/T) - 1)), acceleration
+  // Os/T (1 - cos(2 pi tau/T)) (the dual part of the rate). After it: Os, and the angle
+  // grows from from + Os T/2 at Os. Before: at rest at `from`.
+  using D = dynamics::Dual<double>;
+  const double w = 2 * M_PI / kT;
+  for (double t : {0.0, 1.0, 3.0, 4.5, 7.0, 10.5, 12.0, 17.9, 18.0, 18.1, 30.0, 100.0}) {
+    SCOPED_TRACE("t = " + std::to_string(t));
+    double angle = kFrom, rate = 0, accel = 0;
+    const double tau = t - kT0;
+    if (tau > kT) {
+      angle = kFrom + kOs * kT / 2 + kOs * (tau - kT);
+      rate = kOs;
+    } else if (tau >= 0) {
+      angle = kFrom + kOs / kT * (tau * tau / 2 + (std::cos(w * tau) - 1) / (w * w));
+      rate = kOs / kT * (tau - std::sin(w * tau) / w);
+      accel = kOs / kT * (1 - std::cos(w * tau));
+    }
+    EXPECT_NEAR(kSpinUp.value(t), angle, 1e-13 * (1 + std::abs(angle)));
+    EXPECT_NEAR(kSpinUp.rate(t), rate, 1e-13 * kOs);
+    EXPECT_NEAR(kSpinUp.rate(D(t, 1.0)).b, accel, 1e-13 * kOs);
+    EXPECT_NEAR(kSpinUp.value(D(t, 1.0)).b, rate, 1e-13 * kOs);
+  }
+  // The maneuver's landmarks: half the final rate and the peak acceleration 2 Os/T at mid-ramp,
+  // the final rate at the end.
+  EXPECT_NEAR(kSpinUp.rate(kT0 + kT / 2), kOs / 2, 1e-14 * kOs);
+  EXPECT_NEAR(kSpinUp.rate(D(kT0 + kT / 2, 1.0)).b, 2 * kOs / kT, 1e-14 * kOs);
+  EXPECT_NEAR(kSpinUp.rate(kT0 + kT), kOs, 1e-14 * kOs);
+  EXPECT_EQ(kSpinUp.breakPoints(), (std::vector<double>{kT0, kT0 + kT}));
+}
+
+TEST(ModelProfile, SpinUpIsContinuousToTheAccelerationAtBothEnds) {
+  // Angle, rate and acceleration: each segment's formula at the break point agrees with the
+  // next one's (the one-sided limits), so the spin-up starts and ends without a jerk jump.
+  using D = dynamics::Dual<double>;
+  for (double tb : kSpinUp.breakPoints()) {
+    SCOPED_TRACE("t = " + std::to_string(tb));
+    const Regime before = Regime::of(tb - 0.5), after = Regime::of(tb + 0.5);
+    EXPECT_NEAR(kSpinUp.value(tb, before), kSpinUp.value(tb, after), 1e-14 * kOs * kT);
+    EXPECT_NEAR(kSpinUp.rate(tb, before), kSpinUp.rate(tb, after), 1e-14 * kOs);
+    EXPECT_NEAR(kSpinUp.rate(D(tb, 1.0), before).b, 0.0, 1e-14 * kOs);
+    EXPECT_NEAR(kSpinUp.rate(D(tb, 1.0), after).b, 0.0, 1e-14 * kOs);
+  }
+}
+
+TEST(ModelProfile, SpinUpAngleDerivativeIsItsRateNumerically) {
+  // Central differences of the angle against the rate. h = 1 ms: truncation h^2 |rate''| / 6
+  // <= h^2 (Os/T) (2 pi/T)^2 / 6 ~ 1e-8 rad/s; round-off 1e-16 * 240 rad / 1e-3 s ~ 3e-11.
+  const double h = 1e-3;
+  for (double t = 0.37; t < 40.0; t += 0.731) {
+    SCOPED_TRACE("t = " + std::to_string(t));
+    const double num = (kSpinUp.value(t + h) - kSpinUp.value(t - h)) / (2 * h);
+    EXPECT_NEAR(num, kSpinUp.rate(t), 1e-7);
+  }
+  // The ramp's rate integrates to the angle gained, Os T/2 (Simpson).
+  const int n = 600;
+  const double step = kT / n;
+  double integral = 0;
+  for (int i = 0; i <= n; ++i)
+    integral += ((i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2)) * kSpinUp.rate(kT0 + i * step);
+  EXPECT_NEAR(integral * step / 3, kSpinUp.value(kT0 + kT) - kFrom, 1e-9 * kOs * kT);
+  EXPECT_NEAR(kSpinUp.value(kT0 + kT) - kFrom, kOs * kT / 2, 1e-12 * kOs * kT);
 }
 
 void expectInvalid(const Profile& p, const std::string& expected) {
@@ -196,6 +269,8 @@ TEST(ModelProfile, ValidateRejectsInconsistentProfiles) {
   expectInvalid(Profile::sinusoidal(0, 1, 0, -5), "ends before it starts");
   expectInvalid(Profile::constant(std::nan("")), "finite");
   expectInvalid(Profile::rotation(0, INFINITY, 0), "finite");
+  expectInvalid(Profile::spinUp(0, 1, 0, 0), "ends before it starts");
+  expectInvalid(Profile::spinUp(0, INFINITY, 0, 10), "finite");
 }
 
 }  // namespace
