@@ -3,6 +3,7 @@
 // (docs/model.md section 3). With T = 1/2 theta_dot^2 Ttilde and L_theta = (T - V) / theta_dot,
 // the normalised Lagrangian L = L_theta / n = 1/2 nu Ttilde - V / (n^2 nu) [kg m^2],
 // where Ttilde = omega^T J0 omega + sum m |w|^2 - M |w_cm|^2 (rates per radian of theta).
+#include "dynamics/hinge_forces.hpp"
 #include "dynamics/kinematics.hpp"
 
 namespace dsdsa::dynamics {
@@ -55,12 +56,30 @@ S gravityTerm(const model::Spacecraft& sc, const S& theta, const S& shape) {
   return 0.5 * (1.0 + e * cos(theta)) / std::pow(1.0 - e * e, 1.5) * shape;
 }
 
-/// The normalised Lagrangian (see the top of this file) from a sample and its sums.
+/// Potential of the hinge springs [J]: sum over the free slews of k/2 (alpha - rest)^2
+/// (joint flexibility, docs/model.md section 4).
 template <class S>
-S lagrangian(const model::Spacecraft& sc, const SystemSample<S>& s, const EnergySums<S>& sums,
-             const S& theta) {
+S hingeSpringEnergy(const model::Spacecraft& sc, const std::vector<S>& q) {
+  S V(0.0);
+  for (size_t i = 0; i < sc.appendages().size(); ++i)
+    for (size_t k = 0; k < 3; ++k) {
+      const model::SlewAxis& ax = sc.appendages()[i].slew[k];
+      const int index = sc.layout().appendages[i].slew_index[k];
+      if (index < 0 || ax.stiffness_nm_per_rad == 0.0) continue;
+      const S d = q[static_cast<size_t>(index)] - ax.rest_rad;
+      V += (0.5 * ax.stiffness_nm_per_rad) * (d * d);
+    }
+  return V;
+}
+
+/// The normalised Lagrangian (see the top of this file) from a sample and its sums; q for the
+/// hinge springs.
+template <class S>
+S lagrangian(const model::Spacecraft& sc, const std::vector<S>& q, const SystemSample<S>& s,
+             const EnergySums<S>& sums, const S& theta) {
   const double n = sc.meanMotion();
   S L = 0.5 * s.nu * kineticTilde(sc, s, sums) - s.strain_energy / (n * n * s.nu);
+  if (hasHingeSprings(sc)) L -= hingeSpringEnergy(sc, q) / (n * n * s.nu);
   if (sc.description().gravity_gradient) L -= gravityTerm(sc, theta, gravityShape(sc, sums));
   return L;
 }
@@ -71,7 +90,7 @@ S lagrangian(const model::Spacecraft& sc, const std::vector<S>& q, const std::ve
              const S& theta, model::Regime regime = {}) {
   EnergySums<S> sums;
   const SystemSample<S> s = sampleSystem(sc, q, qd, theta, regime, sums);
-  return lagrangian(sc, s, sums, theta);
+  return lagrangian(sc, q, s, sums, theta);
 }
 
 }  // namespace dsdsa::dynamics

@@ -122,7 +122,7 @@ const Equations& computeEquations(const model::Spacecraft& sc, const State& st,
   ws.mass.reset(n);
   const SystemSample<D> s =
       assembleSystem(sc, ws.ad.q, ws.ad.qd, ws.ad.theta, regime, sums, ws.mass, ws.moments);
-  const D L = lagrangian(sc, s, sums, ws.ad.theta);
+  const D L = lagrangian(sc, ws.ad.q, s, sums, ws.ad.theta);
   // Swapped, not copied; both keep the size, so that the next call allocates nothing.
   ws.eq.M.resize(n, n);
   ws.eq.M.swap(ws.mass.M);

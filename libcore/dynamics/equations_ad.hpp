@@ -8,6 +8,7 @@
 
 #include "dsdsa_error.hpp"
 #include "dynamics/equations.hpp"
+#include "dynamics/hinge_forces.hpp"
 #include "dynamics/kinematics.hpp"
 #include "dynamics/scalar.hpp"
 
@@ -42,7 +43,8 @@ Eigen::VectorXd rateGradient(const Dual<Jet<N>>& x, int n) {
 
 /// Lagrange's equations from L and the material part of M (sum over the material of
 /// m G^T G and sum m G, G = d w / dq'): adds the central body's J0 terms and the centre-of-
-/// mass (Koenig) term to M, scales by nu, and adds the generalized forces. On entry eq.M
+/// mass (Koenig) term to M, scales by nu, and adds the generalized forces (the hook's and the
+/// hinge dampers'). On entry eq.M
 /// holds the material part; eq's storage is reused (no allocation at a repeated size).
 template <int N>
 void finishEquations(const model::Spacecraft& sc, const State& st,
@@ -70,6 +72,7 @@ void finishEquations(const model::Spacecraft& sc, const State& st,
     const double mm = sc.meanMotion();
     eq.f += Q / (mm * mm * s.nu.a.value());
   }
+  addHingeDamping(sc, st, eq.f);  // the hinge dampers (hinge_forces.hpp)
 }
 
 /// Checks the state and picks the derivative size N >= 2 dof of the AD route.

@@ -45,7 +45,7 @@ Equations computeEquationsPointwise(const model::Spacecraft& sc, const State& st
   const AdState<N> ad(st, n);
   EquationsVisitor<N> visit(n);
   const SystemSample<D> s = sampleSystem(sc, ad.q, ad.qd, ad.theta, regime, visit);
-  const D L = lagrangian(sc, s, visit.sums, ad.theta);
+  const D L = lagrangian(sc, ad.q, s, visit.sums, ad.theta);
   Equations eq;
   eq.M = std::move(visit.M);
   finishEquations<N>(sc, st, s, L, visit.Gsum, eq);

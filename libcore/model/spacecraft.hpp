@@ -34,6 +34,11 @@ enum class AxisMode { Held, Prescribed, Free };
 struct SlewAxis {
   AxisMode mode = AxisMode::Held;
   Profile profile = Profile::constant(0.0);  ///< angle [rad]; Held/Free use value0 only
+  /// Free slews only: a torsional spring and damper at the hinge (joint flexibility,
+  /// docs/model.md section 4): potential k/2 (alpha - rest)^2, torque -c d alpha/dt.
+  double stiffness_nm_per_rad = 0.0;
+  double damping_nms_per_rad = 0.0;
+  double rest_rad = 0.0;
 };
 
 /// One plate mode phi_j(z/l) psi_k(eta): j >= 1 cantilever along the length, k >= 0

@@ -57,8 +57,8 @@ void validateKindKeys(const AppendageKindModel& kind, const Appendage& a, const 
 void validateDeployment(const Appendage& a, const std::string& p) {
   const Profile& L = a.length;
   L.validate(p + ".deployment");
-  if (L.kind == ProfileKind::Rotation)
-    fail(p + ".deployment", "a length cannot follow a rotation profile");
+  if (L.kind == ProfileKind::Rotation || L.kind == ProfileKind::SpinUp)
+    fail(p + ".deployment", "a length cannot follow a rotation or spin-up profile");
   if (!(L.minValue(0) > 0.0))
     fail(p + ".deployment",
          "deployed length " + num(L.minValue(0)) + " m is not allowed (must be > 0)");
@@ -72,6 +72,18 @@ void validateDeployment(const Appendage& a, const std::string& p) {
              " m is beyond the full length (allowed <= length_m = " + num(a.length_m) + " m)");
 }
 
+/// A hinge spring and damper (docs/model.md section 4): non-negative, on a free slew only.
+void validateHingeSpring(const SlewAxis& s, const std::string& what) {
+  requireNonNegative(what + ".stiffness_nm_per_rad", s.stiffness_nm_per_rad, "N m/rad");
+  requireNonNegative(what + ".damping_nms_per_rad", s.damping_nms_per_rad, "N m s/rad");
+  requireAngle(what + ".rest_deg", s.rest_rad);
+  const bool has =
+      s.stiffness_nm_per_rad != 0.0 || s.damping_nms_per_rad != 0.0 || s.rest_rad != 0.0;
+  if (has && s.mode != AxisMode::Free)
+    fail(what, "only a free slew may carry a hinge spring or damper (this one is " +
+                   std::string(s.mode == AxisMode::Held ? "held" : "prescribed") + ")");
+}
+
 /// Slew profiles: constant unless prescribed, angles of plausible size.
 void validateSlews(const Appendage& a, const std::string& p) {
   const char* axis[3] = {"x", "y", "z"};
@@ -82,6 +94,7 @@ void validateSlews(const Appendage& a, const std::string& p) {
     if (s.mode != AxisMode::Prescribed && !s.profile.isConstant())
       fail(what, "only a prescribed axis may have a maneuver profile (this one is held or free)");
     for (double v : {s.profile.value0, s.profile.value1}) requireAngle(what, v);
+    validateHingeSpring(s, what);
   }
 }
 
