@@ -17,12 +17,17 @@ model::SlewAxis readSlew(const Section& s) {
     return ax;
   }
   if (mode == "free") {
-    s.allow({"mode"});
+    // docs/model.md section 4: an optional torsional spring and damper at the hinge.
+    s.allow({"mode", "stiffness_nm_per_rad", "damping_nms_per_rad", "rest_deg"});
     ax.mode = model::AxisMode::Free;
+    ax.stiffness_nm_per_rad = s.number("stiffness_nm_per_rad", 0.0);
+    ax.damping_nms_per_rad = s.number("damping_nms_per_rad", 0.0);
+    ax.rest_rad = s.number("rest_deg", 0.0) * kDeg;
     return ax;
   }
   ax.mode = model::AxisMode::Prescribed;
-  const std::string profile = s.choice("profile", {"sinusoidal", "constant_rate", "rotation"});
+  const std::string profile =
+      s.choice("profile", {"sinusoidal", "constant_rate", "rotation", "spin_up"});
   const bool failed = s.boolean("failed", false);
   if (profile == "rotation") {
     s.allow({"mode", "profile", "from_deg", "rate_deg_per_min", "start_min", "failed"});
@@ -30,6 +35,16 @@ model::SlewAxis readSlew(const Section& s) {
     ax.profile = failed ? model::Profile::constant(0.0)
                         : model::Profile::rotation(v0, s.number("rate_deg_per_min") * kDeg / kMin,
                                                    s.number("start_min", 0.0) * kMin);
+    return ax;
+  }
+  if (profile == "spin_up") {
+    // docs/model.md section 4: the rate ramps from 0 to rate_deg_per_min over duration_min.
+    s.allow(
+        {"mode", "profile", "from_deg", "rate_deg_per_min", "start_min", "duration_min", "failed"});
+    const double v0 = s.number("from_deg", 0.0) * kDeg;
+    const double rate = s.number("rate_deg_per_min") * kDeg / kMin;
+    const double t0 = s.number("start_min", 0.0) * kMin, T = s.number("duration_min") * kMin;
+    ax.profile = failed ? model::Profile::constant(0.0) : model::Profile::spinUp(v0, rate, t0, T);
     return ax;
   }
   s.allow({"mode", "profile", "from_deg", "to_deg", "start_min", "duration_min", "failed"});

@@ -6,7 +6,8 @@
 
 namespace dsdsa::io {
 
-/// One [appendage.slew_<axis>] table: held, free or prescribed, with its profile.
+/// One [appendage.slew_<axis>] table: held, free (with its hinge spring and damper, if any) or
+/// prescribed, with its profile.
 model::SlewAxis readSlew(const Section& s);
 /// The [appendage.deployment] table: a constant-rate deployment or retrieval [m].
 model::Profile readDeployment(const Section& d);

@@ -140,6 +140,60 @@ TEST(SpacecraftFile, FailedManeuversFollowModelChoices) {
   EXPECT_EQ(a.length.value0, 1.0);  // a failed deployment keeps its initial length
 }
 
+TEST(SpacecraftFile, SpinUpReadsItsRateDurationAndStart) {
+  const std::string spin =
+      "profile = \"spin_up\"\nfrom_deg = 10\nrate_deg_per_min = 120\nstart_min = 1\n"
+      "duration_min = 2.5\n";
+  const std::string t = replaced(
+      kBase,
+      "profile = \"sinusoidal\"\nfrom_deg = 0\nto_deg = 30\nstart_min = 1\nduration_min = 2.5\n",
+      spin);
+  const auto f = parseSpacecraftFile(t, "c");
+  const dsdsa::model::Profile& p = f.description.appendages[0].slew[1].profile;
+  EXPECT_EQ(p.kind, dsdsa::model::ProfileKind::SpinUp);
+  EXPECT_NEAR(p.value0, 10 * kDeg, kExact);
+  EXPECT_NEAR(p.rate_per_s, 2 * kDeg, kExact);  // 120 deg/min
+  EXPECT_DOUBLE_EQ(p.start_s, 60.0);
+  EXPECT_DOUBLE_EQ(p.duration_s, 150.0);
+  // The keys of the other profiles are not a spin-up's; its duration is required.
+  EXPECT_NE(errorOf(replaced(t, "from_deg = 10\n", "from_deg = 10\nto_deg = 30\n"))
+                .find("appendage[1].slew_y.to_deg"),
+            std::string::npos);
+  EXPECT_EQ(errorOf(replaced(t, "duration_min = 2.5\n", "")),
+            "case.toml: appendage[1].slew_y.duration_min: missing (a number is required)");
+  EXPECT_EQ(errorOf(replaced(t, "duration_min = 2.5\n", "duration_min = 2.5\nfailed = true\n")),
+            "(no error)");
+}
+
+TEST(SpacecraftFile, FreeSlewReadsItsHingeSpringAndDamper) {
+  const std::string prescribed =
+      "mode = \"prescribed\"\nprofile = \"sinusoidal\"\nfrom_deg = 0\nto_deg = 30\nstart_min = "
+      "1\nduration_min = 2.5\n";
+  const std::string t = replaced(kBase, prescribed,
+                                 "mode = \"free\"\nstiffness_nm_per_rad = 2.5\n"
+                                 "damping_nms_per_rad = 0.25\nrest_deg = -15\n");
+  const auto f = parseSpacecraftFile(t, "c");
+  const dsdsa::model::SlewAxis& ax = f.description.appendages[0].slew[1];
+  EXPECT_EQ(ax.mode, dsdsa::model::AxisMode::Free);
+  EXPECT_DOUBLE_EQ(ax.stiffness_nm_per_rad, 2.5);
+  EXPECT_DOUBLE_EQ(ax.damping_nms_per_rad, 0.25);
+  EXPECT_NEAR(ax.rest_rad, -15 * kDeg, kExact);
+  // Without the keys: the thesis' rigid joint.
+  const auto rigid = parseSpacecraftFile(replaced(kBase, prescribed, "mode = \"free\"\n"), "c");
+  EXPECT_EQ(rigid.description.appendages[0].slew[1].stiffness_nm_per_rad, 0.0);
+  EXPECT_EQ(rigid.description.appendages[0].slew[1].damping_nms_per_rad, 0.0);
+  // Negative values are the model's errors with the key; a prescribed slew has no spring.
+  EXPECT_EQ(errorOf(replaced(t, "stiffness_nm_per_rad = 2.5", "stiffness_nm_per_rad = -1")),
+            "case.toml: appendage[1].slew_y.stiffness_nm_per_rad: -1 N m/rad is not allowed "
+            "(must be >= 0)");
+  EXPECT_EQ(errorOf(replaced(t, "damping_nms_per_rad = 0.25", "damping_nms_per_rad = -0.5")),
+            "case.toml: appendage[1].slew_y.damping_nms_per_rad: -0.5 N m s/rad is not allowed "
+            "(must be >= 0)");
+  EXPECT_NE(errorOf(replaced(kBase, "duration_min = 2.5\n", "duration_min = 2.5\nrest_deg = 3\n"))
+                .find("unknown key 'appendage[1].slew_y.rest_deg'"),
+            std::string::npos);
+}
+
 TEST(SpacecraftFile, SyntaxErrorGivesFileLineColumn) {
   const std::string msg = errorOf(replaced(kBase, "period_min = 90", "period_min = = 90"));
   EXPECT_EQ(msg.rfind("case.toml:4:", 0), 0u) << msg;
@@ -171,7 +225,7 @@ TEST(SpacecraftFile, MissingKeyWrongTypeAndChoices) {
             "case.toml: appendage[1].modes_x: expected an integer, got a number");
   EXPECT_EQ(errorOf(replaced(kBase, "\"sinusoidal\"", "\"sinusoid\"")),
             "case.toml: appendage[1].slew_y.profile: \"sinusoid\" is not one of \"sinusoidal\", "
-            "\"constant_rate\", \"rotation\" (did you mean \"sinusoidal\"?)");
+            "\"constant_rate\", \"rotation\", \"spin_up\" (did you mean \"sinusoidal\"?)");
   EXPECT_EQ(
       errorOf(replaced(kBase, "ei_y_nm2 = 100\n", "ei_y_nm2 = 100\nd_nm = 5\n")),
       "case.toml: appendage[1].d_nm: is a key of a plate (this appendage has type = \"beam\")");
