@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   std::string input, out_path, method;
   std::vector<std::string> sets;
   double theta_end = 0, orbits = 0, step = 0, rtol = 0, atol = 0, angle_limit = 0;
+  double minutes = 0, step_min = 0;
   bool quiet = false;
   app.add_option("FILE", input, "spacecraft file (TOML, docs/spacecraft-file.md), or - for stdin")
       ->required();
@@ -63,6 +64,12 @@ int main(int argc, char** argv) {
   auto* o_orb =
       app.add_option("--orbits", orbits, "integrate N orbits (360 deg each)")->excludes(o_end);
   auto* o_step = app.add_option("--step", step, "output spacing in true anomaly [deg]");
+  // A span in time (maneuvers of seconds): rows at equal time steps.
+  auto* o_min = app.add_option("--minutes", minutes, "integrate M minutes from the start")
+                    ->excludes(o_end)
+                    ->excludes(o_orb);
+  auto* o_step_min =
+      app.add_option("--step-min", step_min, "output spacing in time [min]")->excludes(o_step);
   auto* o_rtol = app.add_option("--rtol", rtol, "relative tolerance of the integrator");
   auto* o_atol = app.add_option("--atol", atol, "absolute tolerance of the integrator");
   auto* o_meth =
@@ -93,6 +100,10 @@ int main(int argc, char** argv) {
     if (o_end->count()) r.theta_end_deg = theta_end;
     if (o_orb->count()) r.theta_end_deg = 360.0 * orbits;
     if (o_step->count()) r.step_deg = step;
+    if (o_end->count() || o_orb->count()) r.minutes = 0;  // the span in true anomaly
+    if (o_step->count()) r.step_min = 0;
+    if (o_min->count()) r.minutes = minutes;
+    if (o_step_min->count()) r.step_min = step_min;
     if (o_rtol->count()) r.rtol = rtol;
     if (o_atol->count()) r.atol = atol;
     if (o_meth->count()) r.method = method;

@@ -37,10 +37,30 @@ std::string num(double v) {
   return os.str();
 }
 
+/// run.minutes and run.step_min: a span in time, exclusive of the span in true anomaly.
+void readTimeSpan(const Section& s, RunSettings& r) {
+  if (s.has("minutes") && (s.has("theta_end_deg") || s.has("orbits")))
+    s.fail("minutes", std::string("give either minutes or ") +
+                          (s.has("orbits") ? "orbits" : "theta_end_deg") + ", not both");
+  if (s.has("step_min") && s.has("step_deg"))
+    s.fail("step_min", "give either step_min or step_deg, not both");
+  if (s.has("minutes") != s.has("step_min"))
+    s.fail(s.has("minutes") ? "minutes" : "step_min",
+           "a span in time is sampled in time: give minutes and step_min together");
+  if (!s.has("minutes")) return;
+  r.minutes = s.number("minutes");
+  r.step_min = s.number("step_min");
+  if (!(r.minutes > 0) || !std::isfinite(r.minutes))
+    s.fail("minutes", num(r.minutes) + " is not allowed (must be > 0)");
+  if (!(r.step_min > 0) || !std::isfinite(r.step_min))
+    s.fail("step_min", num(r.step_min) + " is not allowed (must be > 0)");
+}
+
 RunSettings readRun(const Section& s) {
   s.allow({"theta_end_deg", "orbits", "step_deg", "rtol", "atol", "method", "angle_limit_deg",
-           "atol_angle", "atol_modal_m"});
+           "atol_angle", "atol_modal_m", "minutes", "step_min"});
   RunSettings r;
+  readTimeSpan(s, r);
   if (s.has("theta_end_deg") && s.has("orbits"))
     s.fail("orbits", "give either theta_end_deg or orbits, not both");
   if (s.has("theta_end_deg")) r.theta_end_deg = s.number("theta_end_deg");
@@ -141,7 +161,7 @@ void checkLoaded(SpacecraftFile& f, const std::vector<InitialKey>& initial_keys)
     auto sc = std::make_shared<const model::Spacecraft>(f.description);
     checkInitialNames(f.source, initial_keys, sc->layout());
     const model::State s0 = initialState(*sc, f);
-    model::validateInitialState(*sc, s0);  // the known cases, with the keys to blame
+    model::validateInitialState(*sc, s0);    // the known cases, with the keys to blame
     dynamics::checkInitialInertia(*sc, s0);  // M positive definite: every coordinate has inertia
     f.spacecraft = std::move(sc);
   } catch (const EvaluationError& e) {  // the equations at the initial state: bad input

@@ -17,12 +17,16 @@ namespace dsdsa::io {
 struct RunSettings {
   double theta_end_deg = 360.0;  ///< integrate to theta0 + this
   double step_deg = 1.0;         ///< output sample spacing
+  /// A span in time instead (both > 0, or both 0: the span in true anomaly above): integrate
+  /// `minutes` from the start, a row every `step_min` (docs/spacecraft-file.md, [run]).
+  double minutes = 0.0;
+  double step_min = 0.0;
   double rtol = 1e-10;
   double atol = 1e-12;
-  std::string method = "auto";  ///< auto | bdf | erk8 | dopri5 | rkf78 | rosenbrock4
+  std::string method = "auto";   ///< auto | bdf | erk8 | dopri5 | rkf78 | rosenbrock4
   double atol_angle = 0.0;       ///< atol of angles [rad] for bdf, erk8 (0: atol)
   double atol_modal_m = 1e-6;    ///< atol of modal coordinates [m] for bdf, erk8
-  double angle_limit_deg = 0.0;   ///< stop when a libration angle exceeds this (0: none)
+  double angle_limit_deg = 0.0;  ///< stop when a libration angle exceeds this (0: none)
 };
 
 struct SpacecraftFile {

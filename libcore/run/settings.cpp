@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "dsdsa_error.hpp"
+#include "dynamics/orbit_time.hpp"
 #include "io/table.hpp"
 #include "model/units.hpp"
 
@@ -11,8 +12,20 @@ namespace dsdsa::run {
 namespace {
 
 /// The number of whole steps in the span (the end within rounding counts as a step).
+double wholeSteps(double span, double step) { return std::floor(span / step * (1.0 + 1e-12)); }
 double wholeSteps(const io::RunSettings& run) {
-  return std::floor(run.theta_end_deg / run.step_deg * (1.0 + 1e-12));
+  return spanInTime(run) ? wholeSteps(run.minutes, run.step_min)
+                         : wholeSteps(run.theta_end_deg, run.step_deg);
+}
+
+/// 0, step, 2 step, ..., span (the end included when it is not a multiple of the step).
+std::vector<double> offsets(double span, double step) {
+  const long n = static_cast<long>(wholeSteps(span, step));
+  std::vector<double> out;
+  out.reserve(static_cast<size_t>(n) + 2);
+  for (long k = 0; k <= n; ++k) out.push_back(static_cast<double>(k) * step);
+  if (span - out.back() > 1e-9 * step) out.push_back(span);
+  return out;
 }
 
 void require(bool ok, const std::string& option, double value, const std::string& rule) {
@@ -22,14 +35,31 @@ void require(bool ok, const std::string& option, double value, const std::string
 
 }  // namespace
 
+bool spanInTime(const io::RunSettings& run) { return run.minutes != 0.0 || run.step_min != 0.0; }
+
 void checkRunSettings(const io::RunSettings& run) {
-  const double end = run.theta_end_deg, step = run.step_deg;
-  require(std::isfinite(end) && end > 0 && end <= kMaxSpanDeg, "--theta-end/--orbits", end,
-          "must be > 0 deg and at most " + io::formatNumber(kMaxSpanDeg) + " deg, 10^5 orbits");
-  require(std::isfinite(step) && step > 0, "--step", step, "must be > 0");
-  if (!(wholeSteps(run) < static_cast<double>(kMaxRows)))
-    throw InputError("theta_end / step gives more than 10^7 rows (theta_end " +
-                     io::formatNumber(end) + " deg, step " + io::formatNumber(step) + " deg)");
+  if (spanInTime(run)) {
+    if ((run.minutes == 0.0) != (run.step_min == 0.0))
+      throw InputError(std::string(run.minutes == 0.0 ? "--step-min" : "--minutes") +
+                       ": a span in time is sampled in time: give --minutes and --step-min "
+                       "(run.minutes, run.step_min) together, or neither");
+    require(std::isfinite(run.minutes) && run.minutes > 0, "--minutes", run.minutes,
+            "must be > 0 min, with --step-min");
+    require(std::isfinite(run.step_min) && run.step_min > 0, "--step-min", run.step_min,
+            "must be > 0 min, with --minutes");
+    if (!(wholeSteps(run) < static_cast<double>(kMaxRows)))
+      throw InputError("minutes / step_min gives more than 10^7 rows (minutes " +
+                       io::formatNumber(run.minutes) + ", step_min " +
+                       io::formatNumber(run.step_min) + ")");
+  } else {
+    const double end = run.theta_end_deg, step = run.step_deg;
+    require(std::isfinite(end) && end > 0 && end <= kMaxSpanDeg, "--theta-end/--orbits", end,
+            "must be > 0 deg and at most " + io::formatNumber(kMaxSpanDeg) + " deg, 10^5 orbits");
+    require(std::isfinite(step) && step > 0, "--step", step, "must be > 0");
+    if (!(wholeSteps(run) < static_cast<double>(kMaxRows)))
+      throw InputError("theta_end / step gives more than 10^7 rows (theta_end " +
+                       io::formatNumber(end) + " deg, step " + io::formatNumber(step) + " deg)");
+  }
   require(run.rtol > 0 && run.rtol < 1, "--rtol", run.rtol, "must be in (0, 1)");
   require(std::isfinite(run.atol) && run.atol > 0, "--atol", run.atol, "must be > 0");
   require(std::isfinite(run.angle_limit_deg) && run.angle_limit_deg >= 0, "--angle-limit",
@@ -52,10 +82,31 @@ std::vector<double> sampleOffsetsRad(const io::RunSettings& run) {
   return offsets;
 }
 
+std::vector<double> sampleThetas(const model::Spacecraft& sc, const io::RunSettings& run,
+                                 double theta0) {
+  std::vector<double> thetas;
+  if (!spanInTime(run)) {
+    thetas = sampleOffsetsRad(run);
+    for (double& th : thetas) th = theta0 + th;
+    return thetas;
+  }
+  const double e = sc.orbit().eccentricity, n = sc.meanMotion();
+  const double t0 = dynamics::timeSincePerigee(e, n, theta0);
+  const double span_deg = (dynamics::trueAnomalyAt(e, n, t0 + run.minutes * model::kMin) -
+                           dynamics::trueAnomalyAt(e, n, t0)) /
+                          model::kDeg;
+  require(span_deg <= kMaxSpanDeg, "--minutes", run.minutes,
+          "must be at most " + io::formatNumber(kMaxSpanDeg) + " deg of true anomaly, 10^5 orbits");
+  for (double t_min : offsets(run.minutes, run.step_min))
+    thetas.push_back(dynamics::trueAnomalyAt(e, n, t0 + t_min * model::kMin));
+  thetas.front() = theta0;  // Kepler's equation there and back gives it to round-off
+  return thetas;
+}
+
 namespace {
 /// dynamics::methodNames() in the order of dynamics::Method's enumerators.
-constexpr dynamics::Method kMethods[] = {dynamics::Method::Auto,   dynamics::Method::Bdf,
-                                         dynamics::Method::Erk8,   dynamics::Method::Dopri5,
+constexpr dynamics::Method kMethods[] = {dynamics::Method::Auto,  dynamics::Method::Bdf,
+                                         dynamics::Method::Erk8,  dynamics::Method::Dopri5,
                                          dynamics::Method::Rkf78, dynamics::Method::Rosenbrock4};
 }  // namespace
 

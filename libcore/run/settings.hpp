@@ -16,13 +16,24 @@ inline constexpr double kMaxSpanDeg = 3.6e7;
 inline constexpr long kMaxRows = 10'000'000;
 
 /// InputError (one line, naming the option, the value printed by io::formatNumber) unless
-/// 0 < theta_end_deg <= kMaxSpanDeg, step_deg > 0 with at most kMaxRows rows, 0 < rtol < 1,
+/// 0 < theta_end_deg <= kMaxSpanDeg, step_deg > 0 with at most kMaxRows rows (or, for a span
+/// in time, minutes > 0 and step_min > 0 with at most kMaxRows rows, both given), 0 < rtol < 1,
 /// atol > 0, angle_limit_deg >= 0, all finite, and the method one of methodNames().
 void checkRunSettings(const io::RunSettings& run);
+
+/// True when the run's span and step are in time (minutes, step_min), not in true anomaly.
+bool spanInTime(const io::RunSettings& run);
 
 /// The sampled offsets from the initial true anomaly [rad]: 0, step, 2 step, ..., theta_end
 /// (the end included when it is not a multiple of the step). Call checkRunSettings first.
 std::vector<double> sampleOffsetsRad(const io::RunSettings& run);
+
+/// The sampled true anomalies [rad] of a run of `sc` from theta0: theta0 + sampleOffsetsRad,
+/// or for a span in time the anomalies at t = 0, step_min, 2 step_min, ..., minutes (the end
+/// included when it is not a multiple of the step) by Kepler's equation (docs/model.md
+/// section 1, Orbit). InputError for a span in time beyond kMaxSpanDeg of true anomaly.
+std::vector<double> sampleThetas(const model::Spacecraft& sc, const io::RunSettings& run,
+                                 double theta0);
 
 /// "auto", "bdf", "erk8", "dopri5", "rkf78", "rosenbrock4": the names of dynamics::Method.
 const std::vector<std::string>& methodNames();

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dsdsa_error.hpp"
+#include "dynamics/hinge_forces.hpp"
 #include "dynamics/integrate.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/system_properties.hpp"
@@ -29,7 +30,7 @@ std::vector<std::string> simColumns(const model::Spacecraft& sc) {
 
 bool jacobiConserved(const model::Spacecraft& sc) {
   return sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() &&
-         !sc.description().generalized_force;
+         !sc.description().generalized_force && !dynamics::hasHingeDampers(sc);
 }
 
 SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io::RunSettings& run,
@@ -37,8 +38,7 @@ SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io
   checkRunSettings(run);
   // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
   // = 48 deg) is handled by dynamics::integrate, which puts it on the break point.
-  std::vector<double> thetas = sampleOffsetsRad(run);
-  for (double& th : thetas) th = s0.theta + th;
+  const std::vector<double> thetas = sampleThetas(sc, run, s0.theta);  // in angle or in time
   const dynamics::IntegratorOptions opt = integratorOptions(run);
 
   SimResult r;
@@ -101,14 +101,28 @@ namespace {
 struct AliasedMode {
   std::string name;  ///< coordinate name, e.g. u1_x1
   size_t appendage = 0;
-  double period_deg = 0.0;  ///< in true anomaly at the final length
+  double period = 0.0;  ///< at the final length, in the step's unit (StepUnit)
   double length_m = 0.0;
+};
+
+/// The output step in its unit: deg of true anomaly, or min for a span in time.
+struct StepUnit {
+  double step;
+  const char* unit;    ///< "deg" or "min"
+  const char* period;  ///< how a period in that unit reads
+  const char* option;  ///< the option that sets the step
+  explicit StepUnit(const io::RunSettings& run)
+      : step(spanInTime(run) ? run.step_min : run.step_deg),
+        unit(spanInTime(run) ? "min" : "deg"),
+        period(spanInTime(run) ? "min" : "deg of true anomaly"),
+        option(spanInTime(run) ? "--step-min" : "--step") {}
 };
 
 std::vector<AliasedMode> aliasedModes(const model::Spacecraft& sc, const io::RunSettings& run,
                                       const SimResult& res) {
   std::vector<AliasedMode> out;
-  if (res.rows.empty() || run.step_deg <= 0.0) return out;
+  const StepUnit step(run);
+  if (res.rows.empty() || step.step <= 0.0) return out;
   const std::vector<double>& last = res.rows.back();
   const double theta = last[0] * kDeg;
   // d theta / dt = n nu: a period of w [rad/s] spans 360 n nu / w deg of true anomaly.
@@ -122,9 +136,9 @@ std::vector<AliasedMode> aliasedModes(const model::Spacecraft& sc, const io::Run
       if (res.columns[k] == lname) length = last[k];
     const Eigen::VectorXd w = dynamics::clampedModalFrequencies(sc, i, length);
     for (int m = 0; m < c.modal_count; ++m) {
-      const double period_deg = 360.0 * rate / w[m];
-      if (run.step_deg <= 0.5 * period_deg) continue;
-      out.push_back({sc.layout().names[c.modal_offset + m], i, period_deg, length});
+      const double period = spanInTime(run) ? 2.0 * M_PI / w[m] / 60.0 : 360.0 * rate / w[m];
+      if (step.step <= 0.5 * period) continue;
+      out.push_back({sc.layout().names[c.modal_offset + m], i, period, length});
     }
   }
   return out;
@@ -135,14 +149,15 @@ std::vector<AliasedMode> aliasedModes(const model::Spacecraft& sc, const io::Run
 std::vector<std::string> samplingNotes(const model::Spacecraft& sc, const io::RunSettings& run,
                                        const SimResult& res) {
   std::vector<std::string> notes;
+  const StepUnit step(run);
   for (const AliasedMode& a : aliasedModes(sc, run, res)) {
     // Three significant digits: a readable note, not a table cell.
     std::ostringstream os;
-    os << "the output step " << run.step_deg << " deg is longer than half the period of mode "
-       << a.name << " (appendage " << a.appendage + 1 << " \""
-       << io::escapeText(sc.appendages()[a.appendage].name) << "\", " << std::setprecision(3)
-       << a.period_deg << " deg of true anomaly at l = " << a.length_m
-       << " m): that column is aliased; --step " << a.period_deg / 8.0 << " resolves it";
+    os << "the output step " << step.step << " " << step.unit
+       << " is longer than half the period of mode " << a.name << " (appendage " << a.appendage + 1
+       << " \"" << io::escapeText(sc.appendages()[a.appendage].name) << "\", "
+       << std::setprecision(3) << a.period << " " << step.period << " at l = " << a.length_m
+       << " m): that column is aliased; " << step.option << " " << a.period / 8.0 << " resolves it";
     notes.push_back(os.str());
   }
   return notes;
@@ -152,12 +167,14 @@ std::string samplingSummary(const model::Spacecraft& sc, const io::RunSettings& 
                             const SimResult& res) {
   const std::vector<AliasedMode> modes = aliasedModes(sc, run, res);
   if (modes.empty()) return {};
-  double shortest = modes.front().period_deg;
-  for (const AliasedMode& a : modes) shortest = std::min(shortest, a.period_deg);
+  double shortest = modes.front().period;
+  for (const AliasedMode& a : modes) shortest = std::min(shortest, a.period);
+  const StepUnit step(run);
   std::ostringstream os;
   os << modes.size() << " modal column" << (modes.size() == 1 ? " is" : "s are")
-     << " aliased by the output step " << run.step_deg << " deg; --step " << std::setprecision(3)
-     << shortest / 8.0 << " resolves " << (modes.size() == 1 ? "it" : "them all");
+     << " aliased by the output step " << step.step << " " << step.unit << "; " << step.option
+     << " " << std::setprecision(3) << shortest / 8.0 << " resolves "
+     << (modes.size() == 1 ? "it" : "them all");
   return os.str();
 }
 
@@ -165,8 +182,11 @@ std::vector<std::string> simMetadata(const io::SpacecraftFile& f, const io::RunS
                                      const std::vector<std::string>& sets, bool jacobi_conserved) {
   std::vector<std::string> meta = metadataHeader("dsdsa-sim", f);
   for (const auto& s : sets) meta.push_back("set: " + io::escapeText(s));
-  meta.push_back("options: theta_end_deg=" + io::formatNumber(r.theta_end_deg) +
-                 " step_deg=" + io::formatNumber(r.step_deg) + " method=" + r.method +
+  const std::string span = spanInTime(r) ? "minutes=" + io::formatNumber(r.minutes) +
+                                               " step_min=" + io::formatNumber(r.step_min)
+                                         : "theta_end_deg=" + io::formatNumber(r.theta_end_deg) +
+                                               " step_deg=" + io::formatNumber(r.step_deg);
+  meta.push_back("options: " + span + " method=" + r.method +
                  " angle_limit_deg=" + io::formatNumber(r.angle_limit_deg));
   meta.push_back("tolerances: rtol=" + io::formatNumber(r.rtol) +
                  " atol=" + io::formatNumber(r.atol));

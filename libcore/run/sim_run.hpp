@@ -28,7 +28,7 @@ struct SimResult {
 std::vector<std::string> simColumns(const model::Spacecraft& sc);
 
 /// Whether the Jacobi integral is a constant of the motion for this spacecraft (docs/model.md
-/// section 3): circular orbit, nothing prescribed, no generalized force.
+/// section 3): circular orbit, nothing prescribed, no generalized force, no hinge damper.
 bool jacobiConserved(const model::Spacecraft& sc);
 
 /// Integrates `sc` from `initial` with `run` (checked by checkRunSettings: InputError);

@@ -1,4 +1,6 @@
 // run::checkRunSettings and the sampled anomalies: one check for every tool.
+#include "run/settings.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,8 @@
 #include <limits>
 
 #include "dsdsa_error.hpp"
-#include "run/settings.hpp"
+#include "dynamics/orbit_time.hpp"
+#include "model/spacecraft.hpp"
 
 namespace {
 
@@ -62,3 +65,84 @@ TEST(RunSettings, MethodNamesRoundTrip) {
 }
 
 }  // namespace
+
+namespace time_span {
+
+using namespace dsdsa;
+
+model::Spacecraft rigidInOrbit(double e, double period_s, double theta0) {
+  model::SpacecraftDescription d;
+  d.body.mass_kg = 1000;
+  d.body.J_body_kgm2 = {500, 600, 700};
+  d.orbit.eccentricity = e;
+  d.orbit.period_s = period_s;
+  d.orbit.initial_true_anomaly_rad = theta0;
+  return model::Spacecraft(d);
+}
+
+io::RunSettings inTime(double minutes, double step_min) {
+  io::RunSettings r;
+  r.minutes = minutes;
+  r.step_min = step_min;
+  return r;
+}
+
+TEST(RunSettingsTimeSpan, BothOrNeitherAndPositive) {
+  EXPECT_TRUE(run::spanInTime(inTime(2, 0.1)));
+  EXPECT_FALSE(run::spanInTime(io::RunSettings{}));
+  EXPECT_EQ(message(inTime(2, 0.1)), "");
+  EXPECT_NE(message(inTime(2, 0)).find("--minutes: a span in time is sampled in time"),
+            std::string::npos);
+  EXPECT_NE(message(inTime(0, 0.1)).find("--step-min: a span in time"), std::string::npos);
+  EXPECT_NE(message(inTime(-1, 0.1)).find("--minutes: -1 is not allowed"), std::string::npos);
+  EXPECT_NE(message(inTime(1, 1e-300)).find("more than 10^7 rows"), std::string::npos);
+}
+
+TEST(RunSettingsTimeSpan, SamplesAreAtEqualTimesByKeplersEquation) {
+  // An elliptic orbit (e = 0.3, 90 min) from theta0 = 100 deg: 25 min every 0.1 min, past
+  // the end of a step (25 min is no multiple of 0.3 min: the end is a row of its own).
+  const double e = 0.3, period_s = 5400, theta0 = 100 * M_PI / 180;
+  const model::Spacecraft sc = rigidInOrbit(e, period_s, theta0);
+  const io::RunSettings r = inTime(25, 0.3);
+  const std::vector<double> th = run::sampleThetas(sc, r, theta0);
+  ASSERT_EQ(th.size(), 85u);  // 0, 0.3, ..., 24.9 and 25
+  EXPECT_EQ(th.front(), theta0);
+  const double n = sc.meanMotion();
+  const double t0 = dynamics::timeSincePerigee(e, n, theta0);
+  for (size_t k = 0; k < th.size(); ++k) {
+    const double t_min = k + 1 < th.size() ? 0.3 * static_cast<double>(k) : 25.0;
+    EXPECT_NEAR((dynamics::timeSincePerigee(e, n, th[k]) - t0) / 60.0, t_min, 1e-10) << k;
+    if (k > 0) {
+      EXPECT_GT(th[k], th[k - 1]);
+    }
+  }
+  // Kepler: the anomaly advances faster near perigee; here (theta from 100 deg towards
+  // apogee) the steps in true anomaly shrink.
+  EXPECT_LT(th[80] - th[79], th[1] - th[0]);
+  // A circular orbit: the true anomaly is the mean anomaly, theta0 + n t.
+  const model::Spacecraft round = rigidInOrbit(0.0, period_s, 0.0);
+  const std::vector<double> c = run::sampleThetas(round, inTime(3, 1), 0.0);
+  ASSERT_EQ(c.size(), 4u);
+  for (size_t k = 0; k < c.size(); ++k) EXPECT_NEAR(c[k], n * 60.0 * static_cast<double>(k), 1e-14);
+  // In degrees the samples are theta0 + the offsets, as before.
+  io::RunSettings deg;
+  deg.theta_end_deg = 1.2;
+  deg.step_deg = 0.5;
+  const std::vector<double> d = run::sampleThetas(sc, deg, theta0);
+  const std::vector<double> off = run::sampleOffsetsRad(deg);
+  ASSERT_EQ(d.size(), off.size());
+  for (size_t k = 0; k < d.size(); ++k) EXPECT_EQ(d[k], theta0 + off[k]);
+}
+
+TEST(RunSettingsTimeSpan, ASpanBeyondTheLongestRunIsRefused) {
+  const model::Spacecraft sc = rigidInOrbit(0.0, 60.0, 0.0);  // one orbit a minute
+  try {
+    (void)run::sampleThetas(sc, inTime(2e5, 1e3), 0.0);
+    ADD_FAILURE() << "accepted 2e5 orbits";
+  } catch (const InputError& ex) {
+    EXPECT_NE(std::string(ex.what()).find("--minutes: 200000 is not allowed"), std::string::npos)
+        << ex.what();
+  }
+}
+
+}  // namespace time_span

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,40 @@ TEST(SimTool, FreeRotationColumnsAndJacobiInACircularOrbit) {
   for (double v : t.values("jacobi_rel")) EXPECT_LT(std::abs(v), kJacobiTol);
   EXPECT_NEAR(t.values("orbit").back(), 20.0 / 360.0, 1e-12);
   EXPECT_NEAR(t.values("t_min").back(), 20.0 / 360.0 * 90.0, 1e-9);  // circular: t ~ theta
+}
+
+TEST(SimTool, ASpanInTimeHasRowsAtEqualTimes) {
+  // Case 2 is elliptic: rows every 0.5 min for 3 min are at unequal steps of true anomaly, and
+  // the angles at a row are those of the run in degrees at that row's true anomaly.
+  const auto r = runSim("data/ch3/config2.toml --minutes 3 --step-min 0.5" + kFast);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto t = parseTable(r.out);
+  const std::vector<double> minutes = t.values("t_min");
+  ASSERT_EQ(minutes.size(), 7u);
+  for (size_t k = 0; k < minutes.size(); ++k) EXPECT_NEAR(minutes[k], 0.5 * k, 1e-9);
+  const std::vector<double> theta = t.values("theta_deg");
+  EXPECT_NE(theta[1] - theta[0], theta[6] - theta[5]);
+  const auto has = [&](const std::string& s) {
+    return std::ranges::any_of(
+        t.meta, [&](const std::string& m) { return m.find(s) != std::string::npos; });
+  };
+  EXPECT_TRUE(has("options: minutes=3 step_min=0.5 method=auto"));
+  // The file's keys do the same; the command line's span in degrees replaces them.
+  std::ifstream data(DSDSA_SOURCE_DIR "/data/ch3/config2.toml");
+  std::string text((std::istreambuf_iterator<char>(data)), std::istreambuf_iterator<char>());
+  const std::string deg = "orbits = 1\nstep_deg = 1.0\n";
+  ASSERT_NE(text.find(deg), std::string::npos);
+  text.replace(text.find(deg), deg.size(), "minutes = 3\nstep_min = 0.5\n");
+  const std::string in = (dsdsa::testing::scratchDir() / "in_time.toml").string();
+  std::ofstream(in) << text;
+  const auto f = runSim("-" + kFast, in);
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_EQ(parseTable(f.out).values("t_min"), minutes);
+  const auto d = runSim("- --theta-end 2 --step 1" + kFast, in);
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_EQ(parseTable(d.out).values("theta_deg"), (std::vector<double>{0, 1, 2}));
+  EXPECT_NE(runSim("- --theta-end 2" + kFast, in).err.find("--step-min: a span in time"),
+            std::string::npos);
 }
 
 TEST(SimTool, StdinIsTheSameAsTheFile) {
@@ -128,6 +163,15 @@ INSTANTIATE_TEST_SUITE_P(
                  "-: [central_body]: missing table"},
         BadInput{"BadStep", "data/ch5/case1.toml --step 0", "",
                  "--step: 0 is not allowed (must be > 0)"},
+        BadInput{"MinutesAndTheta", "data/ch5/case1.toml --minutes 1 --theta-end 2", "",
+                 "--theta-end excludes --minutes"},
+        BadInput{"MinutesWithoutStepMin", "data/ch5/case1.toml --minutes 1", "",
+                 "--minutes: a span in time is sampled in time"},
+        BadInput{"StepMinAndStep", "data/ch5/case1.toml --minutes 1 --step-min 0.1 --step 1", "",
+                 "--step excludes --step-min"},
+        BadInput{"FileMinutesAndTheta",
+                 "data/ch5/case1.toml --set run.minutes=1 --set run.step_min=0.1", "",
+                 "run.minutes: give either minutes or theta_end_deg, not both"},
         BadInput{"BadMethod", "data/ch5/case1.toml --method euler", "",
                  "--method: euler not in {auto,bdf,erk8,dopri5,rkf78,rosenbrock4}"},
         BadInput{"BadOutputDir", "data/ch5/case1.toml -o /no/such/dir/out.tsv", "",
