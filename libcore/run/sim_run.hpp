@@ -32,7 +32,7 @@ struct SimResult {
 std::vector<std::string> simColumns(const model::Spacecraft& sc);
 
 /// Whether the Jacobi integral is a constant of the motion for this spacecraft (docs/model.md
-/// section 3): circular orbit, nothing prescribed, no generalized force.
+/// section 3): circular orbit, nothing prescribed, no generalized force, no hinge damper.
 bool jacobiConserved(const model::Spacecraft& sc);
 
 /// Where a streamed run's rows go, and what may end it early.
