@@ -48,7 +48,9 @@ dsdsa::io::RunSettings settings(const SpacecraftFile& f, const RunOptions& o) {
   if (o.theta_end_deg && o.orbits) throw dsdsa::InputError("give theta_end_deg or orbits, not both");
   if (o.theta_end_deg) r.theta_end_deg = *o.theta_end_deg;
   if (o.orbits) r.theta_end_deg = 360.0 * *o.orbits;
+  if (o.theta_end_deg || o.orbits) r.minutes = 0.0;  // a span in true anomaly replaces one in time
   if (o.step_deg) r.step_deg = *o.step_deg;
+  if (o.step_deg) r.step_min = 0.0;
   if (o.rtol) r.rtol = *o.rtol;
   if (o.atol) r.atol = *o.atol;
   if (o.method) r.method = *o.method;
