@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   auto* o_meth =
       app.add_option("--method", method,
                      "auto (default: picks by stiffness, the choice in '# method_used'), bdf "
-                     "(CVODE), erk8 (ARKODE Fehlberg 7(8)), dopri5, rkf78, rosenbrock4")
+                     "(CVODE), adams (CVODE), erk8 (ARKODE Fehlberg 7(8)), dopri5, rkf78, rosenbrock4")
           ->check(CLI::IsMember(run::methodNames()));
   auto* o_lim = app.add_option("--angle-limit", angle_limit,
                                "stop when |yaw|, |roll| or |pitch| exceeds DEG (0: no limit)");
@@ -119,6 +119,8 @@ int main(int argc, char** argv) {
       for (const std::string& note : run::samplingNotes(sc, r, res))
         std::cerr << "dsdsa-sim: note: " << note << '\n';
     }
+    if (!res.fast_modes_report.empty())
+      std::cerr << "dsdsa-sim: note: " << res.fast_modes_report << '\n';
     if (res.stopped) {
       run::printError("dsdsa-sim", "stopped: " + res.stop_reason);
       return run::kExitStopped;

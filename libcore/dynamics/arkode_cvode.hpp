@@ -1,9 +1,9 @@
 #pragma once
 // SUNDIALS' integrators over one stretch of true anomaly between break points, behind a
 // plain interface (nothing of SUNDIALS crosses this header): CVODE's BDF with a dense
-// difference-quotient Jacobian for stiff runs, ARKODE's explicit Fehlberg 7(8) with its
-// Hermite dense output for smooth runs at tight tolerances. Both take one absolute tolerance
-// per state component (error weights per kind of coordinate, docs/model.md section 1).
+// difference-quotient Jacobian for stiff runs, CVODE's Adams methods and ARKODE's explicit Fehlberg
+// 7(8) with its Hermite dense output for smooth runs at tight tolerances. Both take one absolute
+// tolerance per state component (error weights per kind of coordinate, docs/model.md section 1).
 #include <functional>
 #include <vector>
 
@@ -22,6 +22,12 @@ struct SegmentProblem {
 void integrateBdfCvode(const SegmentProblem& p, std::vector<double>& x,
                        const std::vector<double>& times,
                        const std::function<void(const std::vector<double>&, double)>& observe);
+
+/// The same with CVODE's Adams-Moulton methods (orders 1-12, fixed-point iteration): the
+/// non-stiff runs; samples interpolated.
+void integrateAdamsCvode(const SegmentProblem& p, std::vector<double>& x,
+                         const std::vector<double>& times,
+                         const std::function<void(const std::vector<double>&, double)>& observe);
 
 /// The same with ARKODE's explicit Fehlberg 7(8) (13 stages, 8th-order solution) and its
 /// Hermite interpolant at the samples (steps do not end on them).

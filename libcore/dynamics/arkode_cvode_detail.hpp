@@ -2,6 +2,7 @@
 // What cvode_bdf.cpp and arkode_erk.cpp share: the SUNDIALS context and vectors owned
 // (freed on every path, exceptions included), and the right-hand side called from C with
 // the C++ exception kept for rethrowing once the solver has returned.
+#include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dsdsa_error.hpp"
 #include "dynamics/arkode_cvode.hpp"
 
 namespace dsdsa::dynamics::detail {
@@ -52,12 +54,20 @@ struct Callback {
   const SegmentProblem* problem;
   std::exception_ptr error;
 
-  /// SUNDIALS' right-hand-side signature: 0 on success, -1 (unrecoverable) after a throw.
+  /// SUNDIALS' right-hand-side signature: 0 on success; 1 (recoverable: the solver retries
+  /// with a shorter step) when the equations cannot be evaluated at a trial state (a stage
+  /// of a too-long step far outside the solution: mass matrix not positive definite); -1
+  /// (unrecoverable) after any other throw. When the solver gives up, the last error is
+  /// rethrown.
   static int rhs(double theta, N_Vector x, N_Vector dxdt, void* user) {
     auto* self = static_cast<Callback*>(user);
     try {
       self->problem->rhs(theta, N_VGetArrayPointer(x), N_VGetArrayPointer(dxdt));
+      self->error = nullptr;  // recovered
       return 0;
+    } catch (const EvaluationError&) {
+      self->error = std::current_exception();
+      return 1;
     } catch (...) {
       self->error = std::current_exception();
       return -1;
@@ -67,6 +77,28 @@ struct Callback {
   [[noreturn]] void fail(const std::string& what) const {
     if (error) std::rethrow_exception(error);
     throw std::runtime_error(what);
+  }
+};
+
+/// Throws (the callback's exception, else CVODE's message) when a CVODE call failed.
+inline void checkCvode(int flag, const char* call, const Callback& cb) {
+  if (flag < 0) cb.fail(std::string("CVODE ") + call + ": " + CVodeGetReturnFlagName(flag));
+}
+
+/// CVODE's memory, matrix, linear and nonlinear solvers, freed on every path.
+struct CvodeOwned {
+  void* mem = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;
+  CvodeOwned() = default;
+  CvodeOwned(const CvodeOwned&) = delete;
+  CvodeOwned& operator=(const CvodeOwned&) = delete;
+  ~CvodeOwned() {
+    CVodeFree(&mem);
+    if (NLS) SUNNonlinSolFree(NLS);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
   }
 };
 

@@ -11,25 +11,8 @@
 #include "dynamics/arkode_cvode_detail.hpp"
 
 namespace dsdsa::dynamics {
-namespace {
 
-/// CVODE's memory, matrix and linear solver, freed on every path.
-struct CvodeOwned {
-  void* mem = nullptr;
-  SUNMatrix A = nullptr;
-  SUNLinearSolver LS = nullptr;
-  ~CvodeOwned() {
-    CVodeFree(&mem);
-    if (LS) SUNLinSolFree(LS);
-    if (A) SUNMatDestroy(A);
-  }
-};
-
-void check(int flag, const char* call, const detail::Callback& cb) {
-  if (flag < 0) cb.fail(std::string("CVODE ") + call + ": " + CVodeGetReturnFlagName(flag));
-}
-
-}  // namespace
+using detail::checkCvode;
 
 void integrateBdfCvode(const SegmentProblem& p, std::vector<double>& x,
                        const std::vector<double>& times,
@@ -39,27 +22,27 @@ void integrateBdfCvode(const SegmentProblem& p, std::vector<double>& x,
   detail::SundialsContext ctx;
   detail::SerialVector y(x, ctx.get()), atol(p.atol, ctx.get());
   detail::Callback cb{&p, nullptr};
-  CvodeOwned o;
+  detail::CvodeOwned o;
   const sunindextype n = static_cast<sunindextype>(x.size());
   o.mem = CVodeCreate(CV_BDF, ctx.get());
   if (!o.mem) throw std::runtime_error("CVodeCreate failed");
-  check(CVodeInit(o.mem, &detail::Callback::rhs, times.front(), y.get()), "CVodeInit", cb);
-  check(CVodeSetUserData(o.mem, &cb), "CVodeSetUserData", cb);
-  check(CVodeSVtolerances(o.mem, p.rtol, atol.get()), "CVodeSVtolerances", cb);
-  check(CVodeSetMaxNumSteps(o.mem, -1), "CVodeSetMaxNumSteps", cb);  // no limit
-  check(CVodeSetStopTime(o.mem, times.back()), "CVodeSetStopTime", cb);
+  checkCvode(CVodeInit(o.mem, &detail::Callback::rhs, times.front(), y.get()), "CVodeInit", cb);
+  checkCvode(CVodeSetUserData(o.mem, &cb), "CVodeSetUserData", cb);
+  checkCvode(CVodeSVtolerances(o.mem, p.rtol, atol.get()), "CVodeSVtolerances", cb);
+  checkCvode(CVodeSetMaxNumSteps(o.mem, -1), "CVodeSetMaxNumSteps", cb);  // no limit
+  checkCvode(CVodeSetStopTime(o.mem, times.back()), "CVodeSetStopTime", cb);
   o.A = SUNDenseMatrix(n, n, ctx.get());
   o.LS = SUNLinSol_Dense(y.get(), o.A, ctx.get());
   if (!o.A || !o.LS) throw std::runtime_error("CVODE dense linear solver: allocation failed");
-  check(CVodeSetLinearSolver(o.mem, o.LS, o.A), "CVodeSetLinearSolver", cb);
+  checkCvode(CVodeSetLinearSolver(o.mem, o.LS, o.A), "CVodeSetLinearSolver", cb);
   // BDF of orders 3 to 5 are not A-stable: an undamped vibration far faster than the step
   // (h omega >> 1, on the imaginary axis) lies outside their stability regions, and CVODE
   // then takes steps that follow it. BDF2 damps it at any step: measured on Figure 6-11 to
   // 90 deg, 60k evaluations at order <= 2 against 180k at order <= 5.
-  check(CVodeSetMaxOrd(o.mem, 2), "CVodeSetMaxOrd", cb);
+  checkCvode(CVodeSetMaxOrd(o.mem, 2), "CVodeSetMaxOrd", cb);
   for (size_t k = 1; k < times.size(); ++k) {
     double reached = times[k - 1];
-    check(CVode(o.mem, times[k], y.get(), &reached, CV_NORMAL), "CVode", cb);
+    checkCvode(CVode(o.mem, times[k], y.get(), &reached, CV_NORMAL), "CVode", cb);
     y.copyTo(x);
     observe(x, times[k]);
   }

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "dsdsa_error.hpp"
 #include "dynamics/arkode_cvode.hpp"
+#include "dynamics/fast_modes.hpp"
 #include "dynamics/method_choice.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/stiff_stepper.hpp"
@@ -75,6 +77,9 @@ struct Run {
   // Each segment between break points evaluates the profiles' pieces of its own interior
   // (model::Regime), so a step that overshoots the segment end continues smoothly.
   model::Regime regime;
+  // Not null with run.fast_modes = "quasi-static": those modes follow their static
+  // deflection (dynamics/fast_modes.hpp); their entries of x stay constant.
+  QuasiStaticModes* quasi = nullptr;
 
   // The state and q'' keep their storage from one evaluation to the next (no allocation).
   State rhs_state{};
@@ -84,8 +89,12 @@ struct Run {
     rhs_state.theta = theta;
     rhs_state.q = Eigen::Map<const Eigen::VectorXd>(x, n);
     rhs_state.qd = Eigen::Map<const Eigen::VectorXd>(x + n, n);
-    accelerations(sc, rhs_state, regime, rhs_qdd);
-    ++res.rhs_evaluations;
+    if (quasi) {
+      quasi->accelerations(sc, regime, rhs_state, rhs_qdd, res.rhs_evaluations);
+    } else {
+      accelerations(sc, rhs_state, regime, rhs_qdd);
+      ++res.rhs_evaluations;
+    }
     for (int i = 0; i < n; ++i) {
       dxdt[i] = rhs_state.qd[i];
       dxdt[n + i] = rhs_qdd[i];
@@ -124,6 +133,10 @@ struct Run {
   }
   void observe(const Vec& x, double theta) {
     State s = toState(x, theta, n);
+    if (quasi) {  // the static deflection at the sample
+      quasi->accelerations(sc, regime, s, rhs_qdd, res.rhs_evaluations);
+      quasi->recordSample(s);
+    }
     res.samples.push_back(s);
     if (on_sample) on_sample(s);
     for (int k = 0; k < 3; ++k)
@@ -163,8 +176,9 @@ struct Run {
           [&](const Vec& ys, double th) { observer(Vec(ys.begin(), ys.end() - 1), th); });
       x.assign(y.begin(), y.end() - 1);
     } else {
-      (method == Method::Bdf ? integrateBdfCvode : integrateErk8Arkode)(sundials, x, times,
-                                                                        observer);
+      (method == Method::Bdf     ? integrateBdfCvode
+       : method == Method::Adams ? integrateAdamsCvode
+                                 : integrateErk8Arkode)(sundials, x, times, observer);
     }
   }
 };
@@ -201,7 +215,7 @@ std::vector<double> breakPointAnomalies(const model::Spacecraft& sc) {
 }
 
 const std::vector<std::string>& methodNames() {
-  static const std::vector<std::string> names = {"auto",  "bdf",   "erk8",
+  static const std::vector<std::string> names = {"auto",   "bdf",   "adams",      "erk8",
                                                  "dopri5", "rkf78", "rosenbrock4"};
   return names;
 }
@@ -218,24 +232,35 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   if (samples.empty()) return res;
   const std::vector<double> bounds = segmentBounds(sc, initial.theta, samples);
 
+  std::optional<QuasiStaticModes> quasi = quasiStaticModes(sc, opt, initial.theta, samples.back());
+  const std::vector<int> quasi_coords = quasi ? quasi->coordinates() : std::vector<int>{};
+  run.quasi = quasi ? &*quasi : nullptr;
+
   Method method = opt.method;
+  double rtol_factor = 1.0;
   if (method == Method::Auto) {
-    const MethodChoice c = chooseMethod(sc, opt, initial, samples.back());
+    const MethodChoice c = chooseMethod(sc, opt, initial, samples.back(), quasi_coords);
     method = c.method;
+    rtol_factor = c.rtol_factor;
     res.method_report = c.reason;
   } else {
     res.method_report = methodName(method);
   }
   SegmentProblem sundials;
-  sundials.rtol = opt.rtol;
-  sundials.atol = atolPerComponent(sc, opt, modalRatesPerRad(sc, initial.theta, samples.back()),
-                                   method == Method::Bdf);
+  sundials.rtol = opt.rtol * rtol_factor;
+  Eigen::VectorXd rates = modalRatesPerRad(sc, initial.theta, samples.back());
+  for (int c : quasi_coords) rates[c] = 0.0;  // constant in x
+  sundials.atol = atolPerComponent(sc, opt, rates, method == Method::Bdf);
   sundials.rhs = [&run](double theta, const double* xs, double* dxdt) { run.rhs(theta, xs, dxdt); };
 
   // Segments between break points; at each one the momenta carry the rates over.
   Vec x = toVec(initial);
   size_t next = 0;  // next sample to emit
   try {
+    if (quasi)  // the run starts from the static deflection: the vibration is dropped
+      x = toVec(
+          quasi->settleInitial(sc, model::Regime::of(runTime_s(sc, 0.5 * (bounds[0] + bounds[1]))),
+                               initial, res.rhs_evaluations));
     for (size_t j = 0; j + 1 < bounds.size(); ++j) {
       const double a = bounds[j], b = bounds[j + 1];
       run.regime = model::Regime::of(runTime_s(sc, 0.5 * (a + b)));
@@ -257,7 +282,10 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
       });
       if (j + 2 < bounds.size()) {  // crossing a break point
         const model::Regime after = model::Regime::of(runTime_s(sc, 0.5 * (b + bounds[j + 2])));
-        const Eigen::VectorXd qd_after = ratesAfterJump(sc, toState(x, b, n), run.regime, after);
+        const Eigen::VectorXd qd_after =
+            quasi ? quasi->ratesAfterJump(sc, toState(x, b, n), run.regime, after,
+                                          res.rhs_evaluations)
+                  : ratesAfterJump(sc, toState(x, b, n), run.regime, after);
         for (int i = 0; i < n; ++i) x[n + i] = qd_after[i];
       }
     }
@@ -272,6 +300,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
                                            : res.samples.back().theta * 180.0 / M_PI) +
         " deg)";
   }
+  if (quasi) res.fast_modes_report = quasi->report(sc);
   return res;
 }
 

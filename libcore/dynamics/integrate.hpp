@@ -21,13 +21,21 @@ namespace dsdsa::dynamics {
 ///
 /// Bdf is CVODE's variable-order BDF (stiff runs; Newton with a difference-quotient
 /// Jacobian), Erk8 ARKODE's Fehlberg 7(8) with Hermite dense output (smooth runs, tight
-/// tolerances). Both weigh errors per kind of coordinate (atol_angle_rad, atol_modal_m);
-/// the Odeint methods take the one atol. Auto picks Bdf or Erk8 (dynamics/method_choice.hpp).
-enum class Method { Dopri5, Rkf78, Rosenbrock4, Bdf, Erk8, Auto };
+/// tolerances), Adams CVODE's Adams-Moulton methods of orders 1-12 (non-stiff runs: about
+/// two evaluations a step, samples interpolated). The SUNDIALS methods weigh errors per kind
+/// of coordinate (atol_angle_rad, atol_modal_m); the Odeint methods take the one atol. Auto
+/// picks Bdf, Adams or an Odeint method (dynamics/method_choice.hpp).
+enum class Method { Dopri5, Rkf78, Rosenbrock4, Bdf, Erk8, Auto, Adams };
 
-/// The methods' names as the files and command lines spell them ("auto", "bdf", "erk8",
-/// "dopri5", "rkf78", "rosenbrock4"), in that order: the one list (run/settings parses them).
+/// The methods' names as the files and command lines spell them ("auto", "bdf", "adams",
+/// "erk8", "dopri5", "rkf78", "rosenbrock4"), in that order: the one list (run/settings
+/// parses them).
 const std::vector<std::string>& methodNames();
+
+/// Resolved: every mode is integrated. QuasiStatic: modes whose slowest frequency over the
+/// run is at least fast_mode_ratio times the orbital rate follow their static deflection
+/// under the current loads instead of vibrating (dynamics/fast_modes.hpp).
+enum class FastModes { Resolved, QuasiStatic };
 
 struct IntegratorOptions {
   double rtol = 1e-10;
@@ -36,12 +44,18 @@ struct IntegratorOptions {
   /// Stop when any libration angle exceeds this [rad] in magnitude (0: no limit).
   double angle_limit_rad = 0.0;
   /// Absolute tolerance of the angles (libration, free slews) and their rates per rad of
-  /// true anomaly, for Bdf and Erk8 [rad]; 0: atol.
+  /// true anomaly, for Bdf, Adams and Erk8 [rad]; 0: atol.
   double atol_angle_rad = 0.0;
   /// Absolute tolerance of the modal coordinates and their rates per rad of true anomaly,
-  /// for Bdf and Erk8 [m] (their rates: times the mode's frequency per rad of true anomaly);
+  /// for Bdf, Adams and Erk8 [m] (their rates: times the mode's frequency per rad of true anomaly);
   /// 0: atol. Vibration smaller than this (a micrometre by default) is not followed by Bdf.
   double atol_modal_m = kDefaultAtolModal_m;
+  FastModes fast_modes = FastModes::Resolved;
+  /// The threshold of FastModes::QuasiStatic: the slowest clamped modal frequency over the
+  /// run (longest length, fastest orbital rate) per orbital rate.
+  double fast_mode_ratio = kDefaultFastModeRatio;
+
+  static constexpr double kDefaultFastModeRatio = 100.0;
 
   static constexpr double kDefaultAtolModal_m = 1e-6;
 };
@@ -52,6 +66,8 @@ struct IntegrationResult {
   std::string stop_reason;     ///< where and why
   long rhs_evaluations = 0;
   std::string method_report;  ///< the method used, and for Auto why (for the metadata)
+  /// Empty, or which modes were quasi-static and what that neglected (for the metadata).
+  std::string fast_modes_report;
 };
 
 /// Integrates from `initial` through the increasing true anomalies `sample_thetas`

@@ -13,14 +13,16 @@ namespace {
 
 /// omega_max h_accuracy above which a run counts as stiff. The explicit Fehlberg 7(8) is
 /// stable up to |h lambda| ~ 4.5 on the imaginary axis, but modes up to ~20 times that are
-/// cheaper followed than damped: the Shuttle reference (223 per rad, ratio 12.6) takes 8.8k
-/// evaluations with dopri5 against 94k with BDF; the SFU's 1 m paddles (ratio 1.3e4) 5.1M
-/// with rkf78 against 29k with BDF (Figure 6-11).
+/// cheaper followed than damped: the Shuttle reference (223 per rad, ratio 12.6) takes 1.6k
+/// evaluations with Adams (8.8k with dopri5) against 94k with BDF; the SFU's 1 m paddles
+/// (ratio 1.3e4) 5.1M with rkf78 against 29k with BDF (Figure 6-11).
 constexpr double kStiffnessRatio = 100.0;
 /// Initial modal amplitude, in modal tolerances, above which the vibration is followed: BDF
 /// damps it (Figure 6-28, the Shuttle's beam deploying from 3 m with u1_x1 = 0.2 m: BDF's
 /// first mode ends 0.075 m from rkf78's, yaw 0.009 deg).
 constexpr double kFollowedVibration = 1e3;
+/// Adams' tolerance relative to the run's rtol (chooseMethod).
+constexpr double kAdamsRtolFactor = 1e-2;
 
 }  // namespace
 
@@ -58,6 +60,8 @@ std::string methodName(Method m) {
       return "bdf";
     case Method::Erk8:
       return "erk8";
+    case Method::Adams:
+      return "adams";
   }
   return "?";
 }
@@ -70,7 +74,7 @@ double initialVibration(const model::Spacecraft& sc, const State& s0, const Eige
                         double atol_modal) {
   double a = 0.0;
   for (int i = 0; i < sc.dof(); ++i)
-    if (!sc.layout().isAngle(i))
+    if (!sc.layout().isAngle(i) && rates[i] > 0.0)
       a = std::max({a, std::abs(s0.q[i]), std::abs(s0.qd[i]) / std::max(1.0, rates[i])});
   return a / atol_modal;
 }
@@ -78,9 +82,11 @@ double initialVibration(const model::Spacecraft& sc, const State& s0, const Eige
 }  // namespace
 
 MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& opt,
-                          const State& initial, double theta_end) {
+                          const State& initial, double theta_end,
+                          const std::vector<int>& quasi_static) {
   MethodChoice c;
-  const Eigen::VectorXd rates = modalRatesPerRad(sc, initial.theta, theta_end);
+  Eigen::VectorXd rates = modalRatesPerRad(sc, initial.theta, theta_end);
+  for (int i : quasi_static) rates[i] = 0.0;
   c.max_modal_rate_per_rad = rates.size() > 0 ? rates.maxCoeff() : 0.0;
   const double h_accuracy = std::pow(opt.rtol, 1.0 / 8.0);  // [rad of true anomaly]
   const double stiffness = c.max_modal_rate_per_rad * h_accuracy;
@@ -91,7 +97,7 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
   std::ostringstream why;
   why.precision(3);
   if (c.max_modal_rate_per_rad == 0.0) {
-    why << "rigid: no modes";
+    why << (quasi_static.empty() ? "rigid: no modes" : "no integrated modes (quasi-static)");
   } else {
     why << "largest clamped modal frequency " << c.max_modal_rate_per_rad
         << " per rad of true anomaly x accuracy step rtol^(1/8) = " << h_accuracy << " rad gives "
@@ -102,31 +108,28 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
     c.method = Method::Bdf;
     why << " > " << kStiffnessRatio << ": stiff, CVODE BDF (vibration below the modal "
         << "tolerance is not followed)";
-  } else if (c.max_modal_rate_per_rad > 0.0 && stiffness > 1.0 &&
-             (vibration > kFollowedVibration || sc.hasPrescribedMotion())) {
-    // The vibration is followed (started, or excited by the maneuvers) and sets the steps,
-    // shorter than the samples: rkf78 (measured: Ch5 Case 1, 37k evaluations against
-    // dopri5's 82k and ARKODE Fehlberg 7(8)'s 45.6k; Figure 6-28 183k).
+  } else if (stiff && vibration > kFollowedVibration) {
+    // The vibration is followed (it was there at the start) and sets the steps: rkf78
+    // (Figure 6-28, 183k evaluations).
     c.method = Method::Rkf78;
-    if (stiff && vibration > kFollowedVibration)
-      why << " > " << kStiffnessRatio << " but the initial vibration is " << vibration
-          << " times the modal tolerance: followed, rkf78";
-    else if (stiff)
-      why << " > " << kStiffnessRatio
-          << " but the Jacobi integral is conserved: vibration followed, rkf78";
-    else
-      why << " in (1, " << kStiffnessRatio << "], vibration excited: followed, rkf78";
-  } else {
-    // Smooth: Odeint's dopri5 with its dense output (the Shuttle reference: 8.8k against
-    // rkf78's 23k and ARKODE Fehlberg 7(8)'s 14.2k; the samples end no steps).
+    why << " > " << kStiffnessRatio << " but the initial vibration is " << vibration
+        << " times the modal tolerance: followed, rkf78";
+  } else if (stiff) {
     c.method = Method::Dopri5;
-    if (stiff)
-      why << " > " << kStiffnessRatio
-          << " but the Jacobi integral is conserved: vibration followed, dopri5";
-    else if (c.max_modal_rate_per_rad > 0.0)
-      why << ", no vibration to follow: dopri5";
-    else
-      why << ", dopri5";
+    why << " > " << kStiffnessRatio
+        << " but the Jacobi integral is conserved: vibration followed, dopri5";
+  } else {
+    // Not stiff: the Adams methods (orders up to 12, about two evaluations a step, samples
+    // interpolated), at rtol / 100, where their global error matches the one-step methods'
+    // at rtol. Measured at rtol 1e-10 against rkf78 at 1e-11: Chapter 5's eight cases over
+    // 360 deg within 3.3e-9 rad (Adams at rtol itself: up to 1.9e-6 rad, Case 5) with 10.5k
+    // to 24k evaluations (rkf78: 19k to 38k); the Shuttle reference over 5 orbits 1.6k
+    // within 1.4e-10 rad (dopri5 8.8k); the array figures (at rtol) 2 to 4 times fewer
+    // than rkf78.
+    c.method = Method::Adams;
+    c.rtol_factor = kAdamsRtolFactor;
+    if (c.max_modal_rate_per_rad > 0.0) why << " <= " << kStiffnessRatio << ": not stiff";
+    why << ", CVODE Adams at rtol " << opt.rtol * kAdamsRtolFactor;
   }
   c.reason = "auto -> " + methodName(c.method) + " (" + why.str() + ")";
   return c;

@@ -12,6 +12,9 @@ struct MethodChoice {
   std::string reason;  ///< one line: what was chosen and the numbers that decided it
   /// Largest clamped modal frequency over the run per radian of true anomaly (0: rigid).
   double max_modal_rate_per_rad = 0.0;
+  /// The method runs at rtol times this (Adams: its global error at a given local
+  /// tolerance is larger than the one-step methods', method_choice.cpp).
+  double rtol_factor = 1.0;
 };
 
 /// The stiffness test (as LSODA's, but once, before the run): the largest clamped modal
@@ -21,10 +24,12 @@ struct MethodChoice {
 /// vibration below the modal tolerance, except where the Jacobi integral is conserved
 /// (circular orbit, nothing prescribed, no generalized force): BDF's damping would show
 /// there as a drift of H, and where the run starts vibrating (modal amplitude above 1e3 modal
-/// tolerances): then the vibration is followed by an explicit method, Odeint's rkf78 where it
-/// sets the steps (runs with maneuvers or initial vibration), else dopri5 (dense output).
+/// tolerances): then the vibration is followed by Odeint's rkf78 (initial vibration) or
+/// dopri5 (H conserved). Every other run gets CVODE's Adams methods at rtol / 100.
+/// `quasi_static`: modal coordinates that are not integrated (dynamics/fast_modes.hpp).
 MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& opt,
-                          const State& initial, double theta_end);
+                          const State& initial, double theta_end,
+                          const std::vector<int>& quasi_static = {});
 
 /// Per coordinate of q: the clamped modal frequency of a modal coordinate over the run (at
 /// the shortest deployed length, the slowest orbital rate) per rad of true anomaly; 0 for

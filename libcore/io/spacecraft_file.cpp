@@ -39,7 +39,7 @@ std::string num(double v) {
 
 RunSettings readRun(const Section& s) {
   s.allow({"theta_end_deg", "orbits", "step_deg", "rtol", "atol", "method", "angle_limit_deg",
-           "atol_angle", "atol_modal_m"});
+           "atol_angle", "atol_modal_m", "fast_modes", "fast_mode_ratio"});
   RunSettings r;
   if (s.has("theta_end_deg") && s.has("orbits"))
     s.fail("orbits", "give either theta_end_deg or orbits, not both");
@@ -56,6 +56,10 @@ RunSettings readRun(const Section& s) {
   if (!(r.atol_modal_m > 0) || !std::isfinite(r.atol_modal_m))
     s.fail("atol_modal_m", num(r.atol_modal_m) + " is not allowed (must be > 0)");
   r.angle_limit_deg = s.number("angle_limit_deg", r.angle_limit_deg);
+  r.fast_modes = s.choice("fast_modes", {"resolved", "quasi-static"}, r.fast_modes);
+  r.fast_mode_ratio = s.number("fast_mode_ratio", r.fast_mode_ratio);
+  if (!(r.fast_mode_ratio > 0) || !std::isfinite(r.fast_mode_ratio))
+    s.fail("fast_mode_ratio", num(r.fast_mode_ratio) + " is not allowed (must be > 0)");
   if (!(r.theta_end_deg > 0) || !std::isfinite(r.theta_end_deg))
     s.fail(s.has("orbits") ? "orbits" : "theta_end_deg",
            num(r.theta_end_deg) + " deg is not allowed (must be > 0)");

@@ -38,6 +38,11 @@ void checkRunSettings(const io::RunSettings& run) {
           "must be >= 0 (0: atol)");
   require(std::isfinite(run.atol_modal_m) && run.atol_modal_m > 0, "run.atol_modal_m",
           run.atol_modal_m, "must be > 0");
+  require(std::isfinite(run.fast_mode_ratio) && run.fast_mode_ratio > 0, "run.fast_mode_ratio",
+          run.fast_mode_ratio, "must be > 0");
+  if (run.fast_modes != "resolved" && run.fast_modes != "quasi-static")
+    throw InputError("run.fast_modes \"" + run.fast_modes +
+                     "\" is not one of \"resolved\", \"quasi-static\"");
   (void)parseMethod(run.method);
 }
 
@@ -54,9 +59,10 @@ std::vector<double> sampleOffsetsRad(const io::RunSettings& run) {
 
 namespace {
 /// dynamics::methodNames() in the order of dynamics::Method's enumerators.
-constexpr dynamics::Method kMethods[] = {dynamics::Method::Auto,   dynamics::Method::Bdf,
-                                         dynamics::Method::Erk8,   dynamics::Method::Dopri5,
-                                         dynamics::Method::Rkf78, dynamics::Method::Rosenbrock4};
+constexpr dynamics::Method kMethods[] = {dynamics::Method::Auto,       dynamics::Method::Bdf,
+                                         dynamics::Method::Adams,      dynamics::Method::Erk8,
+                                         dynamics::Method::Dopri5,     dynamics::Method::Rkf78,
+                                         dynamics::Method::Rosenbrock4};
 }  // namespace
 
 const std::vector<std::string>& methodNames() { return dynamics::methodNames(); }
@@ -85,6 +91,9 @@ dynamics::IntegratorOptions integratorOptions(const io::RunSettings& run) {
   opt.angle_limit_rad = run.angle_limit_deg * model::kDeg;
   opt.atol_angle_rad = run.atol_angle;
   opt.atol_modal_m = run.atol_modal_m;
+  opt.fast_modes = run.fast_modes == "quasi-static" ? dynamics::FastModes::QuasiStatic
+                                                    : dynamics::FastModes::Resolved;
+  opt.fast_mode_ratio = run.fast_mode_ratio;
   return opt;
 }
 

@@ -24,7 +24,7 @@ void checkRunSettings(const io::RunSettings& run);
 /// (the end included when it is not a multiple of the step). Call checkRunSettings first.
 std::vector<double> sampleOffsetsRad(const io::RunSettings& run);
 
-/// "auto", "bdf", "erk8", "dopri5", "rkf78", "rosenbrock4": the names of dynamics::Method.
+/// "auto", "bdf", "adams", "erk8", "dopri5", "rkf78", "rosenbrock4": the names of dynamics::Method.
 const std::vector<std::string>& methodNames();
 std::string methodName(dynamics::Method m);
 /// InputError for a name not in methodNames().

@@ -74,6 +74,7 @@ SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io
     r.stop_reason = res.stop_reason;
     r.rhs_evaluations = res.rhs_evaluations;
     r.method_report = res.method_report;
+    r.fast_modes_report = res.fast_modes_report;
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& ex) {  // e.g. odeint's step-size underflow
@@ -182,6 +183,8 @@ void writeSimTable(std::ostream& out, const std::vector<std::string>& meta, cons
   for (const auto& row : res.rows) w.row(row);
   w.comment("rhs_evaluations: " + std::to_string(res.rhs_evaluations));
   if (!res.method_report.empty()) w.comment("method_used: " + io::escapeText(res.method_report));
+  if (!res.fast_modes_report.empty())
+    w.comment("fast_modes: " + io::escapeText(res.fast_modes_report));
   if (res.stopped) w.comment("stopped: " + io::escapeText(res.stop_reason));
 }
 

@@ -19,6 +19,7 @@ struct SimResult {
   std::string stop_reason;
   long rhs_evaluations = 0;
   std::string method_report;  ///< the method used and why (auto's choice), for the metadata
+  std::string fast_modes_report;  ///< empty, or the quasi-static modes and what they neglect
   bool jacobi_conserved = false;  ///< jacobi_rel is filled (circular, nothing prescribed, Q = 0)
 };
 

@@ -93,7 +93,8 @@ TEST(DynamicsSundials, BdfFollowsTheLibrationsOfAStiffSpacecraft) {
 
 // Auto: BDF for the stiff paddles under a prescribed motion (H not conserved); an explicit
 // method where the Jacobi integral must be conserved or where the run starts vibrating
-// (BDF would damp what is asked for); dopri5 for a rigid body; the reason names the numbers.
+// (BDF would damp what is asked for); CVODE Adams at rtol / 100 for a rigid body; the
+// reason names the numbers.
 TEST(DynamicsSundials, AutoPicksByStiffnessConservationAndVibration) {
   dynamics::IntegratorOptions opt;
   opt.rtol = 1e-7;
@@ -123,7 +124,8 @@ TEST(DynamicsSundials, AutoPicksByStiffnessConservationAndVibration) {
 
   const model::Spacecraft rigid(testing::rigidBody(300, 500, 700));
   const dynamics::MethodChoice r = dynamics::chooseMethod(rigid, opt, rest(rigid), 1.0);
-  EXPECT_EQ(r.method, dynamics::Method::Dopri5);
+  EXPECT_EQ(r.method, dynamics::Method::Adams);
+  EXPECT_EQ(r.rtol_factor, 1e-2);
   EXPECT_EQ(r.max_modal_rate_per_rad, 0.0);
 }
 
@@ -133,7 +135,7 @@ TEST(DynamicsSundials, AutoReportsItsChoice) {
   model::State s0 = rest(sc);
   s0.q[2] = 0.1;
   const dynamics::IntegrationResult r = dynamics::integrate(sc, s0, span(1.0, 4), {});
-  EXPECT_EQ(r.method_report.rfind("auto -> dopri5", 0), 0u) << r.method_report;
+  EXPECT_EQ(r.method_report.rfind("auto -> adams", 0), 0u) << r.method_report;
 }
 
 }  // namespace
