@@ -129,7 +129,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"BadStep", "data/ch5/case1.toml --step 0", "",
                  "--step: 0 is not allowed (must be > 0)"},
         BadInput{"BadMethod", "data/ch5/case1.toml --method euler", "",
-                 "--method: euler not in {auto,bdf,erk8,dopri5,rkf78,rosenbrock4}"},
+                 "--method: euler not in {auto,bdf,adams,erk8,dopri5,rkf78,rosenbrock4}"},
         BadInput{"BadOutputDir", "data/ch5/case1.toml -o /no/such/dir/out.tsv", "",
                  "no directory"}),
     [](const ::testing::TestParamInfo<BadInput>& p) { return p.param.name; });
