@@ -66,9 +66,10 @@ int main(int argc, char** argv) {
   auto* o_rtol = app.add_option("--rtol", rtol, "relative tolerance of the integrator");
   auto* o_atol = app.add_option("--atol", atol, "absolute tolerance of the integrator");
   auto* o_meth =
-      app.add_option("--method", method,
-                     "auto (default: picks by stiffness, the choice in '# method_used'), bdf "
-                     "(CVODE), adams (CVODE), erk8 (ARKODE Fehlberg 7(8)), dopri5, rkf78, rosenbrock4")
+      app.add_option(
+             "--method", method,
+             "auto (default: picks by stiffness, the choice in '# method_used'), bdf "
+             "(CVODE), adams (CVODE), erk8 (ARKODE Fehlberg 7(8)), dopri5, rkf78, rosenbrock4")
           ->check(CLI::IsMember(run::methodNames()));
   auto* o_lim = app.add_option("--angle-limit", angle_limit,
                                "stop when |yaw|, |roll| or |pitch| exceeds DEG (0: no limit)");
