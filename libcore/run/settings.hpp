@@ -35,7 +35,7 @@ std::vector<double> sampleOffsetsRad(const io::RunSettings& run);
 std::vector<double> sampleThetas(const model::Spacecraft& sc, const io::RunSettings& run,
                                  double theta0);
 
-/// "auto", "bdf", "erk8", "dopri5", "rkf78", "rosenbrock4": the names of dynamics::Method.
+/// "auto", "bdf", "adams", "erk8", "dopri5", "rkf78", "rosenbrock4": the names of dynamics::Method.
 const std::vector<std::string>& methodNames();
 std::string methodName(dynamics::Method m);
 /// InputError for a name not in methodNames().

@@ -93,6 +93,7 @@ SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
     r.stop_reason = res.stop_reason;
     r.rhs_evaluations = res.rhs_evaluations;
     r.method_report = res.method_report;
+    r.fast_modes_report = res.fast_modes_report;
   } catch (const InputError&) {
     throw;
   } catch (const SinkFailure& f) {  // e.g. a failed write: the caller's, unchanged
@@ -233,6 +234,8 @@ std::vector<std::string> simTrailer(const SimResult& res) {
   std::vector<std::string> lines = {"rhs_evaluations: " + std::to_string(res.rhs_evaluations)};
   if (!res.method_report.empty())
     lines.push_back("method_used: " + io::escapeText(res.method_report));
+  if (!res.fast_modes_report.empty())
+    lines.push_back("fast_modes: " + io::escapeText(res.fast_modes_report));
   if (res.stopped) lines.push_back("stopped: " + io::escapeText(res.stop_reason));
   return lines;
 }

@@ -40,7 +40,7 @@ TEST(SimTool, HeaderMetadataAndColumnsInOrder) {
         t.meta, [&](const std::string& m) { return m.find(s) != std::string::npos; });
   };
   EXPECT_TRUE(has("theta_end_deg=2 step_deg=1 method=auto angle_limit_deg=0"));
-  EXPECT_TRUE(has("method_used: auto -> rkf78 (largest clamped modal frequency"));
+  EXPECT_TRUE(has("method_used: auto -> adams (largest clamped modal frequency"));
   EXPECT_TRUE(has("tolerances: rtol=1e-06 atol=1e-12"));
   // Elliptic orbit: the Jacobi integral is not conserved, the column is empty.
   for (double v : t.values("jacobi_rel")) EXPECT_TRUE(std::isnan(v));
@@ -174,7 +174,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "data/ch5/case1.toml --set run.minutes=1 --set run.step_min=0.1", "",
                  "run.minutes: give either minutes or theta_end_deg, not both"},
         BadInput{"BadMethod", "data/ch5/case1.toml --method euler", "",
-                 "--method: euler not in {auto,bdf,erk8,dopri5,rkf78,rosenbrock4}"},
+                 "--method: euler not in {auto,bdf,adams,erk8,dopri5,rkf78,rosenbrock4}"},
         BadInput{"BadOutputDir", "data/ch5/case1.toml -o /no/such/dir/out.tsv", "",
                  "no directory"}),
     [](const ::testing::TestParamInfo<BadInput>& p) { return p.param.name; });
