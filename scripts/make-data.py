@@ -75,6 +75,12 @@ def body(m, J, length=None, reference=None, comment=None):
 
 
 def appendage(keys, slews=None, deployment=None, comments=None):
+    # Every thesis case is the thesis' model: no stress stiffening (docs/model.md section 2.3).
+    items = list(keys.items())
+    at = [k for k, _ in items].index("type") + 1
+    keys = dict(items[:at] + [("geometric_stiffening", False)] + items[at:])
+    comments = dict(comments or {})
+    comments["geometric_stiffening"] = "the thesis' model, no stress stiffening (docs/model.md section 2.3)"
     out = table("appendage", keys, comments, array=True)
     for ax, s in (slews or {}).items():
         out += table("appendage.slew_" + ax, s)

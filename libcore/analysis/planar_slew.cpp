@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "dsdsa_error.hpp"
-#include "model/units.hpp"
 #include "model/appendage_tables.hpp"
+#include "model/units.hpp"
 #include "modes/mode_shapes.hpp"
 
 namespace dsdsa::analysis {
@@ -88,6 +88,7 @@ model::SpacecraftDescription planarSlewDescription(const PlanarSlewParameters& p
   a.slew[1].profile =
       model::Profile::sinusoidal(p.alpha0_rad, p.alpha0_rad + p.dalpha_rad, 0.0, p.dtheta_rad / n);
   a.length = model::Profile::constant(a.length_m);
+  a.geometric_stiffening = false;  // the thesis' model (docs/model.md section 2.3)
   d.appendages.push_back(a);
   return d;
 }
@@ -150,6 +151,10 @@ PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
         "the orbit normal)");
   if (a.modes_x != 1 || a.modes_y != 0)
     refuse("the beam must have exactly one in-plane mode (modes_x = 1, modes_y = 0)");
+  if (a.geometric_stiffening)
+    refuse(
+        "the beam has geometric_stiffening = true; the Chapter 5 equations are the thesis' "
+        "model without it (set geometric_stiffening = false, docs/model.md section 2.3)");
   if (!a.length.isConstant() || std::abs(a.length.value0 - a.length_m) > kGeometryTol * a.length_m)
     refuse("the beam must be fully deployed with a constant length (no deployment)");
   for (int k : {0, 2}) {

@@ -62,6 +62,35 @@ struct AppendageMoments {
   S K{0.0};
 };
 
+/// The geometric stiffening's terms of the axial position and rate (kinematics.hpp's
+/// addShortening, docs/model.md section 2.3): per pair (a, b) of modes along the same axis,
+/// -c u_a u_b / (2 l) on H_ab in the position; c (l'/(2 l^2) u_a u_b - (u_a u_b)' / (2 l)) on
+/// H_ab and -c l'/(2 l^2) u_a u_b on H_ab,xi (1 - xi) in the rate (the latter only when the
+/// length changes).
+template <class S>
+void addShorteningTerms(const model::AppendageTables& tab, const std::vector<S>& q,
+                        const std::vector<S>& qd, int off, const ThetaScalar<S>& length,
+                        const ThetaScalar<S>& stretch, bool deploying, AppendageMoments<S>& am) {
+  const int nm = static_cast<int>(tab.mode_axis.size());
+  const int np = static_cast<int>(tab.shortening_pairs.size());
+  const ThetaScalar<S> inv_2l = 0.5 / length;
+  const ThetaScalar<S> g = stretch * inv_2l;
+  for (int k = 0; k < np; ++k) {
+    const auto [a, b] = tab.shortening_pairs[static_cast<size_t>(k)];
+    const double c = a == b ? 1.0 : 2.0;
+    const S uu = q[off + a] * q[off + b];
+    const S uu_rate = qd[off + a] * q[off + b] + q[off + a] * qd[off + b];
+    am.r[2].push_back({model::basisShortening(nm, k), thetaTimes<S>(-c * inv_2l, uu)});
+    if (deploying) {
+      am.rate[2].push_back({model::basisShortening(nm, k),
+                            thetaTimes<S>(c * g, uu) - thetaTimes<S>(c * inv_2l, uu_rate)});
+      am.rate[2].push_back({model::basisShorteningStretch(nm, np, k), thetaTimes<S>(-c * g, uu)});
+    } else {
+      am.rate[2].push_back({model::basisShortening(nm, k), thetaTimes<S>(-c * inv_2l, uu_rate)});
+    }
+  }
+}
+
 /// Fills `am` (its combinations keep their capacity from one call to the next, so that the
 /// right-hand side allocates nothing after its first call).
 template <class S>
@@ -106,6 +135,8 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
     am.rate[ax].push_back({model::basisShape(m), qd[off + m]});
     am.rate[ax].push_back({model::basisStretch(nm, m), thetaTimes<S>(stretch, q[off + m])});
   }
+  if (!tab.shortening_pairs.empty())
+    addShorteningTerms(tab, q, qd, off, length, stretch, !a.length.isConstant(), am);
 
   // The masses depend on theta alone (thetaTimes: no AD products by them).
   const ThetaScalar<S> dep = (a.mass_kg / a.length_m) * length;

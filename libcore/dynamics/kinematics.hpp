@@ -190,6 +190,31 @@ S strainEnergy(const model::Spacecraft& sc, size_t i, const std::vector<S>& q, c
   return energy;
 }
 
+/// The geometric stiffening at deployed point p (docs/model.md section 2.3): the point
+/// moves toward the root by 1/(2 l) sum_ab u_a u_b H_ab(xi), and its rate is the exact
+/// derivative, with xi' = (1 - xi) l'/l for extruded material:
+///   axial  -= c / (2 l) u_a u_b H_ab,
+///   axial' += c [l'/(2 l^2) u_a u_b (H_ab - H_ab,xi (1 - xi)) - (u_a' u_b + u_a u_b') H_ab / (2
+///   l)]
+/// over the pairs a <= b (c = 1 for a = b, 2 otherwise).
+template <class S>
+void addShortening(const model::AppendageTables& tab, size_t p, const std::vector<S>& q,
+                   const std::vector<S>& qd, int off, const S& length, const S& stretch, S& axial,
+                   S& axial_rate) {
+  const S inv_2l = 0.5 / length;
+  const S g = stretch * inv_2l;
+  const double one_minus_xi = 1.0 - tab.xi[p];
+  for (size_t k = 0; k < tab.shortening_pairs.size(); ++k) {
+    const auto [a, b] = tab.shortening_pairs[k];
+    const double c = a == b ? 1.0 : 2.0;
+    const double H = tab.shortening(p, k), H_xi = tab.shortening_xi(p, k) * one_minus_xi;
+    const S uu = q[off + a] * q[off + b];
+    const S uu_rate = qd[off + a] * q[off + b] + q[off + a] * qd[off + b];
+    axial -= (c * H) * inv_2l * uu;
+    axial_rate += c * ((H - H_xi) * g * uu - H * inv_2l * uu_rate);
+  }
+}
+
 /// The kinematics of every material point at (q, q', theta) (docs/model.md section 3).
 /// `visit.frame(sample)` is called once A and omega are known, then
 /// `visit.point(mass, pos, vel)` for every material point (stowed and deployed).
@@ -237,8 +262,11 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
         defl[ax] += f * q[off + m];
         defl_rate[ax] += f * qd[off + m] + (f_xi * (1.0 - xi)) * (stretch * q[off + m]);
       }
-      const V3<S> r{defl[0], tab.y_m[p] + defl[1], mo.length * xi};
-      const V3<S> r_rate{defl_rate[0], defl_rate[1], mo.length_rate};
+      S axial = mo.length * xi, axial_rate = mo.length_rate;
+      if (!tab.shortening_pairs.empty())
+        addShortening(tab, p, q, qd, off, mo.length, stretch, axial, axial_rate);
+      const V3<S> r{defl[0], tab.y_m[p] + defl[1], axial};
+      const V3<S> r_rate{defl_rate[0], defl_rate[1], axial_rate};
       addPoint(deployed_mass * tab.mass_frac[p], r, r_rate);
     }
 

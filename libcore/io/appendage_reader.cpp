@@ -17,10 +17,20 @@ using model::kDeg;
 using model::KeyType;
 using model::ParameterKey;
 
-const std::vector<std::string> kCommonKeys = {
-    "name",    "type",   "mass_kg",   "length_m",        "deployed_m",
-    "hinge_m", "z_axis", "y_axis",    "orientation_deg", "slew_x",
-    "slew_y",  "slew_z", "deployment"};
+const std::vector<std::string> kCommonKeys = {"name",
+                                              "type",
+                                              "mass_kg",
+                                              "length_m",
+                                              "deployed_m",
+                                              "hinge_m",
+                                              "z_axis",
+                                              "y_axis",
+                                              "orientation_deg",
+                                              "slew_x",
+                                              "slew_y",
+                                              "slew_z",
+                                              "deployment",
+                                              "geometric_stiffening"};
 
 void addUnique(std::vector<std::string>& list, const std::string& s) {
   if (std::ranges::find(list, s) == list.end()) list.push_back(s);
@@ -137,6 +147,7 @@ model::Appendage readAppendage(const Section& s) {
   a.hinge_body_m = {hinge[0], hinge[1], hinge[2]};
   a.nominal_orientation = readFrame(s);
   for (const ParameterKey& k : kind.keys()) readKindKey(s, k, a);
+  a.geometric_stiffening = s.boolean("geometric_stiffening", true);
 
   const char* axis[3] = {"slew_x", "slew_y", "slew_z"};
   for (int k = 0; k < 3; ++k)

@@ -129,7 +129,8 @@ const std::vector<const AppendageKindModel*>& appendageKinds();
 /// The model that describes `a`; InputError when none does.
 const AppendageKindModel& kindModelOf(const Appendage& a, const std::string& path);
 
-/// The Gauss-Legendre rule along the length, exact for the highest cantilever index.
-modes::QuadratureRule alongRule(const std::vector<ModeSpec>& modes);
+/// The Gauss-Legendre rule along the length, exact for the highest cantilever index (for
+/// products of four shapes, twice that index, when the appendage has geometric stiffening).
+modes::QuadratureRule alongRule(const Appendage& a, const std::vector<ModeSpec>& modes);
 
 }  // namespace dsdsa::model

@@ -7,6 +7,7 @@
 
 #include "model/appendage_kind.hpp"
 #include "modes/quadrature.hpp"
+#include "modes/shortening.hpp"
 
 namespace dsdsa::model {
 namespace {
@@ -20,6 +21,36 @@ std::string modeName(const ModeSpec& s) {
     name += std::to_string(s.k);
   }
   return name;
+}
+
+/// The shortening pairs and, at every deployed point, H_ab = int_0^xi w_a,xi w_b,xi along
+/// its line (eta fixed) and w_a,xi w_b,xi (docs/model.md section 2.3).
+void fillShortening(const AppendageKindModel& kind, const Appendage& a,
+                    const std::vector<ModeSpec>& specs, const DeployedMaterial& material,
+                    AppendageTables& t) {
+  const int n_modes = static_cast<int>(specs.size());
+  for (int m = 0; m < n_modes; ++m)
+    for (int n = m; n < n_modes; ++n)
+      if (specs[m].axis == specs[n].axis) t.shortening_pairs.push_back({m, n});
+  const int n_pairs = static_cast<int>(t.shortening_pairs.size());
+  const int n_points = static_cast<int>(material.points.size());
+  t.shortening.setZero(n_points, n_pairs);
+  t.shortening_xi.setZero(n_points, n_pairs);
+  const modes::QuadratureRule rule = alongRule(a, specs);
+  for (int p = 0; p < n_points; ++p) {
+    const double eta = material.points[static_cast<size_t>(p)].eta;
+    const auto slopes = [&](double x) {
+      Eigen::VectorXd s(n_modes);
+      for (int m = 0; m < n_modes; ++m) s[m] = kind.shape(specs[m], x, eta).w_xi;
+      return s;
+    };
+    const Eigen::MatrixXd H = modes::shorteningIntegrals(slopes, t.xi[p], rule);
+    for (int k = 0; k < n_pairs; ++k) {
+      const auto [m, n] = t.shortening_pairs[static_cast<size_t>(k)];
+      t.shortening(p, k) = H(m, n);
+      t.shortening_xi(p, k) = t.shape_xi(p, m) * t.shape_xi(p, n);
+    }
+  }
 }
 
 /// The deployed points, their mode shapes and the strain-energy matrices.
@@ -47,6 +78,7 @@ void fillDeployed(const AppendageKindModel& kind, const Appendage& a,
     kind.addStrainEnergy(a, specs, point, sv, t);
   }
   t.width_moment_deployed_m2 = material.width_moment_m2;
+  if (a.geometric_stiffening) fillShortening(kind, a, specs, material, t);
 }
 
 /// gram(a, b) = sum_p mass_frac[p] f_a f_b over the basis of AppendageTables::gram, and
@@ -54,7 +86,8 @@ void fillDeployed(const AppendageKindModel& kind, const Appendage& a,
 void fillMoments(AppendageTables& t) {
   const int n_points = static_cast<int>(t.xi.size());
   const int n_modes = static_cast<int>(t.mode_names.size());
-  Eigen::MatrixXd basis(n_points, 3 + 2 * n_modes);
+  const int n_pairs = static_cast<int>(t.shortening_pairs.size());
+  Eigen::MatrixXd basis(n_points, 3 + 2 * n_modes + 2 * n_pairs);
   for (int q = 0; q < n_points; ++q) {
     basis(q, kBasisOne) = 1.0;
     basis(q, kBasisXi) = t.xi[q];
@@ -62,6 +95,11 @@ void fillMoments(AppendageTables& t) {
     for (int m = 0; m < n_modes; ++m) {
       basis(q, basisShape(m)) = t.shape(q, m);
       basis(q, basisStretch(n_modes, m)) = t.shape_xi(q, m) * (1.0 - t.xi[q]);
+    }
+    for (int k = 0; k < n_pairs; ++k) {
+      basis(q, basisShortening(n_modes, k)) = t.shortening(q, k);
+      basis(q, basisShorteningStretch(n_modes, n_pairs, k)) =
+          t.shortening_xi(q, k) * (1.0 - t.xi[q]);
     }
   }
   const Eigen::Map<const Eigen::VectorXd> w(t.mass_frac.data(), n_points);
@@ -74,10 +112,12 @@ void fillMoments(AppendageTables& t) {
 
 }  // namespace
 
-modes::QuadratureRule alongRule(const std::vector<ModeSpec>& modes) {
+modes::QuadratureRule alongRule(const Appendage& a, const std::vector<ModeSpec>& modes) {
   int max_j = 1;
   for (const ModeSpec& s : modes) max_j = std::max(max_j, s.j);
-  return modes::gaussLegendre(modes::quadratureOrderFor(max_j));
+  // The shortening puts products of four shapes into the moments (H_ab H_cd, H_ab phi_c).
+  const bool four = a.geometric_stiffening && !modes.empty();
+  return modes::gaussLegendre(modes::quadratureOrderFor(four ? 2 * max_j : max_j));
 }
 
 AppendageTables buildAppendageTables(const Appendage& a) {

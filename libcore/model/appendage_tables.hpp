@@ -4,6 +4,7 @@
 // any deployed length), the mode shapes at those points, the stowed-mass points and
 // the strain-energy matrices. Derived once from the description (docs/model.md section 2).
 #include <Eigen/Dense>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -35,10 +36,20 @@ struct AppendageTables {
   /// Tip value of each mode shape at (xi = 1, y = 0), for tip deflections.
   Eigen::VectorXd tip_shape;
 
+  // Geometric stiffening (docs/model.md section 2.3; empty without it): the pairs (a, b),
+  // a <= b, of modes deflecting along the same axis, and at each deployed point the
+  // shortening integral H_ab = int_0^xi w_a,xi w_b,xi dxi' along its line y = const and its
+  // derivative w_a,xi w_b,xi. The point moves toward the root by 1/(2 l) sum u_a u_b H_ab.
+  std::vector<std::array<int, 2>> shortening_pairs;
+  Eigen::MatrixXd shortening;     ///< points x pairs: H_ab
+  Eigen::MatrixXd shortening_xi;  ///< points x pairs: d H_ab / d xi
+
   // The deployed material as moments (for the assembled equations of motion): with the
-  // basis f_0 = 1, f_1 = xi, f_2 = y, f_{3+m} = shape_m, f_{3+nm+m} = shape_xi_m (1 - xi)
-  // over the quadrature points, gram(a, b) = sum_p mass_frac[p] f_a f_b. Every position
-  // and rate component of a deployed point is a combination of the basis.
+  // basis f_0 = 1, f_1 = xi, f_2 = y, f_{3+m} = shape_m, f_{3+nm+m} = shape_xi_m (1 - xi),
+  // then, with np shortening pairs, f_{3+2nm+k} = shortening_k and
+  // f_{3+2nm+np+k} = shortening_xi_k (1 - xi), over the quadrature points,
+  // gram(a, b) = sum_p mass_frac[p] f_a f_b. Every position and rate component of a
+  // deployed point is a combination of the basis.
   Eigen::MatrixXd gram;
   double stowed_y_mean_m = 0.0;    ///< sum stowed_frac y
   double stowed_y2_mean_m2 = 0.0;  ///< sum stowed_frac y^2
@@ -48,6 +59,10 @@ struct AppendageTables {
 inline constexpr int kBasisOne = 0, kBasisXi = 1, kBasisY = 2;
 inline int basisShape(int m) { return 3 + m; }
 inline int basisStretch(int n_modes, int m) { return 3 + n_modes + m; }
+inline int basisShortening(int n_modes, int k) { return 3 + 2 * n_modes + k; }
+inline int basisShorteningStretch(int n_modes, int n_pairs, int k) {
+  return 3 + 2 * n_modes + n_pairs + k;
+}
 
 AppendageTables buildAppendageTables(const Appendage& a);
 

@@ -62,6 +62,10 @@ struct Appendage {
   std::vector<PlateMode> plate_modes;       ///< plate: deflection along x_i
   std::array<SlewAxis, 3> slew;             ///< alpha_1..3 about x_i, y_i, z_i (Bryant x-y-z)
   Profile length = Profile::constant(0.0);  ///< deployed length l(t) [m]
+  /// The axial shortening of the deflected appendage (to second order in the deflection) in
+  /// the kinematics, so that centrifugal, gravity-gradient and deployment loads stiffen the
+  /// modes (docs/model.md section 2.3). false: the thesis' model (no stress stiffening).
+  bool geometric_stiffening = true;
 };
 
 struct Orbit {

@@ -31,6 +31,16 @@ State randomState(const model::Spacecraft& sc, std::mt19937& rng, double u_scale
 
 double maxAbs(const Eigen::MatrixXd& x) { return x.cwiseAbs().maxCoeff(); }
 
+void expectSameEquations(const model::SpacecraftDescription& d, double u_scale);
+
+/// The same with the geometric stiffening of every appendage on (docs/model.md section 2.3):
+/// the shortening's terms by moments against the shortened points.
+void expectSameEquationsStiffened(model::SpacecraftDescription d, double u_scale) {
+  for (model::Appendage& a : d.appendages) a.geometric_stiffening = true;
+  SCOPED_TRACE("geometric stiffening on");
+  expectSameEquations(d, u_scale);
+}
+
 void expectSameEquations(const model::SpacecraftDescription& d, double u_scale) {
   const model::Spacecraft sc(d);
   std::mt19937 rng(23);
@@ -64,6 +74,7 @@ TEST(DynamicsAssembled, BeamDeployingWithSlewOnEveryAxis) {
   a.slew[1].mode = model::AxisMode::Free;
   a.slew[2].mode = model::AxisMode::Free;
   expectSameEquations(d, 0.3);
+  expectSameEquationsStiffened(d, 0.3);
 }
 
 TEST(DynamicsAssembled, RigidPlatesDeployingAndSlewing) {
@@ -76,6 +87,7 @@ TEST(DynamicsAssembled, RigidPlatesDeployingAndSlewing) {
   }
   d.orbit.eccentricity = 0.2;
   expectSameEquations(d, 0.05);
+  expectSameEquationsStiffened(d, 0.05);
 }
 
 TEST(DynamicsAssembled, PlatesWithWidthModesAndDiamondPlanform) {
@@ -86,6 +98,7 @@ TEST(DynamicsAssembled, PlatesWithWidthModesAndDiamondPlanform) {
   d.appendages[1].plate_modes = {{1, 0}, {2, 1}};
   d.appendages[1].slew[0].mode = model::AxisMode::Free;
   expectSameEquations(d, 0.05);
+  expectSameEquationsStiffened(d, 0.05);
 }
 
 TEST(DynamicsAssembled, ManyAppendagesAtOnce) {
@@ -101,6 +114,7 @@ TEST(DynamicsAssembled, ManyAppendagesAtOnce) {
   d.appendages.push_back(beam);
   d.orbit.eccentricity = 0.05;
   expectSameEquations(d, 0.2);
+  expectSameEquationsStiffened(d, 0.2);
 }
 
 }  // namespace

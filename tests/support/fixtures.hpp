@@ -85,6 +85,7 @@ inline model::SpacecraftDescription sfu(char orientation = 'A', double length = 
     a.nominal_orientation = frameFromAxes(width, side * Eigen::Vector3d::UnitX());
     a.plate_modes = {{1, 0}};
     a.length = model::Profile::constant(length);
+    a.geometric_stiffening = false;  // the thesis' model, as data/ch6/sfu/*.toml
     s.appendages.push_back(a);
   }
   return s;
@@ -106,6 +107,7 @@ inline model::SpacecraftDescription shuttle(double tilt = 0.0, double e = 0.1) {
   a.modes_x = a.modes_y = 2;
   a.nominal_orientation = rotY(tilt);
   a.length = model::Profile::constant(33);
+  a.geometric_stiffening = false;  // the thesis' model, as data/ch6/shuttle/*.toml
   s.appendages.push_back(a);
   return s;
 }

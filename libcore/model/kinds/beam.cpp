@@ -46,8 +46,8 @@ class BeamKind final : public AppendageKindModel {
   }
 
   /// Gauss points along the length, on the axis (y = 0).
-  DeployedMaterial deployed(const Appendage&, const std::vector<ModeSpec>& specs) const override {
-    const modes::QuadratureRule along = alongRule(specs);
+  DeployedMaterial deployed(const Appendage& a, const std::vector<ModeSpec>& specs) const override {
+    const modes::QuadratureRule along = alongRule(a, specs);
     DeployedMaterial d;
     for (size_t i = 0; i < along.nodes.size(); ++i) {
       MaterialPoint p;

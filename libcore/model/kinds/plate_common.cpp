@@ -19,14 +19,16 @@ bool rigidAcross(const std::vector<ModeSpec>& specs) {
 }
 
 /// Across the width the integrands are polynomials in y of degree 2 (mass, y, y^2) for
-/// the uniform shape (k = 0) and degree 4 with the linear one (k = 1): 2 and 3 Gauss
-/// points are exact. Elastic free-free shapes (k >= 2) need the full order. A plate rigid
-/// across its width has one point at mid-width (its spread enters as a second moment).
-modes::QuadratureRule acrossRule(const std::vector<ModeSpec>& specs) {
+/// the uniform shape (k = 0) and degree 4 with the linear one (k = 1; degree 5 with the
+/// geometric stiffening's products of four shapes): 2 and 3 Gauss points are exact. Elastic
+/// free-free shapes (k >= 2) need the full order (twice the index for four shapes). A plate
+/// rigid across its width has one point at mid-width (its spread enters as a second moment).
+modes::QuadratureRule acrossRule(const Appendage& a, const std::vector<ModeSpec>& specs) {
   if (rigidAcross(specs)) return modes::QuadratureRule{{0.5}, {1.0}};
   int k_max = 0;
   for (const ModeSpec& s : specs) k_max = std::max(k_max, s.k);
-  return modes::gaussLegendre(k_max == 0 ? 2 : (k_max == 1 ? 3 : modes::quadratureOrderFor(k_max)));
+  const int elastic = modes::quadratureOrderFor(a.geometric_stiffening ? 2 * k_max : k_max);
+  return modes::gaussLegendre(k_max == 0 ? 2 : (k_max == 1 ? 3 : elastic));
 }
 
 }  // namespace
@@ -81,10 +83,10 @@ DeployedMaterial PlateKindBase::deployed(const Appendage& a,
   const bool rigid_across = rigidAcross(specs);
   const double d_max = 0.5 * a.width_m;
   const double two_d = 2.0 * d_max;
-  const modes::QuadratureRule across = acrossRule(specs);
+  const modes::QuadratureRule across = acrossRule(a, specs);
   const double area_norm = areaFraction();
   DeployedMaterial d;
-  for (const auto& [xi, w_xi] : alongNodes(alongRule(specs))) {
+  for (const auto& [xi, w_xi] : alongNodes(alongRule(a, specs))) {
     const double half = d_max * halfWidthFraction(xi);
     for (size_t e = 0; e < across.nodes.size(); ++e) {
       MaterialPoint p;
@@ -108,7 +110,7 @@ StowedMaterial PlateKindBase::stowed(const Appendage& a, const std::vector<ModeS
   const double edge_half = 0.5 * a.width_m * halfWidthFraction(0.0);
   if (rigidAcross(specs)) return StowedMaterial{{0.0}, {1.0}, edge_half * edge_half / 3.0};
   if (!(edge_half > 0.0)) return StowedMaterial{{0.0}, {1.0}, 0.0};
-  const modes::QuadratureRule across = acrossRule(specs);
+  const modes::QuadratureRule across = acrossRule(a, specs);
   StowedMaterial s;
   for (size_t e = 0; e < across.nodes.size(); ++e) {
     s.y_m.push_back(edge_half * (2.0 * across.nodes[e] - 1.0));
