@@ -140,6 +140,20 @@ TEST(SpacecraftFile, FailedManeuversFollowModelChoices) {
   EXPECT_EQ(a.length.value0, 1.0);  // a failed deployment keeps its initial length
 }
 
+TEST(SpacecraftFile, GeometricStiffeningIsOnUnlessTheFileSaysFalse) {
+  // docs/model.md section 2.3: default true; the thesis' data files set false.
+  EXPECT_TRUE(parseSpacecraftFile(kBase, "c").description.appendages[0].geometric_stiffening);
+  const std::string off =
+      replaced(kBase, "type = \"beam\"\n", "type = \"beam\"\ngeometric_stiffening = false\n");
+  EXPECT_FALSE(parseSpacecraftFile(off, "c").description.appendages[0].geometric_stiffening);
+  const auto on = parseSpacecraftFile(off, "c", {"appendage[1].geometric_stiffening=true"});
+  EXPECT_TRUE(on.description.appendages[0].geometric_stiffening);
+  EXPECT_NE(
+      errorOf(replaced(kBase, "type = \"beam\"\n", "type = \"beam\"\ngeometric_stiffening = 1\n"))
+          .find("geometric_stiffening"),
+      std::string::npos);
+}
+
 TEST(SpacecraftFile, SyntaxErrorGivesFileLineColumn) {
   const std::string msg = errorOf(replaced(kBase, "period_min = 90", "period_min = = 90"));
   EXPECT_EQ(msg.rfind("case.toml:4:", 0), 0u) << msg;
