@@ -1,8 +1,11 @@
 #include "analysis/chart.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <thread>
 
 #include "dsdsa_error.hpp"
 
@@ -41,33 +44,64 @@ ChartAxis parseChartAxis(const std::string& spec) {
   return ax;
 }
 
-std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b,
-                                       const NominalProblem& problem, const SearchOptions& opt) {
-  std::vector<ChartPoint> out;
-  for (double va : a.values())
-    for (double vb : b.values()) {
-      ChartPoint p;
-      p.a = va;
-      p.b = vb;
-      std::optional<Equilibrium> e;
+int resolveJobs(int jobs) {
+  if (jobs > 0) return jobs;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+void parallelFor(int count, int jobs, const std::function<void(int)>& body) {
+  if (count <= 0) return;
+  const int threads = std::min(count, resolveJobs(jobs));
+  std::vector<std::exception_ptr> errors(static_cast<size_t>(count));
+  std::atomic<int> next{0};
+  auto worker = [&]() {
+    for (int i = next++; i < count; i = next++) {
       try {
-        const auto [desc, q0] = problem(va, vb);
-        e = refineEquilibrium(desc, q0, opt);
-      } catch (const InputError& err) {
-        p.valid = false;
-        p.invalid_reason = err.what();
-        out.push_back(p);
-        continue;
+        body(i);
+      } catch (...) {
+        errors[static_cast<size_t>(i)] = std::current_exception();
       }
-      if (e) {
-        p.found = true;
-        p.k_verdict = e->stability.k_verdict;
-        p.linear_verdict = e->stability.linear_verdict;
-        p.min_k_eigenvalue = e->stability.k_eigenvalues.minCoeff();
-        p.equilibrium = *e;
-      }
-      out.push_back(p);
     }
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<size_t>(threads));
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b,
+                                       const NominalProblem& problem, const SearchOptions& opt,
+                                       int jobs) {
+  const std::vector<double> va = a.values(), vb = b.values();
+  const int nb = static_cast<int>(vb.size());
+  std::vector<ChartPoint> out(va.size() * vb.size());
+  parallelFor(static_cast<int>(out.size()), jobs, [&](int i) {
+    ChartPoint& p = out[static_cast<size_t>(i)];
+    p.a = va[static_cast<size_t>(i / nb)];
+    p.b = vb[static_cast<size_t>(i % nb)];
+    std::optional<Equilibrium> e;
+    try {
+      const auto [desc, q0] = problem(p.a, p.b);
+      e = refineEquilibrium(desc, q0, opt);
+    } catch (const InputError& err) {
+      p.valid = false;
+      p.invalid_reason = err.what();
+      return;
+    }
+    if (e) {
+      p.found = true;
+      p.k_verdict = e->stability.k_verdict;
+      p.linear_verdict = e->stability.linear_verdict;
+      p.min_k_eigenvalue = e->stability.k_eigenvalues.minCoeff();
+      p.equilibrium = *e;
+    }
+  });
   const bool any_valid =
       std::any_of(out.begin(), out.end(), [](const ChartPoint& p) { return p.valid; });
   if (!out.empty() && !any_valid) throw InputError(out.front().invalid_reason);

@@ -40,9 +40,21 @@ using NominalProblem =
 
 /// Row-major over a (outer) and b (inner). An InputError from `problem` at a grid point
 /// marks that point invalid (a swept body may violate the triangle inequality); if every
-/// point is invalid the first error is rethrown. Other exceptions propagate.
+/// point is invalid the first error is rethrown. Other exceptions propagate (the first by
+/// grid index). The grid points run on `jobs` threads (parallelFor); `problem` must be safe
+/// to call concurrently. The result does not depend on `jobs`.
 std::vector<ChartPoint> stabilityChart(const ChartAxis& a, const ChartAxis& b,
-                                       const NominalProblem& problem,
-                                       const SearchOptions& opt = {});
+                                       const NominalProblem& problem, const SearchOptions& opt = {},
+                                       int jobs = 1);
+
+/// Threads for `jobs`: jobs itself when positive, else std::thread::hardware_concurrency()
+/// (at least 1).
+int resolveJobs(int jobs);
+
+/// Calls body(0), ..., body(count - 1), each once, on resolveJobs(jobs) threads (no more
+/// than count) taking the next index as they finish. Each call must write only its own
+/// results. After every thread has finished, the exception of the lowest index that threw
+/// (if any) is rethrown, so what propagates does not depend on the scheduling.
+void parallelFor(int count, int jobs, const std::function<void(int)>& body);
 
 }  // namespace dsdsa::analysis

@@ -7,6 +7,7 @@
 #include "analysis/equivalent_potential.hpp"
 #include "dsdsa_error.hpp"
 #include "dynamics/equations.hpp"
+#include "model/bryant.hpp"
 
 namespace dsdsa::analysis {
 
@@ -149,6 +150,24 @@ double shoot(const model::Spacecraft& sc, std::vector<Eigen::VectorXd>& X, doubl
   return closure;
 }
 
+/// The chart centred on the equilibrium's orientation A = A_s A_B(q): the signed permutation
+/// of the axes nearest to A when A is one (within 1e-9; the angles then its tiny remainder),
+/// else A itself (angles zero). The libration angles of the periodic solution start near
+/// zero, away from PeriodicOptions::max_angle_rad (an equilibrium at pitch 180 deg in the
+/// file's chart would otherwise stop every arc at once).
+void centreChart(const Equilibrium& e, Eigen::Matrix3d& chart, Eigen::VectorXd& q) {
+  q = e.q;
+  const Eigen::Matrix3d A = e.chart * model::bryantMatrix(e.q[0], e.q[1], e.q[2]);
+  const Eigen::Matrix3d P = A.array().round().matrix();
+  if ((A - P).cwiseAbs().maxCoeff() < 1e-9 && (P * P.transpose()).isIdentity(0.0)) {
+    chart = P;
+    q.head(3) = model::bryantAngles(P.transpose() * A);
+  } else {
+    chart = A;
+    q.head(3).setZero();
+  }
+}
+
 }  // namespace
 
 OneOrbitMap oneOrbitMap(const model::Spacecraft& sc, const Eigen::VectorXd& x0, double theta0,
@@ -178,18 +197,18 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
   if (opt.segments < 1) throw InputError("periodic: segments must be at least 1");
   PeriodicSolution p;
   p.origin = origin;
-  p.chart = origin.chart;
   p.theta0 = d.orbit.initial_true_anomaly_rad;
   const int n = static_cast<int>(origin.q.size());
-  Eigen::VectorXd x_eq = Eigen::VectorXd::Zero(2 * n);
-  x_eq.head(n) = origin.q;
+  Eigen::VectorXd x_eq = Eigen::VectorXd::Zero(2 * n), q_eq;
+  centreChart(origin, p.chart, q_eq);
+  x_eq.head(n) = q_eq;
   // The arcs' initial states X_k at theta0 + 2 pi k / N, now and at the previous e.
   std::vector<Eigen::VectorXd> X(static_cast<size_t>(opt.segments), x_eq), X_prev = X;
   double e = 0.0, e_prev = 0.0, step = opt.e_step;
   int halvings = 0;
   Eigen::MatrixXd monodromy;
   auto solveAt = [&](double ecc, std::vector<Eigen::VectorXd>& Xs) {
-    model::SpacecraftDescription de = withChart(d, origin.chart);
+    model::SpacecraftDescription de = withChart(d, p.chart);
     de.orbit.eccentricity = ecc;
     return shoot(model::Spacecraft(de), Xs, p.theta0, opt, monodromy);
   };

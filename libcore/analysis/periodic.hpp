@@ -84,8 +84,10 @@ OneOrbitMap oneOrbitMap(const model::Spacecraft& sc, const Eigen::VectorXd& x0, 
                         const PeriodicOptions& opt = {});
 
 struct PeriodicSolution {
-  Equilibrium origin;          ///< the circular-orbit equilibrium it grows from
-  Eigen::Matrix3d chart;       ///< A_s the angles are measured from (origin.chart)
+  Equilibrium origin;  ///< the circular-orbit equilibrium it grows from
+  /// A_s the angles are measured from: the origin's orientation (the signed permutation of
+  /// the axes when it is one), so the angles start near zero.
+  Eigen::Matrix3d chart;
   double theta0 = 0;           ///< true anomaly of the initial state [rad]
   double eccentricity = 0;     ///< reached (the description's when converged)
   bool converged = false;      ///< false: continuation stopped at `eccentricity`

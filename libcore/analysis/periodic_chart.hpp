@@ -31,9 +31,23 @@ using PeriodicProblem =
 
 /// Row-major over the eccentricities (outer, the values of `eccentricity`, ascending)
 /// and the key (inner), like stabilityChart. An InputError from `problem` marks that key's
-/// points invalid; if every key is invalid the first error is rethrown.
+/// points invalid; if every key is invalid the first error is rethrown. The key values'
+/// continuations run on `jobs` threads (parallelFor; `problem` must be safe to call
+/// concurrently); the result does not depend on `jobs`.
 std::vector<PeriodicChartPoint> periodicChart(const ChartAxis& eccentricity, const ChartAxis& key,
                                               const PeriodicProblem& problem,
-                                              const PeriodicOptions& opt = {});
+                                              const PeriodicOptions& opt = {}, int jobs = 1);
+
+/// The problem of continuation i (as PeriodicProblem, by index).
+using IndexedPeriodicProblem =
+    std::function<std::pair<model::SpacecraftDescription, Eigen::VectorXd>(int i)>;
+
+/// `count` independent continuations, each of the nominal equilibrium of problem(i)
+/// through the ascending `eccentricities`: result[i][k] at eccentricities[k] (key = i).
+/// InputError from problem(i) marks continuation i invalid; if all are, the first error is
+/// rethrown. On `jobs` threads; the result does not depend on `jobs`.
+std::vector<std::vector<PeriodicChartPoint>> periodicContinuations(
+    int count, const IndexedPeriodicProblem& problem, const std::vector<double>& eccentricities,
+    const PeriodicOptions& opt = {}, int jobs = 1);
 
 }  // namespace dsdsa::analysis

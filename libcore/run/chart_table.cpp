@@ -1,4 +1,5 @@
 // dsdsa-equilibria --chart: the stability chart table (thesis Chapter 4).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -42,24 +43,15 @@ std::string tomlFloat(double v) {
   return t;
 }
 
-/// The frozen description and the initial coordinates of the file with these overrides.
-std::pair<model::SpacecraftDescription, Eigen::VectorXd> nominalProblem(
-    const io::SpacecraftDocument& doc, const std::vector<std::string>& sets, double at_minute,
-    io::SpacecraftFile* file_out) {
-  const io::SpacecraftFile f = doc.interpret(sets);
-  const model::Spacecraft sc(f.description);  // validates
-  const model::State s0 = io::initialState(sc, f);
-  if (file_out) *file_out = f;
-  return {an::frozenDescription(f.description, at_minute * 60.0), s0.q};
-}
-
 std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::SpacecraftFile& f,
                                        const std::vector<an::ChartPoint>& pts, double secs) {
   std::vector<std::string> meta = equilibriaMetadata(r, f);
   meta.push_back(
       "stability chart: the file's nominal equilibrium (initial state refined to the nearest "
       "stationary point) at each grid point, " +
-      std::to_string(pts.size()) + " points, " + io::formatNumber(secs) + " s");
+      std::to_string(pts.size()) + " points");
+  meta.push_back(
+      timeLine(secs, std::min<int>(static_cast<int>(pts.size()), an::resolveJobs(r.jobs))));
   int invalid = 0;
   for (const an::ChartPoint& p : pts)
     if (!p.valid && invalid++ == 0)
@@ -73,6 +65,23 @@ std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::Spacecr
 
 }  // namespace
 
+std::string tomlOverride(const std::string& key, double value) {
+  return key + "=" + tomlFloat(value);
+}
+
+std::string readSpacecraftText(const std::string& path) { return readText(path); }
+
+/// The frozen description and the initial coordinates of the file with these overrides.
+std::pair<model::SpacecraftDescription, Eigen::VectorXd> chartProblem(
+    const io::SpacecraftDocument& doc, const std::vector<std::string>& sets, double at_minute,
+    io::SpacecraftFile* file_out) {
+  const io::SpacecraftFile f = doc.interpret(sets);
+  const model::Spacecraft sc(f.description);  // validates
+  const model::State s0 = io::initialState(sc, f);
+  if (file_out) *file_out = f;
+  return {an::frozenDescription(f.description, at_minute * 60.0), s0.q};
+}
+
 void writeStabilityChart(const EquilibriaRun& r, std::ostream& out) {
   checkEquilibriaRun(r);
   if (r.chart.size() != 2) throw InputError("--chart takes two sweeps, KEY1=A:B:N KEY2=C:D:M");
@@ -81,32 +90,33 @@ void writeStabilityChart(const EquilibriaRun& r, std::ostream& out) {
   // with its two values set.
   const io::SpacecraftDocument doc(readText(r.file), r.file);
   io::SpacecraftFile f;
-  nominalProblem(doc, r.sets, r.at_minute, &f);  // the nominal file must load as given
+  chartProblem(doc, r.sets, r.at_minute, &f);  // the nominal file must load as given
   an::SearchOptions so;
   so.seed = r.seed;
   auto build = [&](double va, double vb) {
     std::vector<std::string> sets = r.sets;
-    sets.push_back(a.key + "=" + tomlFloat(va));
-    sets.push_back(b.key + "=" + tomlFloat(vb));
-    return nominalProblem(doc, sets, r.at_minute, nullptr);
+    sets.push_back(tomlOverride(a.key, va));
+    sets.push_back(tomlOverride(b.key, vb));
+    return chartProblem(doc, sets, r.at_minute, nullptr);
   };
   const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<an::ChartPoint> pts = an::stabilityChart(a, b, build, so);
+  const std::vector<an::ChartPoint> pts = an::stabilityChart(a, b, build, so, r.jobs);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   io::TableWriter w(out, chartMetadata(r, f, pts, secs),
                     {a.key, b.key, "valid", "found", "k_stable", "linear_stable",
                      "min_k_eigenvalue", "orientation_drift"});
   for (const an::ChartPoint& p : pts) {
-    const double nan = std::nan("");
     if (!p.valid || !p.found) {
-      w.row({p.a, p.b, p.valid ? 1.0 : 0.0, 0.0, nan, nan, nan, nan});
+      w.textRow({numberCell(p.a), numberCell(p.b), p.valid ? "1" : "0", "0", "", "", "", ""});
       continue;
     }
     // How far the nominal equilibrium moved from the nominal orientation (Frobenius norm).
     const Eigen::Matrix3d A0 = p.equilibrium.orientation;
-    w.row({p.a, p.b, 1.0, 1.0, p.k_verdict == an::KVerdict::Definite ? 1.0 : 0.0,
-           p.linear_verdict == an::LinearVerdict::Stable ? 1.0 : 0.0, p.min_k_eigenvalue,
-           (A0 - f.description.body.reference_orientation).norm()});
+    w.textRow({numberCell(p.a), numberCell(p.b), "1", "1",
+               p.k_verdict == an::KVerdict::Definite ? "1" : "0",
+               p.linear_verdict == an::LinearVerdict::Stable ? "1" : "0",
+               numberCell(p.min_k_eigenvalue),
+               numberCell((A0 - f.description.body.reference_orientation).norm())});
   }
 }
 

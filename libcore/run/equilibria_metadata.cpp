@@ -1,5 +1,8 @@
 #include "run/equilibria_metadata.hpp"
 
+#include <algorithm>
+
+#include "analysis/equilibria.hpp"
 #include "io/table.hpp"
 #include "run/metadata.hpp"
 
@@ -10,7 +13,9 @@ std::vector<std::string> equilibriaMetadata(const EquilibriaRun& r, const io::Sp
   std::string opts = "options: --at-minute " + io::formatNumber(r.at_minute) + " --starts " +
                      std::to_string(r.starts) + " --seed " + std::to_string(r.seed) +
                      " --free-start " + (r.random_free_angles ? "random" : "nominal") +
-                     (r.stable_only ? " --stable-only" : " --all") + setOptions(r.sets);
+                     (r.stable_only ? " --stable-only" : " --all") +
+                     (r.nominal ? " --nominal" : "") + (r.periodic ? " --periodic" : "") +
+                     setOptions(r.sets);
   for (const std::string& c : r.chart) opts += " --chart " + io::escapeText(c);
   m.push_back(opts);
   m.push_back("frozen at t = " + io::formatNumber(r.at_minute) +
@@ -30,6 +35,19 @@ std::vector<std::string> searchColumnNotes() {
       "k_verdict: stable (K positive definite, Liapunov; sufficient) | indefinite | semidefinite",
       "linear_verdict: eigenvalues of M q'' + G q' + K q = 0: stable (all imaginary) | unstable | "
       "marginal"};
+}
+
+std::string timeLine(double seconds, int threads) {
+  return "time: " + io::formatNumber(seconds) + " s on " + std::to_string(threads) +
+         (threads == 1 ? " thread" : " threads") + " (--jobs; the output is the same for any)";
+}
+
+std::string numberCell(double v) { return io::formatCell(v == 0.0 ? 0.0 : v); }
+
+std::string orientationCell(const Eigen::Matrix3d& A) {
+  std::string s = analysis::orientationName(A);
+  std::replace(s.begin(), s.end(), ' ', ',');
+  return s;
 }
 
 }  // namespace dsdsa::run

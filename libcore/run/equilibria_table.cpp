@@ -1,6 +1,8 @@
 #include "run/equilibria_table.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -20,6 +22,8 @@ void checkEquilibriaRun(const EquilibriaRun& r) {
                      std::to_string(r.starts));
   if (!std::isfinite(r.at_minute) || r.at_minute < 0)
     throw InputError("--at-minute must be a finite time >= 0 [min]");
+  if (r.jobs < 0)
+    throw InputError("--jobs must be >= 0 (0: all cores), got " + std::to_string(r.jobs));
 }
 
 namespace {
@@ -42,67 +46,98 @@ std::vector<std::string> searchCells(const model::Spacecraft& sc, const an::Equi
                                      int index) {
   const int n = sc.dof();
   const an::StabilityReport& r = e.stability;
-  std::vector<std::string> cells = {std::to_string(index), an::orientationName(e.orientation),
-                                    an::orientationName(e.chart)};
-  for (int i = 0; i < n; ++i) cells.push_back(io::formatCell(sc.layout().toColumnUnit(i, e.q[i])));
-  cells.push_back(io::formatCell(e.potential));
-  cells.push_back(io::formatCell(e.gradient_norm));
-  for (int i = 0; i < n; ++i) cells.push_back(io::formatCell(r.k_eigenvalues[i]));
+  std::vector<std::string> cells = {std::to_string(index), orientationCell(e.orientation),
+                                    orientationCell(e.chart)};
+  for (int i = 0; i < n; ++i) cells.push_back(numberCell(sc.layout().toColumnUnit(i, e.q[i])));
+  cells.push_back(numberCell(e.potential));
+  cells.push_back(numberCell(e.gradient_norm));
+  for (int i = 0; i < n; ++i) cells.push_back(numberCell(r.k_eigenvalues[i]));
   cells.push_back(an::name(r.k_verdict));
   cells.push_back(an::name(r.linear_verdict));
-  cells.push_back(io::formatCell(r.max_real_part));
+  cells.push_back(numberCell(r.max_real_part));
   std::string unstable;
-  for (const std::string& u : r.k_negative_coordinates) unstable += (unstable.empty() ? "" : ",") + u;
+  for (const std::string& u : r.k_negative_coordinates)
+    unstable += (unstable.empty() ? "" : ",") + u;
   cells.push_back(unstable.empty() ? "-" : unstable);
   for (int i = 0; i < n; ++i)
     cells.push_back(
-        i < static_cast<int>(r.frequencies_cpo.size()) ? io::formatCell(r.frequencies_cpo[i]) : "");
+        i < static_cast<int>(r.frequencies_cpo.size()) ? numberCell(r.frequencies_cpo[i]) : "");
   cells.push_back(std::to_string(e.hits));
   return cells;
 }
 
 }  // namespace
 
-void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out,
-                          std::vector<std::string>* warnings) {
-  checkEquilibriaRun(r);
-  const io::SpacecraftFile f = io::loadSpacecraftFile(r.file, r.sets);
-  const model::Spacecraft nominal(f.description);  // validates
-  (void)io::initialState(nominal, f);              // the initial coordinates' names
-  const model::SpacecraftDescription frozen =
-      an::frozenDescription(f.description, r.at_minute * 60.0);
+std::string countsLine(const EquilibriaRun& r, const analysis::EquilibriumSearch& search,
+                       double secs) {
+  int k_stable = 0, lin_stable = 0;
+  for (const an::Equilibrium& e : search.equilibria) {
+    k_stable += e.stability.k_verdict == an::KVerdict::Definite;
+    lin_stable += e.stability.linear_verdict == an::LinearVerdict::Stable;
+  }
+  const std::string stable = " (" + std::to_string(k_stable) + " stable by K, " +
+                             std::to_string(lin_stable) + " linearly stable), search " +
+                             io::formatNumber(secs) + " s";
+  if (r.nominal)
+    return "equilibria: the nominal one only (--nominal: Newton steps from the file's initial "
+           "state, no search; hits is 1)" +
+           stable;
+  return "equilibria: " + std::to_string(search.equilibria.size()) + " from " +
+         std::to_string(search.candidate_starts) + " symmetric candidates and " +
+         std::to_string(search.random_starts) + " random starts in " +
+         std::to_string(search.rounds) + " rounds" + stable;
+}
+
+analysis::EquilibriumSearch searchOrNominal(const EquilibriaRun& r,
+                                            const model::SpacecraftDescription& frozen,
+                                            const Eigen::VectorXd& q0) {
   an::SearchOptions so;
   so.starts = r.starts;
   so.seed = r.seed;
   so.random_free_angles = r.random_free_angles;
+  if (!r.nominal) return an::searchEquilibria(frozen, so);
+  const std::optional<an::Equilibrium> e = an::refineEquilibrium(frozen, q0, so);
+  if (!e)
+    throw EvaluationError(
+        "--nominal: no stationary point reached from the file's initial state (try the search "
+        "without --nominal)");
+  an::EquilibriumSearch s;
+  s.equilibria.push_back(*e);
+  s.stable = true;
+  return s;
+}
+
+std::vector<std::string> searchWarnings(const analysis::EquilibriumSearch& search) {
+  std::vector<std::string> out;
+  if (!search.stable)
+    out.push_back(
+        "the search hit its cap of rounds while still finding new equilibria: "
+        "some may be missing (raise --starts)");
+  for (const int i : search.reached_once)
+    out.push_back("equilibrium " + std::to_string(i + 1) +
+                  " was reached by one random start only: others like it may be missing");
+  return out;
+}
+
+void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out,
+                          std::vector<std::string>* warnings) {
+  checkEquilibriaRun(r);
+  const io::SpacecraftFile f = io::loadSpacecraftFile(r.file, r.sets);
+  const model::Spacecraft nominal(f.description);        // validates
+  const model::State s0 = io::initialState(nominal, f);  // the initial coordinates' names
+  const model::SpacecraftDescription frozen =
+      an::frozenDescription(f.description, r.at_minute * 60.0);
   const auto t0 = std::chrono::steady_clock::now();
-  const an::EquilibriumSearch search = an::searchEquilibria(frozen, so);
+  const an::EquilibriumSearch search = searchOrNominal(r, frozen, s0.q);
   const std::vector<an::Equilibrium>& eq = search.equilibria;
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const model::Spacecraft sc(frozen);
 
   std::vector<std::string> meta = equilibriaMetadata(r, f);
-  int k_stable = 0, lin_stable = 0;
-  for (const an::Equilibrium& e : eq) {
-    k_stable += e.stability.k_verdict == an::KVerdict::Definite;
-    lin_stable += e.stability.linear_verdict == an::LinearVerdict::Stable;
-  }
-  meta.push_back("equilibria: " + std::to_string(eq.size()) + " from " +
-                 std::to_string(search.candidate_starts) + " symmetric candidates and " +
-                 std::to_string(search.random_starts) + " random starts in " +
-                 std::to_string(search.rounds) + " rounds (" + std::to_string(k_stable) +
-                 " stable by K, " +
-                 std::to_string(lin_stable) + " linearly stable), search " +
-                 io::formatNumber(secs) + " s");
+  meta.push_back(countsLine(r, search, secs));
   for (const std::string& line : searchColumnNotes()) meta.push_back(line);
-  if (warnings) {
-    if (!search.stable)
-      warnings->push_back("the search hit its cap of rounds while still finding new equilibria: "
-                          "some may be missing (raise --starts)");
-    for (const int i : search.reached_once)
-      warnings->push_back("equilibrium " + std::to_string(i + 1) +
-                          " was reached by one random start only: others like it may be missing");
-  }
+  if (warnings)
+    for (const std::string& w : searchWarnings(search)) warnings->push_back(w);
 
   io::TableWriter w(out, meta, searchColumns(sc));
   int index = 0;

@@ -21,12 +21,21 @@ struct EquilibriaRun {
   bool random_free_angles = true;  ///< --free-start random (else nominal)
   std::vector<std::string> sets;   ///< --set overrides of file keys
   std::vector<std::string> chart;  ///< two sweeps KEY=FROM:TO:N, or none
+  /// --nominal: only the equilibrium reached from the file's initial state (no search).
+  bool nominal = false;
+  /// --periodic: the periodic solutions of an elliptic orbit (run/periodic_table.hpp).
+  bool periodic = false;
+  /// --jobs: threads for the charts' grid points and the periodic continuations (0: all
+  /// cores, std::thread::hardware_concurrency). The output does not depend on it.
+  int jobs = 0;
 };
 
-/// InputError unless 1 <= starts <= kMaxStarts and at_minute is finite and >= 0.
+/// InputError unless 1 <= starts <= kMaxStarts, at_minute is finite and >= 0 and jobs >= 0.
 void checkEquilibriaRun(const EquilibriaRun& r);
 
 /// The search: run::metadataHeader, the options and the counts, then one row per equilibrium.
+/// With r.nominal, one row: the equilibrium reached from the file's initial state by Newton
+/// steps (analysis::refineEquilibrium), no random search (EvaluationError if none is reached).
 /// `warnings` (optional) receives what the user should know of the search's completeness: an
 /// equilibrium reached by one random start only, or the rounds' cap reached.
 void writeEquilibriaTable(const EquilibriaRun& r, std::ostream& out,
