@@ -527,8 +527,26 @@ def write_ch6():
     write_array()
 
 
+# ---------------------------------------------------------------- beyond the thesis (issue 17)
+def write_beyond():
+    """A rigid body in an elliptic orbit: the Floquet chart of its periodic pitch libration
+    (dsdsa-equilibria --periodic --chart; scripts/reproduce.py's PERIODIC_CHARTS)."""
+    c = Case("beyond/rigid-pitch.toml",
+             "Beyond the thesis: rigid body in an elliptic orbit, periodic pitch libration (Floquet chart)",
+             ["Not a thesis case (issue 17): the classic eccentricity against inertia-ratio chart of the",
+              "pitch libration (Zlatoustov et al. 1964; Modi and Brereton), here with the full three-axis",
+              "Floquet verdict. Lagrange orientation: x0 (minor axis) along the local vertical, z0 (major)",
+              "along the orbit normal; the chart sweeps j1_kgm2, K = (J2 - J1)/J3 = (900 - J1)/1000;",
+              "J1 >= 100 by the triangle inequality."])
+    c.add(orbit(e=0.1))
+    c.add(body(1000.0, [500.0, 900.0, 1000.0]))
+    c.add(run(orbits=1, step_deg=1.0))
+    c.write()
+
+
 if __name__ == "__main__":
     write_ch3()
     write_ch4()
     write_ch5()
     write_ch6()
+    write_beyond()

@@ -69,6 +69,21 @@ CHARTS = [
      "Stability chart of orientation (e) over the central body's J1 and J3 (short wide plates)"),
 ]
 
+# Beyond the thesis (issue 17): Floquet charts of the periodic solutions in an elliptic orbit,
+# from dsdsa-equilibria --periodic --chart (one continuation in e per value of the first key).
+# (id, file, KEY1 sweep, KEY2 sweep, extra tool arguments, gnuplot variables, title). Grids kept
+# small for time (measured on 2 shared cores: see docs/dsdsa-equilibria.md).
+PERIODIC_CHARTS = [
+    ("floquet-rigid", "beyond/rigid-pitch", "central_body.j1_kgm2=100:880:14", "orbit.eccentricity=0:0.3:16",
+     [], {"kj2": 900, "kj3": 1000},
+     "Beyond the thesis: Floquet stability of the periodic pitch libration of a rigid body (J2 = 900, J3 = 1000 kg m^2), "
+     "eccentricity against K = (J2 - J1)/J3, full three-axis verdict (the classic chart: Zlatoustov et al. 1964, Modi and Brereton)"),
+    ("floquet-shuttle", "ch6/shuttle/reference", "central_body.j1_kgm2=1077195:4000000:3", "orbit.eccentricity=0:0.1:3",
+     ["--set", "appendage[1].modes_x=1", "--set", "appendage[1].modes_y=1"], {},
+     "Beyond the thesis: Floquet stability of the Shuttle's periodic libration with its 33 m beam along the orbit normal "
+     "(first beam mode each way), eccentricity against the Orbiter's J1"),
+]
+
 
 def log(msg):
     print("reproduce: " + msg, file=sys.stderr, flush=True)
@@ -610,6 +625,11 @@ def write_fragment(ctx, figures, script_args):
             png = os.path.join(ctx.figures, "ch4", cid + ".png.json")
             lines += ["%s:" % t, "\t@$(R) run-chart %s" % cid, "", "%s: %s" % (png, t), "\t@$(R) plot-chart %s" % cid, ""]
             targets.append(png)
+        for c in PERIODIC_CHARTS:
+            t = os.path.join(ctx.runs_dir(), c[0] + ".tsv.status.json")
+            png = os.path.join(ctx.figures, "beyond", c[0] + ".png.json")
+            lines += ["%s:" % t, "\t@$(R) run-chart %s" % c[0], "", "%s: %s" % (png, t), "\t@$(R) plot-chart %s" % c[0], ""]
+            targets.append(png)
     index = os.path.join(ctx.figures, "index.html")
     lines = ["all: %s" % index, ".PHONY: all"] + lines
     lines += ["%s: %s" % (index, " ".join(targets)), "\t@$(R) index", ""]
@@ -741,6 +761,32 @@ def write_index(ctx, figures):
                 body.append("<tr><th>measured</th><td>%d grid points, %d valid, %d stable by K, %d linearly stable</td></tr>" % (
                     len(r), len(valid), ks, sum(1 for x in valid if x[5] == 1)))
             body.append("</table>")
+    if ctx.set == "full":
+        body.append("<h2>Beyond the thesis</h2><p>Periodic solutions in an elliptic orbit and their Floquet stability "
+                    "(issue 17; the thesis treats circular orbits only): <code>dsdsa-equilibria --periodic --chart</code>.</p>")
+    for cid, run, k1, k2, _, _, title in (PERIODIC_CHARTS if ctx.set == "full" else []):
+        toc.append("<a href='#%s'>%s</a>" % (cid, cid))
+        t = os.path.join(ctx.runs_dir(), cid + ".tsv")
+        status = {}
+        try:
+            status = json.load(open(t + ".status.json"))
+        except (OSError, ValueError):
+            pass
+        body.append("<h3 id='%s'>%s</h3><p><b>%s</b></p>" % (cid, cid, html.escape(title)))
+        if os.path.exists(os.path.join(ctx.figures, "beyond", cid + ".png")):
+            body.append("<p><img src='beyond/%s.png'></p>" % cid)
+        body.append("<table><tr><th>file</th><td><code>data/%s.toml</code></td></tr>" % html.escape(run))
+        body.append("<tr><th>run</th><td><code>%s</code> (exit %s, %s s)</td></tr>" % (
+            html.escape(status.get("command", "")), status.get("exit"), status.get("wall_s")))
+        _, h, r = read_table(t)
+        if h and r:
+            conv = [x for x in r if x[4] == 1]
+            body.append("<tr><th>measured</th><td>%d grid points, %d continued, %d stable by Floquet</td></tr>" % (
+                len(r), len(conv), sum(1 for x in conv if x[7] == 1)))
+        s = st.get(cid)
+        if s:
+            body.append("<tr><th>literature</th><td>%s</td></tr>" % html.escape(s["thesis"]))
+        body.append("</table>")
     w("<p><a href='#fidelity'>fidelity table</a> " + " ".join(toc) + "</p>")
     w(fidelity_section(ctx))
     if rowsum:
@@ -782,6 +828,19 @@ def main():
     elif a.action == "run-butenin":
         do_run(ctx, a.name, None, [ctx.tool("dsdsa-butenin"), os.path.join("data", a.name + ".toml")] +
                span_args(run_args(ctx, figures, a.name)), tsv_path(ctx, a.name, ".butenin.tsv"))
+    elif a.action == "run-chart" and a.name in [c[0] for c in PERIODIC_CHARTS]:
+        c = next(c for c in PERIODIC_CHARTS if c[0] == a.name)
+        do_run(ctx, c[0], None, [ctx.tool("dsdsa-equilibria"), os.path.join("data", c[1] + ".toml"), "--periodic",
+                                 "--chart", c[2], c[3]] + c[4],
+               os.path.join(ctx.runs_dir(), c[0] + ".tsv"))
+    elif a.action == "plot-chart" and a.name in [c[0] for c in PERIODIC_CHARTS]:
+        c = next(c for c in PERIODIC_CHARTS if c[0] == a.name)
+        png = os.path.join(ctx.figures, "beyond", c[0] + ".png")
+        os.makedirs(os.path.dirname(png), exist_ok=True)
+        v = {"in": os.path.join(ctx.runs_dir(), c[0] + ".tsv"), "out": png, "title": c[6]}
+        v.update(c[5])
+        ok, shown = gnuplot("floquet-chart.gp", v, png + ".log")
+        json.dump({"ok": ok, "command": shown}, open(png + ".json", "w"))
     elif a.action == "run-chart":
         c = next(c for c in CHARTS if c[0] == a.name)
         do_run(ctx, c[0], None, [ctx.tool("dsdsa-equilibria"), os.path.join("data", c[1] + ".toml"), "--chart", c[2], c[3]],

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "analysis/equilibria.hpp"
+#include "dsdsa_error.hpp"
 #include "support/fixtures.hpp"
 
 namespace dsdsa {
@@ -56,6 +60,52 @@ TEST(AnalysisChart, AxisSpecification) {
   EXPECT_EQ(analysis::parseChartAxis("k=1:1:1").values(), std::vector<double>{1});
   for (const char* bad : {"k=1:2", "=1:2:3", "k=a:2:3", "k=1:2:0", "k=1:2:2.5", "k1:2:3"})
     EXPECT_THROW(analysis::parseChartAxis(bad), InputError) << bad;
+}
+
+}  // namespace
+}  // namespace dsdsa
+
+namespace dsdsa {
+namespace {
+
+TEST(AnalysisChart, ParallelForRunsEachIndexOnceAndRethrowsTheLowestFailure) {
+  for (int jobs : {1, 2, 5}) {
+    std::vector<int> calls(37, 0);
+    analysis::parallelFor(37, jobs, [&](int i) { ++calls[static_cast<size_t>(i)]; });
+    for (int c : calls) EXPECT_EQ(c, 1) << jobs << " jobs";
+    try {
+      analysis::parallelFor(20, jobs, [](int i) {
+        if (i % 7 == 3) throw InputError("index " + std::to_string(i));
+      });
+      ADD_FAILURE() << "nothing thrown";
+    } catch (const InputError& e) {
+      EXPECT_STREQ(e.what(), "index 3") << jobs << " jobs";
+    }
+  }
+  EXPECT_GE(analysis::resolveJobs(0), 1);
+  EXPECT_EQ(analysis::resolveJobs(3), 3);
+}
+
+TEST(AnalysisChart, SameChartOnOneOrThreeThreads) {
+  const analysis::ChartAxis a = analysis::parseChartAxis("j1=100:700:4");
+  const analysis::ChartAxis b = analysis::parseChartAxis("j2=300:700:3");
+  auto problem = [](double j1, double j2) {
+    model::SpacecraftDescription s = testing::rigidBody(j1, j2, 600);
+    const model::Spacecraft check(s);  // some points violate the triangle inequality
+    return std::make_pair(s, Eigen::VectorXd::Constant(3, 0.05).eval());
+  };
+  const auto one = analysis::stabilityChart(a, b, problem, {}, 1);
+  const auto three = analysis::stabilityChart(a, b, problem, {}, 3);
+  ASSERT_EQ(one.size(), three.size());
+  for (size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].a, three[i].a);
+    EXPECT_EQ(one[i].b, three[i].b);
+    EXPECT_EQ(one[i].valid, three[i].valid);
+    EXPECT_EQ(one[i].invalid_reason, three[i].invalid_reason);
+    EXPECT_EQ(one[i].found, three[i].found);
+    EXPECT_EQ(one[i].min_k_eigenvalue, three[i].min_k_eigenvalue);  // bit for bit
+    EXPECT_EQ(one[i].k_verdict, three[i].k_verdict);
+  }
 }
 
 }  // namespace

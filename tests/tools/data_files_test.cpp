@@ -55,8 +55,8 @@ class DataFile : public ::testing::TestWithParam<std::string> {};
 TEST_P(DataFile, LoadsNamesItsFigureAndRuns) {
   const std::string path = GetParam();
   const auto f = dsdsa::io::loadSpacecraftFile(DSDSA_SOURCE_DIR "/" + path);
-  EXPECT_TRUE(
-      std::regex_search(f.title, std::regex("^(Figure [4-6]-[0-9]+|Test Configuration [12])")))
+  EXPECT_TRUE(std::regex_search(
+      f.title, std::regex("^(Figure [4-6]-[0-9]+|Test Configuration [12]|Beyond the thesis: )")))
       << path << ": title '" << f.title << "'";
   // Two degrees, or half a period of the fastest mode when that is shorter (smoke run).
   const double step_deg = std::min(1.0, 90.0 / std::max(stiffestRatio(f), 1.0));
