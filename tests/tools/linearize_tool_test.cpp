@@ -57,6 +57,7 @@ TEST(LinearizeTool, EigenvaluesAreTheEquilibriaToolsFrequencies) {
     std::vector<std::string> cols, cells;
     std::string about = lin.out.substr(lin.out.find("# about: equilibrium ") + 21);
     about = about.substr(0, about.find(" (chart"));
+    std::replace(about.begin(), about.end(), ' ', ',');  // a cell has ',' between the axes
     bool found = false;
     while (std::getline(in, line)) {
       if (line[0] == '#') continue;
