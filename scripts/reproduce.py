@@ -72,13 +72,14 @@ CHARTS = [
 # Beyond the thesis (issue 17): Floquet charts of the periodic solutions in an elliptic orbit,
 # from dsdsa-equilibria --periodic --chart (one continuation in e per value of the first key).
 # (id, file, KEY1 sweep, KEY2 sweep, extra tool arguments, gnuplot variables, title). Grids kept
-# small for time (measured on 2 shared cores: see docs/dsdsa-equilibria.md).
+# small for time (CPU measured: the rigid chart 108 s; one Shuttle continuation 85 s, but the
+# 3 x 3 Shuttle chart ran over 13 min of CPU unfinished, so 2 x 3 here; docs/dsdsa-equilibria.md).
 PERIODIC_CHARTS = [
     ("floquet-rigid", "beyond/rigid-pitch", "central_body.j1_kgm2=100:880:14", "orbit.eccentricity=0:0.3:16",
      [], {"kj2": 900, "kj3": 1000},
      "Beyond the thesis: Floquet stability of the periodic pitch libration of a rigid body (J2 = 900, J3 = 1000 kg m^2), "
      "eccentricity against K = (J2 - J1)/J3, full three-axis verdict (the classic chart: Zlatoustov et al. 1964, Modi and Brereton)"),
-    ("floquet-shuttle", "ch6/shuttle/reference", "central_body.j1_kgm2=1077195:4000000:3", "orbit.eccentricity=0:0.1:3",
+    ("floquet-shuttle", "ch6/shuttle/reference", "central_body.j1_kgm2=1077195:4000000:2", "orbit.eccentricity=0:0.1:3",
      ["--set", "appendage[1].modes_x=1", "--set", "appendage[1].modes_y=1"], {},
      "Beyond the thesis: Floquet stability of the Shuttle's periodic libration with its 33 m beam along the orbit normal "
      "(first beam mode each way), eccentricity against the Orbiter's J1"),
