@@ -28,6 +28,12 @@ find_package(GTest REQUIRED)
 # SUNDIALS 6.4 (Debian libsundials-dev): CVODE (BDF) and ARKODE (explicit 8th order).
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode arkode nvecserial sunmatrixdense
              sunlinsoldense)
+# SLICOT (Debian libslicot-dev, Fortran 77): SB02OD solves the Riccati equation of the lqr
+# control law (analysis/lqr.cpp, its own extern "C" prototype). The shared libslicot.so
+# brings LAPACK, BLAS and the gfortran runtime as its own dependencies; LAPACK is named
+# too, for a static libslicot.a.
+find_library(SLICOT_LIBRARY NAMES slicot REQUIRED)
+find_package(LAPACK REQUIRED)
 
 # Warnings on everywhere, errors in project code.
 # -Wno-restrict: GCC 12 false positive on std::string concatenation (GCC bug 105329).
@@ -65,6 +71,7 @@ foreach(t dsdsa_core_objects dsdsa_core dsdsa_core_shared)
   target_link_libraries(${t} PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared
                         SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
                         SUNDIALS::sunlinsoldense_shared)
+  target_link_libraries(${t} PRIVATE ${SLICOT_LIBRARY} LAPACK::LAPACK)
 endforeach()
 # Boost 1.74's uBLAS (Odeint's Rosenbrock stepper) calls std::allocator::construct, removed
 # in C++20: that one translation unit, with a uBLAS-free interface, is C++17.

@@ -174,6 +174,7 @@ void equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regim
   out.f = eq.f;
   out.momentum = eq.momentum;
   out.lagrangian = eq.lagrangian;
+  out.control_torque_nm = eq.control_torque_nm;
 }
 
 void accelerations(const model::Spacecraft& sc, const State& s, model::Regime regime,

@@ -16,6 +16,9 @@ struct Equations {
   Eigen::VectorXd f;         ///< dL/dq - d/dtheta(dL/dq')|_{q''=0} + Q
   Eigen::VectorXd momentum;  ///< generalized momenta dL/dq'
   double lagrangian = 0.0;   ///< normalised L [kg m^2]
+  /// The control torque on the central body at the state [N m, body axes]; zero without a
+  /// [control] table (dynamics/generalized_forces.hpp).
+  Eigen::Vector3d control_torque_nm = Eigen::Vector3d::Zero();
 };
 
 /// M, f, the momenta and L at a state. `regime` picks the piece of piecewise prescribed

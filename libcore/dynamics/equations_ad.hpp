@@ -8,6 +8,7 @@
 
 #include "dsdsa_error.hpp"
 #include "dynamics/equations.hpp"
+#include "dynamics/generalized_forces.hpp"
 #include "dynamics/kinematics.hpp"
 #include "dynamics/scalar.hpp"
 
@@ -61,15 +62,8 @@ void finishEquations(const model::Spacecraft& sc, const State& st,
   eq.M.noalias() -= (1.0 / sc.totalMass_kg()) * Gsum.transpose() * Gsum;
   eq.M *= s.nu.a.value();
 
-  // Generalized forces: Q_theta / n = Q / (n^2 nu).
-  if (sc.description().generalized_force) {
-    const Eigen::VectorXd Q = sc.description().generalized_force(st.theta, st.q, st.qd);
-    if (Q.size() != n)
-      throw EvaluationError("generalized force hook returned " + std::to_string(Q.size()) +
-                            " components, expected " + std::to_string(n));
-    const double mm = sc.meanMotion();
-    eq.f += Q / (mm * mm * s.nu.a.value());
-  }
+  // Generalized forces (the hook, damping, control): Q_theta / n = Q / (n^2 nu).
+  eq.control_torque_nm = addGeneralizedForces(sc, st, eq.M, s.nu.a.value(), eq.f);
 }
 
 /// Checks the state and picks the derivative size N >= 2 dof of the AD route.

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dynamics/equations.hpp"
+#include "dynamics/generalized_forces.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/system_properties.hpp"
 
@@ -84,8 +85,8 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
   c.max_modal_rate_per_rad = rates.size() > 0 ? rates.maxCoeff() : 0.0;
   const double h_accuracy = std::pow(opt.rtol, 1.0 / 8.0);  // [rad of true anomaly]
   const double stiffness = c.max_modal_rate_per_rad * h_accuracy;
-  const bool jacobi_conserved = sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() &&
-                                !sc.description().generalized_force;
+  const bool jacobi_conserved =
+      sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() && !hasGeneralizedForces(sc);
   const double vibration =
       initialVibration(sc, initial, rates, opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol);
   std::ostringstream why;

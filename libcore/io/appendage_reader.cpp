@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
+#include "dsdsa_error.hpp"
 #include "io/maneuver_reader.hpp"
 #include "model/appendage_kind.hpp"
 #include "model/bryant.hpp"
@@ -18,9 +20,9 @@ using model::KeyType;
 using model::ParameterKey;
 
 const std::vector<std::string> kCommonKeys = {
-    "name",    "type",   "mass_kg",   "length_m",        "deployed_m",
-    "hinge_m", "z_axis", "y_axis",    "orientation_deg", "slew_x",
-    "slew_y",  "slew_z", "deployment"};
+    "name",    "type",   "mass_kg",    "length_m",        "deployed_m",
+    "hinge_m", "z_axis", "y_axis",     "orientation_deg", "slew_x",
+    "slew_y",  "slew_z", "deployment", "damping_ratio"};
 
 void addUnique(std::vector<std::string>& list, const std::string& s) {
   if (std::ranges::find(list, s) == list.end()) list.push_back(s);
@@ -119,6 +121,42 @@ Eigen::Matrix3d readFrame(const Section& s) {
   return C;
 }
 
+/// "file:line: key: msg" for the value of key k (toml++ keeps each parsed node's line).
+[[noreturn]] void failAt(const Section& s, std::string_view k, const toml::node& n,
+                         const std::string& msg) {
+  const auto line = n.source().begin.line;  // 0 when unknown (a document with overrides)
+  throw InputError(s.source() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                   s.key(k) + ": " + msg);
+}
+
+/// damping_ratio: one number for every mode or an array of one per mode, each finite and
+/// >= 0 (docs/model.md section 3.7); empty when absent.
+std::vector<double> readDamping(const Section& s, const model::Appendage& a) {
+  const toml::node* n = s.node("damping_ratio");
+  if (!n) return {};
+  const size_t modes = model::kindModelOf(a, s.path()).modes(a).size();
+  auto value = [&](const toml::node& e) {
+    std::optional<double> v = e.value_exact<double>();
+    if (!v)
+      if (auto i = e.value_exact<int64_t>()) v = static_cast<double>(*i);
+    if (!v) failAt(s, "damping_ratio", e, "expected a number, got " + typeName(e));
+    if (!std::isfinite(*v) || *v < 0.0)
+      failAt(s, "damping_ratio", e,
+             std::to_string(*v) + " is not allowed (a finite number >= 0 is required)");
+    return *v;
+  };
+  if (const toml::array* arr = n->as_array()) {
+    if (arr->size() != modes)
+      failAt(s, "damping_ratio", *n,
+             "has " + std::to_string(arr->size()) + " entries; the appendage has " +
+                 std::to_string(modes) + " modes (give one number, or one per mode)");
+    std::vector<double> z;
+    for (const toml::node& e : *arr) z.push_back(value(e));
+    return z;
+  }
+  return std::vector<double>(modes, value(*n));
+}
+
 }  // namespace
 
 model::Appendage readAppendage(const Section& s) {
@@ -149,6 +187,7 @@ model::Appendage readAppendage(const Section& s) {
   } else {
     a.length = model::Profile::constant(s.number("deployed_m", a.length_m));
   }
+  a.damping_ratio = readDamping(s, a);
   return a;
 }
 

@@ -14,10 +14,12 @@
 #include <iterator>
 #include <sstream>
 
+#include "analysis/lqr.hpp"
 #include "dsdsa_error.hpp"
 #include "dynamics/initial_inertia.hpp"
 #include "dynamics/integrate.hpp"
 #include "io/appendage_reader.hpp"
+#include "io/control_reader.hpp"
 #include "io/initial_reader.hpp"
 #include "io/toml_override.hpp"
 #include "io/toml_section.hpp"
@@ -153,6 +155,25 @@ void checkLoaded(SpacecraftFile& f, const std::vector<InitialKey>& initial_keys)
   }
 }
 
+/// law = "lqr": the gain from the open-loop spacecraft's linearization about the reference
+/// (analysis::fillLqrGain), before the checks evaluate the equations with it.
+void designLqr(SpacecraftFile& f, const std::vector<InitialKey>& initial_keys) {
+  model::SpacecraftDescription open = f.description;
+  open.control.reset();
+  SpacecraftFile copy = f;
+  copy.description = open;
+  checkLoaded(copy, initial_keys);  // the file's errors first, named as without control
+  try {
+    analysis::fillLqrGain(f.description, initialState(*copy.spacecraft, copy));
+  } catch (const EvaluationError& e) {
+    throw InputError(f.source + ": control: lqr: the linearization failed: " + e.what());
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    if (msg.rfind(f.source + ":", 0) == 0) throw;
+    throw InputError(f.source + ": " + msg);
+  }
+}
+
 }  // namespace
 
 struct SpacecraftDocument::Parsed {
@@ -176,21 +197,28 @@ SpacecraftFile SpacecraftDocument::interpret(const std::vector<std::string>& ove
   SpacecraftFile f;
   f.source = source_;
   f.content_hash = content_hash_;
-  toml::table doc = parsed_->doc;  // a copy: the overrides change it
-  for (const std::string& o : overrides) applyOverride(doc, o);
+  // With overrides, a copy that they change (toml++ does not copy the source lines); without,
+  // the parsed document itself, whose nodes keep their lines for the messages.
+  toml::table copy;
+  if (!overrides.empty()) copy = parsed_->doc;
+  for (const std::string& o : overrides) applyOverride(copy, o);
+  const toml::table& doc = overrides.empty() ? parsed_->doc : copy;
 
   const Section top(doc, "", f.source);
-  top.allow({"title", "gravity_gradient", "orbit", "central_body", "appendage", "initial", "run"});
+  top.allow({"title", "gravity_gradient", "orbit", "central_body", "appendage", "initial", "run",
+             "control"});
   f.title = top.string("title", "");
   model::SpacecraftDescription& d = f.description;
   d.gravity_gradient = top.boolean("gravity_gradient", true);
   readOrbit(top, d.orbit);
   readBody(top, d.body);
   readAppendages(top, d.appendages);
+  if (const toml::table* t = top.table("control")) d.control = readControl(top.sub(*t, "control"));
   std::vector<InitialKey> initial_keys;
   if (const toml::table* t = top.table("initial"))
     initial_keys = readInitial(top.sub(*t, "initial"), f.initial_q, f.initial_qd);
   if (const toml::table* t = top.table("run")) f.run = readRun(top.sub(*t, "run"));
+  if (d.control && d.control->law == model::ControlLaw::Lqr) designLqr(f, initial_keys);
   checkLoaded(f, initial_keys);
   return f;
 }

@@ -4,9 +4,11 @@
 #include <Eigen/Dense>
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "model/control.hpp"
 #include "model/profile.hpp"
 
 namespace dsdsa::model {
@@ -62,6 +64,9 @@ struct Appendage {
   std::vector<PlateMode> plate_modes;       ///< plate: deflection along x_i
   std::array<SlewAxis, 3> slew;             ///< alpha_1..3 about x_i, y_i, z_i (Bryant x-y-z)
   Profile length = Profile::constant(0.0);  ///< deployed length l(t) [m]
+  /// Modal viscous damping ratio zeta_j of each mode, in the order of the modal coordinates;
+  /// empty: undamped (docs/model.md section 3.7).
+  std::vector<double> damping_ratio;
 };
 
 struct Orbit {
@@ -81,6 +86,7 @@ struct SpacecraftDescription {
   Orbit orbit;
   bool gravity_gradient = true;
   GeneralizedForce generalized_force;  ///< empty: Q = 0
+  std::optional<ControlSpec> control;  ///< attitude control of the central body; empty: none
 };
 
 }  // namespace dsdsa::model

@@ -85,6 +85,17 @@ void validateSlews(const Appendage& a, const std::string& p) {
   }
 }
 
+/// Modal damping ratios: none, or one per mode, each finite and >= 0.
+void validateDamping(const Appendage& a, const AppendageKindModel& kind, const std::string& p) {
+  if (a.damping_ratio.empty()) return;
+  const size_t modes = kind.modes(a).size();
+  if (a.damping_ratio.size() != modes)
+    fail(p + ".damping_ratio", "has " + std::to_string(a.damping_ratio.size()) +
+                                   " entries; the appendage has " + std::to_string(modes) +
+                                   " modes (give one number, or one per mode)");
+  for (double z : a.damping_ratio) requireNonNegative(p + ".damping_ratio", z, "");
+}
+
 void validateAppendage(const Appendage& a, const std::string& p) {
   requirePositive(p + ".mass_kg", a.mass_kg, "kg");
   requirePositive(p + ".length_m", a.length_m, "m");
@@ -98,6 +109,7 @@ void validateAppendage(const Appendage& a, const std::string& p) {
   kind.validate(a, p);
   validateDeployment(a, p);
   validateSlews(a, p);
+  validateDamping(a, kind, p);
 }
 
 }  // namespace
@@ -111,6 +123,14 @@ void validate(const SpacecraftDescription& d) {
     fail("orbit.eccentricity", num(e) + " is not allowed (must be in [0, 1))");
   requirePositive("orbit.period_min", d.orbit.period_s / 60.0, "min");
   requireAngle("orbit.true_anomaly_deg", d.orbit.initial_true_anomaly_rad);
+  if (d.control) {
+    int dof = 3;
+    for (const Appendage& a : d.appendages) {
+      for (const SlewAxis& s : a.slew) dof += s.mode == AxisMode::Free ? 1 : 0;
+      dof += static_cast<int>(kindModelOf(a, "appendage").modes(a).size());
+    }
+    validateControl(*d.control, dof);
+  }
 }
 
 }  // namespace dsdsa::model

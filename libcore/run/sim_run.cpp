@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dsdsa_error.hpp"
+#include "dynamics/generalized_forces.hpp"
 #include "dynamics/integrate.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/system_properties.hpp"
@@ -23,14 +24,41 @@ std::vector<std::string> simColumns(const model::Spacecraft& sc) {
   for (int i = 0; i < sc.dof(); ++i) c.push_back(sc.layout().columnName(i));
   for (size_t i = 0; i < sc.appendages().size(); ++i)
     c.push_back("l" + std::to_string(i + 1) + "_m");
+  if (sc.description().control)  // docs/dsdsa-sim.md: only with a [control] table
+    for (const char* k : {"torque_x_nm", "torque_y_nm", "torque_z_nm", "impulse_x_nms",
+                          "impulse_y_nms", "impulse_z_nms"})
+      c.push_back(k);
   c.push_back("jacobi_rel");
   return c;
 }
 
 bool jacobiConserved(const model::Spacecraft& sc) {
   return sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() &&
-         !sc.description().generalized_force;
+         !dynamics::hasGeneralizedForces(sc);
 }
+
+namespace {
+
+/// The control columns: the torque at a sample and its time integral, the angular impulse
+/// (trapezoidal rule over the output samples, docs/dsdsa-sim.md).
+struct ControlColumns {
+  bool first = true;
+  double t_prev = 0.0;
+  Eigen::Vector3d tau_prev = Eigen::Vector3d::Zero(), impulse = Eigen::Vector3d::Zero();
+
+  void append(const model::Spacecraft& sc, const model::State& s, double t_s,
+              std::vector<double>& row) {
+    const Eigen::Vector3d tau = dynamics::equationsOfMotion(sc, s).control_torque_nm;
+    if (!first) impulse += 0.5 * (tau + tau_prev) * (t_s - t_prev);
+    first = false;
+    t_prev = t_s;
+    tau_prev = tau;
+    for (int k = 0; k < 3; ++k) row.push_back(tau[k]);
+    for (int k = 0; k < 3; ++k) row.push_back(impulse[k]);
+  }
+};
+
+}  // namespace
 
 SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io::RunSettings& run,
                    const std::function<void(double fraction)>& progress) {
@@ -48,6 +76,7 @@ SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io
   const double e = sc.orbit().eccentricity, n = sc.meanMotion();
   const double t0 = dynamics::timeSincePerigee(e, n, s0.theta);
   const double span = thetas.back() - thetas.front();
+  ControlColumns control;
 
   auto row = [&](const model::State& s) {
     std::vector<double> v;
@@ -59,6 +88,7 @@ SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io
     v.push_back(t / 60.0);
     for (int i = 0; i < sc.dof(); ++i) v.push_back(sc.layout().toColumnUnit(i, s.q[i]));
     for (const auto& a : sc.appendages()) v.push_back(a.length.value(t));
+    if (sc.description().control) control.append(sc, s, t, v);
     if (r.jacobi_conserved) {
       const double H = dynamics::jacobiIntegral(sc, s);
       v.push_back(H0 != 0.0 ? (H - H0) / std::abs(H0) : H - H0);
