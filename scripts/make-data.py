@@ -527,8 +527,31 @@ def write_ch6():
     write_array()
 
 
+def write_beyond():
+    """Beyond the thesis (issue 16): the thesis files of Figures 6-21(a) and 6-30(a,b) with a
+    [control] table (docs/model.md section 3.7), everything else as in the thesis file."""
+    cases = [
+        ("ch6/sfu/fig6-21a.toml", "beyond/fig6-21a-computed-torque.toml",
+         "Figure 6-21(a) with attitude control, beyond the thesis: SFU Orientation A, deployment 1 -> 10 m "
+         "and slew -30 -> +30 deg in 15 min, computed-torque control",
+         {"law": "computed-torque", "natural_frequency_cycles_per_orbit": 10.0, "damping_ratio": 0.7}),
+        ("ch6/shuttle/fig6-30a.toml", "beyond/fig6-30a-pd.toml",
+         "Figure 6-30(a) with attitude control, beyond the thesis: Shuttle beam slews 90 deg in the local "
+         "vertical plane in 45 min, PD control",
+         {"law": "pd", "natural_frequency_cycles_per_orbit": 5.0, "damping_ratio": 0.7}),
+    ]
+    for src, dst, title, control in cases:
+        text = open(os.path.join(ROOT, src)).read()
+        after_title = text.split("\ntitle = ", 1)[1].split("\n", 1)[1]
+        c = Case(dst, title, ["Beyond the thesis (not a thesis figure): data/%s with a [control] table;" % src,
+                              "the torque acts on the central body (docs/model.md section 3.7)."])
+        c.lines = after_title.rstrip("\n").split("\n") + table("control", control)
+        c.write()
+
+
 if __name__ == "__main__":
     write_ch3()
     write_ch4()
     write_ch5()
     write_ch6()
+    write_beyond()

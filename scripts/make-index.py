@@ -15,6 +15,8 @@ for f in sorted(glob.glob("data/**/*.toml", recursive=True)):
 def fig_files(fig):
     out = []
     for f, t in titles.items():
+        if f.startswith("beyond/"):  # not thesis figures: listed below
+            continue
         m = re.match(r"Figure (.*?):", t)
         if not m:
             continue
@@ -49,7 +51,10 @@ for fig in figs:
     cells = ", ".join("`%s` (%s)" % (f, p) for p, f in ff)
     L.append("| %s | %s | %s |" % (fig, cells, titles[ff[0][1]].split(":", 1)[1].strip()))
 L += ["", "Test Configurations 1 and 2 of Chapter 3 have no figure: `ch3/config1.toml`, `ch3/config2.toml`.",
-      "Test Configuration 1 is the system of every Chapter 4 file.", ""]
+      "Test Configuration 1 is the system of every Chapter 4 file.", "",
+      "Beyond the thesis (issue 16, not thesis figures): `beyond/` holds controlled counterparts of thesis",
+      "cases, their files with a `[control]` table: " +
+      ", ".join("`%s`" % f for f in titles if f.startswith("beyond/")) + ".", ""]
 L += open("scripts/index-choices.md").read().splitlines()
 L += ["", "## Files", ""]
 L += ["- `%s`: %s" % (f, t) for f, t in sorted(titles.items())]

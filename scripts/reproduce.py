@@ -69,6 +69,15 @@ CHARTS = [
      "Stability chart of orientation (e) over the central body's J1 and J3 (short wide plates)"),
 ]
 
+# Beyond the thesis (issue 16): controlled counterparts of Figures 6-21(a) and 6-30(a), the files
+# of data/beyond/ ([control] tables); attitude and torque, in their own section of the page.
+BEYOND = [
+    {"id": "beyond-fig6-21a", "fig": "6-21", "letter": "a", "chapter": "beyond",
+     "run": "beyond/fig6-21a-computed-torque", "kind": "control"},
+    {"id": "beyond-fig6-30a", "fig": "6-30", "letter": "a", "chapter": "beyond",
+     "run": "beyond/fig6-30a-pd", "kind": "control"},
+]
+
 
 def log(msg):
     print("reproduce: " + msg, file=sys.stderr, flush=True)
@@ -112,7 +121,7 @@ def parse_index():
                     kind = "phase"
                 figures.append({"id": fig_id(fig, letter), "fig": fig, "letter": letter,
                                 "chapter": fig.split("-")[0], "run": run, "kind": kind})
-    return figures
+    return figures + BEYOND
 
 
 def read_statements():
@@ -200,6 +209,8 @@ def file_title(run):
 
 
 def caption(caps, f):
+    if f["chapter"] == "beyond":
+        return file_title(f["run"]).split(" (the file's title")[0]
     return caption_for(caps, f["fig"], f["letter"], file_title(f["run"]))
 
 
@@ -243,7 +254,7 @@ def run_args(ctx, figures, run):
     args = []
     if run in SHORT_SPANS and os.environ.get("REPRODUCE_FULL_SPANS") != "1":
         args += ["--theta-end", str(SHORT_SPANS[run])]
-    if run.startswith("ch6/"):
+    if run.startswith(("ch6/", "beyond/")):
         args += ["--rtol", CH6_RTOL, "--atol", CH6_ATOL]
     for prefix, step in VIBRATION_STEP.items():
         if run.startswith(prefix) and file_run_key(run, "step_deg", 1.0) > step:
@@ -361,7 +372,8 @@ def gnuplot(script, variables, log_to):
 
 
 def fig_png(ctx, f, suffix=""):
-    return os.path.join(ctx.figures, "ch" + f["chapter"], f["id"] + suffix + ".png")
+    folder = "beyond" if f["chapter"] == "beyond" else "ch" + f["chapter"]
+    return os.path.join(ctx.figures, folder, f["id"] + suffix + ".png")
 
 
 # ---------------------------------------------------------------- presentation (issue 15 section 3)
@@ -411,6 +423,9 @@ def panel_label(run, c):
     m = re.match(r"^l(\d+)_m$", c)
     if m:
         return "length l%s [m]" % m.group(1), 1.0
+    m = re.match(r"^torque_([xyz])_nm$", c)
+    if m:
+        return "torque about %s0 [N m]" % m.group(1), 1.0
     return c, 1.0
 
 
@@ -504,6 +519,9 @@ def do_plot(ctx, f, caption):
     elif kind == "modal":
         plot("modal.gp", out, cols=" ".join(modal + lengths) or "pitch_deg",
              **stacked_vars(ctx, f, modal + lengths or ["pitch_deg"]))
+    elif kind == "control":
+        torque = [c for c in header if re.match(r"^torque_[xyz]_nm$", c)]
+        plot("control.gp", out, cols=" ".join(lib + torque), **stacked_vars(ctx, f, lib + torque))
     elif kind == "phase":
         x = next((c for c in modal if c.startswith("u1_x1")), None)
         y = next((c for c in modal if c.startswith("u1_y1")), None)
@@ -657,12 +675,13 @@ def write_index(ctx, figures):
       % (ctx.set, "-quick" if ctx.set == "quick" else "", CH6_RTOL, CH6_ATOL, ctx.budget))
     toc = []
     body = []
-    for chap in ("4", "5", "6"):
+    for chap in ("4", "5", "6", "beyond"):
         items = [f for f in figs if f["chapter"] == chap]
         charts = [c for c in CHARTS if chap == "4" and ctx.set == "full"]
         if not items and not charts:
             continue
-        body.append("<h2>Chapter %s</h2>" % chap)
+        body.append("<h2>Beyond the thesis: attitude control (not thesis figures)</h2>" if chap == "beyond"
+                    else "<h2>Chapter %s</h2>" % chap)
         for f in items:
             cap = caption(caps, f)
             toc.append("<a href='#%s'>%s</a>" % (f["id"], f["id"]))
