@@ -136,6 +136,8 @@ PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
   }
   if (!d.gravity_gradient) refuse("gravity gradient is off; the method assumes it");
   if (d.generalized_force) refuse("a generalized force is given; the method assumes none");
+  if (d.control) refuse("a [control] table is given; the method assumes no torque");
+  if (!a.damping_ratio.empty()) refuse("the beam has a damping_ratio; the method assumes none");
   if (!d.body.reference_orientation.isIdentity(kGeometryTol))
     refuse("the central body has a reference orientation; expected the nominal (identity)");
   const Eigen::Vector3d& h = a.hinge_body_m;

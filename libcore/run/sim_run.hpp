@@ -24,11 +24,12 @@ struct SimResult {
 
 /// Column names for a spacecraft: theta_deg, orbit, t_min, yaw_deg, roll_deg, pitch_deg,
 /// alpha<i>_<axis>_deg (free slews), u<i>_<dir><j>_m (modes), l<i>_m (every appendage's
-/// deployed length), jacobi_rel.
+/// deployed length), with a [control] table torque_<x|y|z>_nm and impulse_<x|y|z>_nms, then
+/// jacobi_rel.
 std::vector<std::string> simColumns(const model::Spacecraft& sc);
 
 /// Whether the Jacobi integral is a constant of the motion for this spacecraft (docs/model.md
-/// section 3): circular orbit, nothing prescribed, no generalized force.
+/// section 3): circular orbit, nothing prescribed, no generalized force (hook, damping, control).
 bool jacobiConserved(const model::Spacecraft& sc);
 
 /// Integrates `sc` from `initial` with `run` (checked by checkRunSettings: InputError);
