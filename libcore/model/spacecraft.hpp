@@ -4,9 +4,11 @@
 #include <Eigen/Dense>
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "model/control.hpp"
 #include "model/profile.hpp"
 
 namespace dsdsa::model {
@@ -71,6 +73,9 @@ struct Appendage {
   /// the kinematics, so that centrifugal, gravity-gradient and deployment loads stiffen the
   /// modes (docs/model.md section 2.3). false: the thesis' model (no stress stiffening).
   bool geometric_stiffening = true;
+  /// Modal viscous damping ratio zeta_j of each mode, in the order of the modal coordinates;
+  /// empty: undamped (docs/model.md section 3.7).
+  std::vector<double> damping_ratio;
 };
 
 struct Orbit {
@@ -90,6 +95,7 @@ struct SpacecraftDescription {
   Orbit orbit;
   bool gravity_gradient = true;
   GeneralizedForce generalized_force;  ///< empty: Q = 0
+  std::optional<ControlSpec> control;  ///< attitude control of the central body; empty: none
 };
 
 }  // namespace dsdsa::model
