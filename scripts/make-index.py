@@ -52,9 +52,12 @@ for fig in figs:
     L.append("| %s | %s | %s |" % (fig, cells, titles[ff[0][1]].split(":", 1)[1].strip()))
 L += ["", "Test Configurations 1 and 2 of Chapter 3 have no figure: `ch3/config1.toml`, `ch3/config2.toml`.",
       "Test Configuration 1 is the system of every Chapter 4 file.", "",
-      "Beyond the thesis (issue 16, not thesis figures): `beyond/` holds controlled counterparts of thesis",
-      "cases, their files with a `[control]` table: " +
-      ", ".join("`%s`" % f for f in titles if f.startswith("beyond/")) + ".", ""]
+      "Beyond the thesis (not thesis figures): `beyond/` holds controlled counterparts of thesis cases",
+      "(issue 16), their files with a `[control]` table: " +
+      ", ".join("`%s`" % f for f in titles if f.startswith("beyond/") and "[control]" in open("data/" + f).read()) +
+      "; and the rigid body of the Floquet chart in an elliptic orbit (issue 17): " +
+      ", ".join("`%s`" % f for f in titles if f.startswith("beyond/") and "[control]" not in open("data/" + f).read()) +
+      ".", ""]
 L += open("scripts/index-choices.md").read().splitlines()
 L += ["", "## Files", ""]
 L += ["- `%s`: %s" % (f, t) for f, t in sorted(titles.items())]
