@@ -7,6 +7,8 @@
 #include <functional>
 #include <vector>
 
+#include "dynamics/sample_times.hpp"
+
 namespace dsdsa::dynamics {
 
 struct SegmentProblem {
@@ -20,19 +22,19 @@ struct SegmentProblem {
 /// calling observe(x, theta) at each of them (times[0] included), with CVODE BDF (orders 1-5).
 /// Throws std::runtime_error when CVODE gives up; exceptions of the callbacks propagate.
 void integrateBdfCvode(const SegmentProblem& p, std::vector<double>& x,
-                       const std::vector<double>& times,
+                       const SampleTimes& times,
                        const std::function<void(const std::vector<double>&, double)>& observe);
 
 /// The same with CVODE's Adams-Moulton methods (orders 1-12, fixed-point iteration): the
 /// non-stiff runs; samples interpolated.
 void integrateAdamsCvode(const SegmentProblem& p, std::vector<double>& x,
-                         const std::vector<double>& times,
+                         const SampleTimes& times,
                          const std::function<void(const std::vector<double>&, double)>& observe);
 
 /// The same with ARKODE's explicit Fehlberg 7(8) (13 stages, 8th-order solution) and its
 /// Hermite interpolant at the samples (steps do not end on them).
 void integrateErk8Arkode(const SegmentProblem& p, std::vector<double>& x,
-                         const std::vector<double>& times,
+                         const SampleTimes& times,
                          const std::function<void(const std::vector<double>&, double)>& observe);
 
 }  // namespace dsdsa::dynamics

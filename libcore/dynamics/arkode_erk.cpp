@@ -21,7 +21,7 @@ void check(int flag, const char* call, const detail::Callback& cb) {
 }  // namespace
 
 void integrateErk8Arkode(const SegmentProblem& p, std::vector<double>& x,
-                         const std::vector<double>& times,
+                         const SampleTimes& times,
                          const std::function<void(const std::vector<double>&, double)>& observe) {
   observe(x, times.front());
   if (times.size() < 2) return;

@@ -16,7 +16,7 @@ namespace dsdsa::dynamics {
 using detail::checkCvode;
 
 void integrateAdamsCvode(const SegmentProblem& p, std::vector<double>& x,
-                         const std::vector<double>& times,
+                         const SampleTimes& times,
                          const std::function<void(const std::vector<double>&, double)>& observe) {
   observe(x, times.front());
   if (times.size() < 2) return;

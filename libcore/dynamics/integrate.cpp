@@ -162,8 +162,7 @@ struct Run {
         }
   }
   /// x through `times` (times[0] the segment start) with `method`, observer at each.
-  void segment(Method method, const SegmentProblem& sundials, Vec& x,
-               const std::vector<double>& times,
+  void segment(Method method, const SegmentProblem& sundials, Vec& x, const SampleTimes& times,
                const std::function<void(const Vec&, double)>& observer) {
     const double a = times.front(), b = times.back();
     auto f = [this](const Vec& xs, Vec& dxdt, double theta) { rhs(xs, dxdt, theta); };
@@ -193,21 +192,60 @@ struct Run {
   }
 };
 
+/// Within this of a break point a sample is the break point.
+constexpr double kSnapRad = 1e-10;
+
 /// The segments' bounds: the start, the break points inside the run, the last sample. A
-/// break point within rounding of a sample (a maneuver ending on a sample) is the sample
-/// itself (moved onto it): segments shorter than kSnapRad would be degenerate for the steppers.
-std::vector<double> segmentBounds(const model::Spacecraft& sc, double theta0,
-                                  std::vector<double>& samples) {
-  constexpr double kSnapRad = 1e-10;
+/// sample within rounding of a break point (a maneuver ending on a sample) is put on the
+/// break point (snappedSamples): segments shorter than kSnapRad would be degenerate for the
+/// steppers.
+std::vector<double> segmentBounds(const model::Spacecraft& sc, double theta0, double last) {
   std::vector<double> bounds{theta0};
   for (double b : breakPointAnomalies(sc)) {
-    if (b <= theta0 + kSnapRad || b >= samples.back() - kSnapRad) continue;
-    for (double& th : samples)
-      if (std::abs(th - b) < kSnapRad) th = b;
+    if (b <= theta0 + kSnapRad || b >= last - kSnapRad) continue;
     if (b - bounds.back() > kSnapRad) bounds.push_back(b);
   }
-  bounds.push_back(samples.back());
+  bounds.push_back(last);
   return bounds;
+}
+
+/// The samples from index `first` on, each within kSnapRad of a break point (an inner
+/// bound) moved onto it.
+SampleTimes snappedSamples(const SampleTimes& all, size_t first,
+                           const std::vector<double>& bounds) {
+  return SampleTimes(all.size() - first, [&all, first, &bounds](size_t k) {
+    const double th = all[first + k];
+    for (size_t j = 1; j + 1 < bounds.size(); ++j)
+      if (std::abs(th - bounds[j]) < kSnapRad) return bounds[j];
+    return th;
+  });
+}
+
+/// One segment's anomalies: its start a, the samples [k0, k1) (all inside (a, b]), and b
+/// itself when the last sample falls short of it; `emit` says which of them are samples.
+struct SegmentTimes {
+  SampleTimes times;
+  bool first_is_sample = false, last_is_bound = false;
+  bool emit(size_t idx) const {
+    if (idx == 0) return first_is_sample;
+    return !(last_is_bound && idx + 1 == times.size());
+  }
+};
+
+SegmentTimes segmentTimes(const SampleTimes& samples, size_t& next, double a, double b) {
+  SegmentTimes seg;
+  seg.first_is_sample = next < samples.size() && samples[next] == a;
+  while (next < samples.size() && samples[next] == a) ++next;  // (a repeated sample: once)
+  const size_t k0 = next;
+  while (next < samples.size() && samples[next] <= b) ++next;
+  const size_t k1 = next;
+  seg.last_is_bound = k1 == k0 || samples[k1 - 1] < b;
+  const size_t count = 1 + (k1 - k0) + (seg.last_is_bound ? 1 : 0);
+  seg.times = SampleTimes(count, [&samples, a, b, k0, k1](size_t i) {
+    if (i == 0) return a;
+    return k0 + i - 1 < k1 ? samples[k0 + i - 1] : b;
+  });
+  return seg;
 }
 
 }  // namespace
@@ -231,16 +269,15 @@ const std::vector<std::string>& methodNames() {
 }
 
 IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
-                            const std::vector<double>& sample_thetas, const IntegratorOptions& opt,
+                            const SampleTimes& sample_thetas, const IntegratorOptions& opt,
                             const std::function<void(const State&)>& on_sample) {
   const int n = sc.dof();
   IntegrationResult res;
   Run run{sc, opt, on_sample, res, n, {}, nullptr, {}, {}, initial.theta};
-  std::vector<double> samples;
-  for (double th : sample_thetas)
-    if (th >= initial.theta) samples.push_back(th);
-  if (samples.empty()) return res;
-  const std::vector<double> bounds = segmentBounds(sc, initial.theta, samples);
+  const size_t first = sample_thetas.lowerBound(initial.theta);
+  if (first == sample_thetas.size()) return res;
+  const std::vector<double> bounds = segmentBounds(sc, initial.theta, sample_thetas.back());
+  const SampleTimes samples = snappedSamples(sample_thetas, first, bounds);
 
   std::optional<QuasiStaticModes> quasi = quasiStaticModes(sc, opt, initial.theta, samples.back());
   const std::vector<int> quasi_coords = quasi ? quasi->coordinates() : std::vector<int>{};
@@ -274,21 +311,10 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
     for (size_t j = 0; j + 1 < bounds.size(); ++j) {
       const double a = bounds[j], b = bounds[j + 1];
       run.regime = model::Regime::of(runTime_s(sc, 0.5 * (a + b)));
-      std::vector<double> times{a};
-      std::vector<char> emit{static_cast<char>(next < samples.size() && samples[next] == a)};
-      if (emit[0]) ++next;
-      for (; next < samples.size() && samples[next] <= b; ++next) {
-        if (samples[next] == a) continue;
-        times.push_back(samples[next]);
-        emit.push_back(1);
-      }
-      if (times.back() < b) {
-        times.push_back(b);
-        emit.push_back(0);
-      }
+      const SegmentTimes seg = segmentTimes(samples, next, a, b);
       size_t idx = 0;
-      run.segment(method, sundials, x, times, [&](const Vec& xs, double th) {
-        if (emit[idx++]) run.observe(xs, th);
+      run.segment(method, sundials, x, seg.times, [&](const Vec& xs, double th) {
+        if (seg.emit(idx++)) run.observe(xs, th);
       });
       if (j + 2 < bounds.size()) {  // crossing a break point
         const model::Regime after = model::Regime::of(runTime_s(sc, 0.5 * (b + bounds[j + 2])));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dynamics/equations.hpp"
+#include "dynamics/sample_times.hpp"
 
 namespace dsdsa::dynamics {
 
@@ -79,10 +80,10 @@ struct IntegrationResult {
 };
 
 /// Integrates from `initial` through the increasing true anomalies `sample_thetas`
-/// (the first may equal initial.theta). `on_sample` (optional) sees each sample as it
+/// (the first may equal initial.theta; earlier ones are skipped), a rule or a list. `on_sample` (optional) sees each sample as it
 /// is produced (progress).
 IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
-                            const std::vector<double>& sample_thetas, const IntegratorOptions& opt,
+                            const SampleTimes& sample_thetas, const IntegratorOptions& opt,
                             const std::function<void(const State&)>& on_sample = {});
 
 /// True anomalies [rad] of the spacecraft's break points (prescribed-rate jumps).

@@ -7,7 +7,7 @@
 namespace dsdsa::dynamics {
 
 void integrateStiff(const StiffSystem& sys, std::vector<double>& x,
-                    const std::vector<double>& times, double dt0, double atol, double rtol,
+                    const SampleTimes& times, double dt0, double atol, double rtol,
                     const std::function<void(const std::vector<double>&, double)>& observe) {
   namespace odeint = boost::numeric::odeint;
   using UVec = boost::numeric::ublas::vector<double>;

@@ -6,6 +6,8 @@
 #include <functional>
 #include <vector>
 
+#include "dynamics/sample_times.hpp"
+
 namespace dsdsa::dynamics {
 
 struct StiffSystem {
@@ -20,7 +22,7 @@ struct StiffSystem {
 /// Integrates x through the increasing anomalies `times` (times[0] is the start), calling
 /// observe(x, theta) at each of them. Exceptions of the callbacks propagate.
 void integrateStiff(const StiffSystem& sys, std::vector<double>& x,
-                    const std::vector<double>& times, double dt0, double atol, double rtol,
+                    const SampleTimes& times, double dt0, double atol, double rtol,
                     const std::function<void(const std::vector<double>&, double)>& observe);
 
 }  // namespace dsdsa::dynamics

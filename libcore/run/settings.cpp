@@ -18,14 +18,14 @@ double wholeSteps(const io::RunSettings& run) {
                          : wholeSteps(run.theta_end_deg, run.step_deg);
 }
 
-/// 0, step, 2 step, ..., span (the end included when it is not a multiple of the step).
-std::vector<double> offsets(double span, double step) {
-  const long n = static_cast<long>(wholeSteps(span, step));
-  std::vector<double> out;
-  out.reserve(static_cast<size_t>(n) + 2);
-  for (long k = 0; k <= n; ++k) out.push_back(static_cast<double>(k) * step);
-  if (span - out.back() > 1e-9 * step) out.push_back(span);
-  return out;
+/// 0, step, 2 step, ..., span (the end included when it is not a multiple of the step), as a
+/// rule (no storage).
+dynamics::SampleTimes offsets(double span, double step) {
+  const auto n = static_cast<size_t>(wholeSteps(span, step));
+  const bool end_extra = span - static_cast<double>(n) * step > 1e-9 * step;
+  return dynamics::SampleTimes(n + 1 + (end_extra ? 1 : 0), [n, step, span](size_t k) {
+    return k <= n ? static_cast<double>(k) * step : span;
+  });
 }
 
 void require(bool ok, const std::string& option, double value, const std::string& rule) {
@@ -76,24 +76,17 @@ void checkRunSettings(const io::RunSettings& run) {
   (void)parseMethod(run.method);
 }
 
-std::vector<double> sampleOffsetsRad(const io::RunSettings& run) {
+dynamics::SampleTimes sampleOffsetsRad(const io::RunSettings& run) {
   using model::kDeg;
-  const long n = static_cast<long>(wholeSteps(run));
-  std::vector<double> offsets;
-  offsets.reserve(static_cast<size_t>(n) + 2);
-  for (long k = 0; k <= n; ++k) offsets.push_back(static_cast<double>(k) * run.step_deg * kDeg);
-  const double end = run.theta_end_deg * kDeg;
-  if (end - offsets.back() > 1e-9 * run.step_deg * kDeg) offsets.push_back(end);
-  return offsets;
+  const dynamics::SampleTimes deg = offsets(run.theta_end_deg, run.step_deg);
+  return dynamics::SampleTimes(deg.size(), [deg](size_t k) { return deg[k] * kDeg; });
 }
 
-std::vector<double> sampleThetas(const model::Spacecraft& sc, const io::RunSettings& run,
-                                 double theta0) {
-  std::vector<double> thetas;
+dynamics::SampleTimes sampleThetas(const model::Spacecraft& sc, const io::RunSettings& run,
+                                   double theta0) {
   if (!spanInTime(run)) {
-    thetas = sampleOffsetsRad(run);
-    for (double& th : thetas) th = theta0 + th;
-    return thetas;
+    const dynamics::SampleTimes off = sampleOffsetsRad(run);
+    return dynamics::SampleTimes(off.size(), [off, theta0](size_t k) { return theta0 + off[k]; });
   }
   const double e = sc.orbit().eccentricity, n = sc.meanMotion();
   const double t0 = dynamics::timeSincePerigee(e, n, theta0);
@@ -102,10 +95,11 @@ std::vector<double> sampleThetas(const model::Spacecraft& sc, const io::RunSetti
                           model::kDeg;
   require(span_deg <= kMaxSpanDeg, "--minutes", run.minutes,
           "must be at most " + io::formatNumber(kMaxSpanDeg) + " deg of true anomaly, 10^5 orbits");
-  for (double t_min : offsets(run.minutes, run.step_min))
-    thetas.push_back(dynamics::trueAnomalyAt(e, n, t0 + t_min * model::kMin));
-  thetas.front() = theta0;  // Kepler's equation there and back gives it to round-off
-  return thetas;
+  const dynamics::SampleTimes minutes = offsets(run.minutes, run.step_min);
+  // Kepler's equation there and back gives theta0 to round-off: the first sample is theta0.
+  return dynamics::SampleTimes(minutes.size(), [minutes, e, n, t0, theta0](size_t k) {
+    return k == 0 ? theta0 : dynamics::trueAnomalyAt(e, n, t0 + minutes[k] * model::kMin);
+  });
 }
 
 namespace {

@@ -25,15 +25,16 @@ void checkRunSettings(const io::RunSettings& run);
 bool spanInTime(const io::RunSettings& run);
 
 /// The sampled offsets from the initial true anomaly [rad]: 0, step, 2 step, ..., theta_end
-/// (the end included when it is not a multiple of the step). Call checkRunSettings first.
-std::vector<double> sampleOffsetsRad(const io::RunSettings& run);
+/// (the end included when it is not a multiple of the step), a rule: no storage per row.
+/// Call checkRunSettings first.
+dynamics::SampleTimes sampleOffsetsRad(const io::RunSettings& run);
 
 /// The sampled true anomalies [rad] of a run of `sc` from theta0: theta0 + sampleOffsetsRad,
 /// or for a span in time the anomalies at t = 0, step_min, 2 step_min, ..., minutes (the end
 /// included when it is not a multiple of the step) by Kepler's equation (docs/model.md
 /// section 1, Orbit). InputError for a span in time beyond kMaxSpanDeg of true anomaly.
-std::vector<double> sampleThetas(const model::Spacecraft& sc, const io::RunSettings& run,
-                                 double theta0);
+dynamics::SampleTimes sampleThetas(const model::Spacecraft& sc, const io::RunSettings& run,
+                                   double theta0);
 
 /// "auto", "bdf", "adams", "erk8", "dopri5", "rkf78", "rosenbrock4": the names of dynamics::Method.
 const std::vector<std::string>& methodNames();

@@ -71,7 +71,7 @@ SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
   checkRunSettings(run);
   // A sample within rounding of a break point (a maneuver ending on a sample, e.g. 12 min
   // = 48 deg) is handled by dynamics::integrate, which puts it on the break point.
-  const std::vector<double> thetas = sampleThetas(sc, run, s0.theta);  // in angle or in time
+  const dynamics::SampleTimes thetas = sampleThetas(sc, run, s0.theta);  // a rule: in angle or time
   dynamics::IntegratorOptions opt = integratorOptions(run);
   opt.keep_samples = false;  // the rows go to stream.row as they come
   opt.interrupt = stream.interrupt;

@@ -1,15 +1,18 @@
-// Heap allocations per right-hand side: none after the first call (issue 14). This test
-// executable's malloc, calloc and realloc count every allocation (operator new and Eigen's
+// Heap allocations per right-hand side: none after the first call (issue 14), and a run's
+// memory independent of its number of rows (issue 12). This test executable's malloc, calloc,
+// realloc and free count every allocation and the live bytes (operator new and Eigen's
 // aligned allocations both come through malloc) and forward to glibc's. Not under the
 // sanitizers, which replace the allocator themselves.
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <atomic>
 #include <cstddef>
 
 #include "dynamics/equations.hpp"
-#include "support/fixtures.hpp"
 #include "io/spacecraft_file.hpp"
+#include "run/sim_run.hpp"
+#include "support/fixtures.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define DSDSA_COUNT_ALLOCATIONS 0
@@ -19,6 +22,15 @@
 
 namespace {
 std::atomic<long> g_allocations{0};
+std::atomic<long> g_live_bytes{0}, g_peak_live_bytes{0};
+
+void addLive(long bytes) {
+  const long live = g_live_bytes += bytes;
+  long peak = g_peak_live_bytes.load();
+  while (live > peak && !g_peak_live_bytes.compare_exchange_weak(peak, live)) {
+  }
+}
+long usable(void* p) { return p ? static_cast<long>(malloc_usable_size(p)) : 0; }
 }  // namespace
 
 #if DSDSA_COUNT_ALLOCATIONS
@@ -26,17 +38,29 @@ extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
 void* __libc_realloc(void* p, std::size_t size);
+void __libc_free(void* p);
 void* malloc(std::size_t size) {
   ++g_allocations;
-  return __libc_malloc(size);
+  void* p = __libc_malloc(size);
+  addLive(usable(p));
+  return p;
 }
 void* calloc(std::size_t count, std::size_t size) {
   ++g_allocations;
-  return __libc_calloc(count, size);
+  void* p = __libc_calloc(count, size);
+  addLive(usable(p));
+  return p;
 }
 void* realloc(void* p, std::size_t size) {
   ++g_allocations;
-  return __libc_realloc(p, size);
+  const long before = usable(p);
+  void* q = __libc_realloc(p, size);
+  if (q || size == 0) addLive(usable(q) - before);
+  return q;
+}
+void free(void* p) {
+  g_live_bytes -= usable(p);
+  __libc_free(p);
 }
 }
 #endif
@@ -103,6 +127,38 @@ TEST(Allocations, NoneAfterTheFirstRhsShuttleReferenceFile) {
       io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch6/shuttle/reference.toml");
   const model::Spacecraft sc(f.description);
   EXPECT_EQ(allocationsPerRhs(sc, 20), 0);
+}
+
+/// The peak of the live heap above its level at the start, over a streamed dsdsa-sim run of
+/// the Shuttle reference file with `rows` rows (each dropped as it comes).
+long peakBytesOfRun(const io::SpacecraftFile& f, long rows) {
+  io::RunSettings run = f.run;
+  run.step_deg = 0.01;
+  run.theta_end_deg = run.step_deg * static_cast<double>(rows - 1);
+  run::SimStreaming stream;
+  long seen = 0;
+  stream.row = [&seen](const std::vector<double>&) { ++seen; };
+  const long base = g_live_bytes.load();
+  g_peak_live_bytes = base;
+  const run::SimResult r =
+      run::simulateStreaming(*f.spacecraft, io::initialState(*f.spacecraft, f), run, stream);
+  EXPECT_FALSE(r.stopped) << r.stop_reason;
+  EXPECT_EQ(seen, rows);
+  return g_peak_live_bytes.load() - base;
+}
+
+/// A run's memory does not grow with its rows: the samples are a rule, the rows stream out.
+/// 100 times the rows (2 x 10^5) may not add 8 bytes a row (one stored double each).
+TEST(Allocations, RunMemoryIndependentOfTheRowCount) {
+  if (!DSDSA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under the sanitizers";
+  const auto f =
+      io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch6/shuttle/reference.toml");
+  const long few = 2000, many = 200000;
+  const long small = peakBytesOfRun(f, few);
+  const long large = peakBytesOfRun(f, many);
+  EXPECT_GT(small, 0);  // the counter sees the run's working memory
+  EXPECT_LT(large - small, 8 * (many - few) / 100)
+      << "peak " << small << " B for " << few << " rows, " << large << " B for " << many;
 }
 
 /// The value-returning interface allocates only what it returns.

@@ -51,7 +51,7 @@ TEST(RunSettings, OffsetsIncludeTheEnd) {
   io::RunSettings r;
   r.theta_end_deg = 1.2;
   r.step_deg = 0.5;
-  const std::vector<double> th = run::sampleOffsetsRad(r);
+  const std::vector<double> th = run::sampleOffsetsRad(r).toVector();
   ASSERT_EQ(th.size(), 4u);
   EXPECT_DOUBLE_EQ(th.back(), 1.2 * M_PI / 180);
   r.theta_end_deg = 1.0;
@@ -104,7 +104,7 @@ TEST(RunSettingsTimeSpan, SamplesAreAtEqualTimesByKeplersEquation) {
   const double e = 0.3, period_s = 5400, theta0 = 100 * M_PI / 180;
   const model::Spacecraft sc = rigidInOrbit(e, period_s, theta0);
   const io::RunSettings r = inTime(25, 0.3);
-  const std::vector<double> th = run::sampleThetas(sc, r, theta0);
+  const std::vector<double> th = run::sampleThetas(sc, r, theta0).toVector();
   ASSERT_EQ(th.size(), 85u);  // 0, 0.3, ..., 24.9 and 25
   EXPECT_EQ(th.front(), theta0);
   const double n = sc.meanMotion();
@@ -121,15 +121,15 @@ TEST(RunSettingsTimeSpan, SamplesAreAtEqualTimesByKeplersEquation) {
   EXPECT_LT(th[80] - th[79], th[1] - th[0]);
   // A circular orbit: the true anomaly is the mean anomaly, theta0 + n t.
   const model::Spacecraft round = rigidInOrbit(0.0, period_s, 0.0);
-  const std::vector<double> c = run::sampleThetas(round, inTime(3, 1), 0.0);
+  const std::vector<double> c = run::sampleThetas(round, inTime(3, 1), 0.0).toVector();
   ASSERT_EQ(c.size(), 4u);
   for (size_t k = 0; k < c.size(); ++k) EXPECT_NEAR(c[k], n * 60.0 * static_cast<double>(k), 1e-14);
   // In degrees the samples are theta0 + the offsets, as before.
   io::RunSettings deg;
   deg.theta_end_deg = 1.2;
   deg.step_deg = 0.5;
-  const std::vector<double> d = run::sampleThetas(sc, deg, theta0);
-  const std::vector<double> off = run::sampleOffsetsRad(deg);
+  const std::vector<double> d = run::sampleThetas(sc, deg, theta0).toVector();
+  const std::vector<double> off = run::sampleOffsetsRad(deg).toVector();
   ASSERT_EQ(d.size(), off.size());
   for (size_t k = 0; k < d.size(); ++k) EXPECT_EQ(d[k], theta0 + off[k]);
 }
