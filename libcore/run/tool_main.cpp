@@ -64,6 +64,7 @@ int runGuarded(std::string_view name, const std::function<int()>& body) {
 int finishStdout(std::string_view name, int rc) {
   const std::string failed = closeStdout();
   if (failed.empty()) return rc;
+  if (rc == kExitIoError) return rc;  // the failed write has been reported: once is enough
   printError(name, failed);
   return rc == kExitBadInput || rc == kExitSoftware || rc == kExitInterrupted ? rc : kExitIoError;
 }

@@ -127,7 +127,10 @@ TEST(ToolContract, AFailedWriteToStdoutIsExit74) {
   for (const ToolCase& c : allTools()) {
     const Result r = runTool(c.tool, goodArgs(c), "/dev/full");
     EXPECT_EQ(r.status, 74) << c.tool << r.err;
-    EXPECT_NE(r.err.find("cannot write"), std::string::npos) << c.tool << r.err;
+    const size_t first = r.err.find("cannot write");
+    EXPECT_NE(first, std::string::npos) << c.tool << r.err;
+    EXPECT_EQ(r.err.find("cannot write", first + 1), std::string::npos)  // said once
+        << c.tool << r.err;
   }
 }
 
