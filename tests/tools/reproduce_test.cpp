@@ -26,9 +26,19 @@ const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
 // ~2-5 kB. Below this the plot has no content.
 constexpr std::uintmax_t kMinPlotBytes = 8000;
 
+/// The quick set's run and its scratch directory, removed when the test process ends (set
+/// DSDSA_KEEP_TEST_DIRS=1 to keep it for a look).
 struct Quick {
   int status = -1;
   fs::path dir;
+  Quick() = default;
+  Quick(Quick&& o) noexcept : status(o.status), dir(std::move(o.dir)) { o.dir.clear(); }
+  Quick(const Quick&) = delete;
+  ~Quick() {
+    if (dir.empty() || std::getenv("DSDSA_KEEP_TEST_DIRS")) return;
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
 };
 
 const Quick& runQuick() {
