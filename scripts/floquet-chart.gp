@@ -12,6 +12,8 @@ set terminal pngcairo noenhanced size 1400, 650 font "Sans,11"
 set output out
 set datafile separator "\t"
 set key autotitle columnhead
+# The table name goes to awk through the shell, in single quotes: refuse one inside it.
+if (strstrt(in, "'") > 0) { print "floquet-chart.gp: the table name may not contain a single quote"; exit status 2 }
 if (!exists("xlabel")) { xlabel = system(sprintf("awk -F'\t' '!/^#/ {print $1; exit}' '%s'", in)) }
 if (!exists("ylabel")) { ylabel = system(sprintf("awk -F'\t' '!/^#/ {print $2; exit}' '%s'", in)) }
 ratio = exists("kj2") && exists("kj3")

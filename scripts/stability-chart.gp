@@ -10,6 +10,8 @@ set output out
 set datafile separator "\t"
 set datafile commentschars "#"
 # The first two column names are the swept keys.
+# The table name goes to awk through the shell, in single quotes: refuse one inside it.
+if (strstrt(in, "'") > 0) { print "stability-chart.gp: the table name may not contain a single quote"; exit status 2 }
 xkey = system("awk -F'\t' '!/^#/ {print $1; exit}' '".in."'")
 ykey = system("awk -F'\t' '!/^#/ {print $2; exit}' '".in."'")
 set xlabel xkey

@@ -247,6 +247,23 @@ TEST(ToolContract, PlotNamesCannotInjectGnuplotCode) {
   EXPECT_FALSE(fs::exists(dir / "PWNED"));
 }
 
+// The chart scripts read the header through awk in the shell: a table name with a single
+// quote (which would end the shell's quoting and run the rest) is refused, nothing is run.
+TEST(ToolContract, ChartScriptsRefuseAQuoteInTheTableName) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const fs::path dir = dsdsa::testing::scratchDir();
+  const std::string evil = "x'; touch PWNED2; echo '.tsv";
+  std::ofstream(dir / evil) << "a\tb\n1\t2\n";
+  for (const char* script : {"stability.gp", "stability-chart.gp", "floquet-chart.gp"}) {
+    const std::string cmd = "cd '" + dir.string() + "' && gnuplot -e \"in=\\\"" + evil +
+                            "\\\"; out='c.png'\" '" DSDSA_SOURCE_DIR "/scripts/" + script +
+                            "' >/dev/null 2>&1";
+    const int s = std::system(cmd.c_str());
+    EXPECT_EQ(WIFEXITED(s) ? WEXITSTATUS(s) : -1, 2) << script;
+    EXPECT_FALSE(fs::exists(dir / "PWNED2")) << script;
+  }
+}
+
 TEST(ToolContract, PlotLeavesNoTemporaryFiles) {
   const fs::path dir = dsdsa::testing::scratchDir();
   const std::string a = smallTable("a.tsv"), b = smallTable("b.tsv");
