@@ -52,6 +52,9 @@ S gramMean(const Eigen::MatrixXd& gram, const Combination<S>& x) {
 template <class S>
 struct AppendageMoments {
   const Eigen::MatrixXd* gram = nullptr;  ///< the appendage's AppendageTables::gram
+  const model::AppendageTables* tables = nullptr;
+  const model::AppendageCoordinates* coords = nullptr;  ///< where its coordinates sit in q
+  Eigen::Vector3d hinge_body_m = Eigen::Vector3d::Zero();
   AppendageFrame<S> frame;
   V3<S> v0, Omega;
   S deployed_mass{0.0}, mass{0.0};
@@ -102,6 +105,9 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
   const model::AppendageCoordinates& coords = sc.layout().appendages[i];
   const Eigen::MatrixXd& G = tab.gram;
   am.gram = &G;
+  am.tables = &tab;
+  am.coords = &coords;
+  am.hinge_body_m = a.hinge_body_m;
   for (int c = 0; c < 3; ++c) {
     am.r[c].clear();
     am.rate[c].clear();

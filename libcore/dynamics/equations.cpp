@@ -6,6 +6,7 @@
 #include "dynamics/assembled.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/equations_ad.hpp"
+#include "dynamics/mass_matrix.hpp"
 
 namespace dsdsa::dynamics {
 namespace {
@@ -13,91 +14,11 @@ namespace {
 using detail::AdState;
 using detail::finishEquations;
 
-/// M from the appendage moments. The inertial velocity of a point, C (v0 + Omega x r + r'),
-/// is linear in q', with Jacobian C (A + B x r + R_p): A = d v0/dq', B = d Omega/dq',
-/// R_p the Jacobian of the rate coefficients. sum_p m_p G_p^T G_p is then a bilinear form
-/// in (A, B, R) with the values of the moments, and sum_p m_p G_p = C (m A - [S1]x B + P1').
-/// Every intermediate is a member, sized once: no allocation at a repeated size. Each
-/// product is evaluated as Eigen evaluated it inside the expressions it came from, and the
-/// sums in the same order, so that M is the same to the last bit.
-template <int N>
-struct MassMatrixFromMoments {
-  using D = Dual<Jet<N>>;
-  int n = 0;
-  Eigen::MatrixXd M, Gsum;
-  Eigen::Matrix3Xd A, B, P1, X, S1xB, W;
-  Eigen::MatrixXd R[3], K, AB, BX, AtA, BtRot, BtRotB, RtG;
-  Eigen::VectorXd r, Gr[3];
-  Eigen::RowVectorXd row1, row2;
-
-  /// Zero sums for a spacecraft of `dof` coordinates.
-  void reset(int dof) {
-    n = dof;
-    M.setZero(dof, dof);
-    Gsum.setZero(3, dof);
-  }
-
-  void operator()(const AppendageMoments<D>& am) {
-    const Eigen::MatrixXd& G = *am.gram;
-    const int nb = static_cast<int>(G.rows());
-    A.resize(3, n);
-    B.resize(3, n);
-    Eigen::Vector3d S1;
-    Eigen::Matrix3d S2, C;
-    for (int c = 0; c < 3; ++c) {
-      A.row(c) = am.v0[c].a.derivatives().segment(n, n).transpose();
-      B.row(c) = am.Omega[c].a.derivatives().segment(n, n).transpose();
-      S1[c] = scalarValue(am.S1[c]);
-      for (int d = 0; d < 3; ++d) {
-        S2(c, d) = scalarValue(am.S2(c, d));
-        C(c, d) = scalarValue(am.frame.C(c, d));
-      }
-    }
-    // Per component: the Jacobian of the rate coefficients (nb x n) and the Gram image of
-    // the position coefficients' values.
-    for (int c = 0; c < 3; ++c) {
-      R[c].setZero(nb, n);
-      for (const BasisTerm<D>& t : am.rate[c])
-        R[c].row(t.basis) += t.coeff.a.derivatives().segment(n, n).transpose();
-      r.setZero(nb);
-      for (const BasisTerm<D>& t : am.r[c]) r[t.basis] += scalarValue(t.coeff);
-      Gr[c].noalias() = G * r;
-    }
-    const double md = scalarValue(am.deployed_mass), m = scalarValue(am.mass);
-    P1.resize(3, n);
-    X.resize(3, n);
-    K.setZero(n, n);
-    for (int c = 0; c < 3; ++c) {
-      const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-      row1.noalias() = md * G.row(model::kBasisOne) * R[c];
-      P1.row(c) = row1;
-      row1.noalias() = Gr[c1].transpose() * R[c2];
-      row2.noalias() = Gr[c2].transpose() * R[c1];
-      X.row(c) = md * (row1 - row2);
-      RtG.noalias() = md * R[c].transpose() * G;
-      K.noalias() += RtG * R[c];
-    }
-    Eigen::Matrix3d S1x;
-    S1x << 0.0, -S1.z(), S1.y(), S1.z(), 0.0, -S1.x(), -S1.y(), S1.x(), 0.0;
-    const Eigen::Matrix3d rot = S2.trace() * Eigen::Matrix3d::Identity() - S2;
-    S1xB.noalias() = S1x * B;
-    W = P1 - S1xB;
-    AB.noalias() = A.transpose() * W;
-    BX.noalias() = B.transpose() * X;
-    AtA.noalias() = m * A.transpose() * A;
-    BtRot.noalias() = B.transpose() * rot;
-    BtRotB.noalias() = BtRot * B;
-    M.noalias() += AtA + AB + AB.transpose() + BtRotB + BX + BX.transpose() + K;
-    W = m * A - S1xB + P1;
-    Gsum.noalias() += C * W;
-  }
-};
-
 /// What one thread's right-hand sides reuse from call to call.
 template <int N>
 struct Workspace {
   AdState<N> ad;
-  MassMatrixFromMoments<N> mass;
+  MassMatrixFromMoments mass;
   AppendageMoments<Dual<Jet<N>>> moments;
   Equations eq;
 };
@@ -119,14 +40,14 @@ const Equations& computeEquations(const model::Spacecraft& sc, const State& st,
   const int n = sc.dof();
   ws.ad.set(st, n);
   EnergySums<D> sums;
-  ws.mass.reset(n);
+  ws.mass.reset(sc, st.q);
   const SystemSample<D> s =
       assembleSystem(sc, ws.ad.q, ws.ad.qd, ws.ad.theta, regime, sums, ws.mass, ws.moments);
   const D L = lagrangian(sc, ws.ad.q, s, sums, ws.ad.theta);
   // Swapped, not copied; both keep the size, so that the next call allocates nothing.
   ws.eq.M.resize(n, n);
   ws.eq.M.swap(ws.mass.M);
-  finishEquations<N>(sc, st, s, L, ws.mass.Gsum, ws.eq);
+  finishEquations<N>(sc, st, s, L, ws.mass.body_rate_jac, ws.mass.Gsum, ws.eq);
   return ws.eq;
 }
 

@@ -41,6 +41,26 @@ Eigen::VectorXd rateGradient(const Dual<Jet<N>>& x, int n) {
   return x.a.derivatives().segment(n, n);
 }
 
+/// The central body's part of M: sum_a J0_a g_a g_a^T, g_a = d omega_a / dq' (nonzero on
+/// the libration angles 0..2 only).
+inline void addBodyInertia(const model::Spacecraft& sc, const Eigen::Matrix3d& body_rate_jac,
+                           Eigen::MatrixXd& M) {
+  const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
+  for (int a = 0; a < 3; ++a)
+    M.topLeftCorner<3, 3>().noalias() +=
+        J0[a] * body_rate_jac.row(a).transpose() * body_rate_jac.row(a);
+}
+
+/// The Koenig term and the scale of M (-M_tot^-1 Gsum^T Gsum, times nu), then the
+/// generalized forces (the hook's and the hinge dampers') into f.
+inline void finishMassMatrix(const model::Spacecraft& sc, const State& st, double nu,
+                             const Eigen::MatrixXd& Gsum, Equations& eq) {
+  eq.M.noalias() -= (1.0 / sc.totalMass_kg()) * Gsum.transpose() * Gsum;
+  eq.M *= nu;
+  // Generalized forces (the hook, modal and hinge damping, control): Q_theta / n = Q / (n^2 nu).
+  eq.control_torque_nm = addGeneralizedForces(sc, st, eq.M, nu, eq.f);
+}
+
 /// Lagrange's equations from L and the material part of M (sum over the material of
 /// m G^T G and sum m G, G = d w / dq'): adds the central body's J0 terms and the centre-of-
 /// mass (Koenig) term to M, scales by nu, and adds the generalized forces (the hook's and the
@@ -60,11 +80,22 @@ void finishEquations(const model::Spacecraft& sc, const State& st,
     const auto g = s.omega[a].a.derivatives().segment(n, n);
     eq.M.noalias() += J0[a] * g * g.transpose();
   }
-  eq.M.noalias() -= (1.0 / sc.totalMass_kg()) * Gsum.transpose() * Gsum;
-  eq.M *= s.nu.a.value();
+  finishMassMatrix(sc, st, s.nu.a.value(), Gsum, eq);
+}
 
-  // Generalized forces (the hook, modal and hinge damping, control): Q_theta / n = Q / (n^2 nu).
-  eq.control_torque_nm = addGeneralizedForces(sc, st, eq.M, s.nu.a.value(), eq.f);
+/// The same for the assembled route, whose body rate Jacobian d omega / d(yaw', roll',
+/// pitch') comes from mass_matrix.hpp (it is zero on the other coordinates).
+template <int N>
+void finishEquations(const model::Spacecraft& sc, const State& st,
+                     const SystemSample<Dual<Jet<N>>>& s, const Dual<Jet<N>>& L,
+                     const Eigen::Matrix3d& body_rate_jac, const Eigen::MatrixXd& Gsum,
+                     Equations& eq) {
+  const int n = sc.dof();
+  eq.lagrangian = L.a.value();
+  eq.momentum = L.a.derivatives().segment(n, n);
+  eq.f = L.a.derivatives().head(n) - L.b.derivatives().segment(n, n);
+  addBodyInertia(sc, body_rate_jac, eq.M);
+  finishMassMatrix(sc, st, s.nu.a.value(), Gsum, eq);
 }
 
 /// Checks the state and picks the derivative size N >= 2 dof of the AD route.
