@@ -7,56 +7,69 @@
 #include "dynamics/energy.hpp"
 #include "dynamics/equations_ad.hpp"
 #include "dynamics/mass_matrix.hpp"
+#include "dynamics/tape.hpp"
+#include "dynamics/tape_ops.hpp"
 
 namespace dsdsa::dynamics {
 namespace {
 
-using detail::AdState;
-using detail::finishEquations;
-
 /// What one thread's right-hand sides reuse from call to call.
-template <int N>
 struct Workspace {
-  AdState<N> ad;
+  Tape tape;
+  std::vector<TapeScalar> q, qd;
   MassMatrixFromMoments mass;
-  AppendageMoments<Dual<Jet<N>>> moments;
+  AppendageMoments<TapeScalar> moments;
   Equations eq;
 };
 
-template <int N>
-Workspace<N>& workspace() {
-  thread_local Workspace<N> ws;
+Workspace& workspace() {
+  thread_local Workspace ws;
   return ws;
 }
 
-/// The AD route with Jet<N>: gradient over (q, q') of L, with a dual direction
-/// (q', 0, theta = 1) on top; the energies from the appendage moments (assembled.hpp).
-/// The result lives in this thread's workspace until the next call.
-template <int N>
+/// The equations by forward-over-reverse AD (tape.hpp): L from the appendage moments
+/// (assembled.hpp) with q = (q, dual part q') and q' = (q', dual part q'' = 0) recorded as
+/// inputs, theta a constant with dual part 1; one reverse sweep gives dL/dq, the momenta
+/// dL/dq' and their derivatives d/dtheta (dL/dq') along (q', 0, 1), so that
+/// f = dL/dq - d/dtheta (dL/dq') (Lagrange's equations, docs/model.md section 3). M comes
+/// from the moments in double precision (mass_matrix.hpp). The result lives in this
+/// thread's workspace until the next call.
 const Equations& computeEquations(const model::Spacecraft& sc, const State& st,
                                   model::Regime regime) {
-  using D = Dual<Jet<N>>;
-  Workspace<N>& ws = workspace<N>();
+  using D1 = Dual<double>;
+  Workspace& ws = workspace();
+  detail::checkState(sc, st);
   const int n = sc.dof();
-  ws.ad.set(st, n);
-  EnergySums<D> sums;
+  ws.tape.clear();
+  ws.q.resize(static_cast<size_t>(n));
+  ws.qd.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    ws.q[i] = TapeScalar(D1(st.q[i], st.qd[i]), ws.tape.input(), &ws.tape);
+  for (int i = 0; i < n; ++i) ws.qd[i] = TapeScalar(D1(st.qd[i], 0.0), ws.tape.input(), &ws.tape);
+  const TapeScalar theta(D1(st.theta, 1.0));
+  EnergySums<TapeScalar> sums;
   ws.mass.reset(sc, st.q);
-  const SystemSample<D> s =
-      assembleSystem(sc, ws.ad.q, ws.ad.qd, ws.ad.theta, regime, sums, ws.mass, ws.moments);
-  const D L = lagrangian(sc, ws.ad.q, s, sums, ws.ad.theta);
-  // Swapped, not copied; both keep the size, so that the next call allocates nothing.
-  ws.eq.M.resize(n, n);
-  ws.eq.M.swap(ws.mass.M);
-  finishEquations<N>(sc, st, s, L, ws.mass.body_rate_jac, ws.mass.Gsum, ws.eq);
-  return ws.eq;
-}
-
-template <int N>
-struct Assembled {
-  static const Equations& run(const model::Spacecraft& sc, const State& s, model::Regime r) {
-    return computeEquations<N>(sc, s, r);
+  const SystemSample<TapeScalar> s =
+      assembleSystem(sc, ws.q, ws.qd, theta, regime, sums, ws.mass, ws.moments);
+  const TapeScalar L = lagrangian(sc, ws.q, s, sums, theta);
+  ws.tape.reverse(L.i);
+  Equations& eq = ws.eq;
+  eq.lagrangian = scalarValue(L);
+  eq.momentum.resize(n);
+  eq.f.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const D1& dL_dq = ws.tape.adjoint(ws.q[i].i);  // inputs q: nodes 0 .. n-1, q': n .. 2n-1
+    const D1& dL_dqd = ws.tape.adjoint(ws.qd[i].i);
+    eq.momentum[i] = dL_dqd.a;
+    eq.f[i] = dL_dq.a - dL_dqd.b;
   }
-};
+  // Swapped, not copied; both keep the size, so that the next call allocates nothing.
+  eq.M.resize(n, n);
+  eq.M.swap(ws.mass.M);
+  detail::addBodyInertia(sc, ws.mass.body_rate_jac, eq.M);
+  detail::finishMassMatrix(sc, st, scalarValue(s.nu), ws.mass.Gsum, eq);
+  return eq;
+}
 
 /// The state in words for an error message: theta [deg] and each coordinate and rate.
 std::string describeState(const model::Spacecraft& sc, const State& s) {
@@ -85,12 +98,12 @@ const Eigen::LLT<Eigen::MatrixXd>& factorize(const model::Spacecraft& sc, const 
 }  // namespace
 
 Equations equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime) {
-  return detail::dispatch<Assembled, 96, true>(sc, s, regime);
+  return computeEquations(sc, s, regime);
 }
 
 void equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime,
                        Equations& out) {
-  const Equations& eq = detail::dispatch<Assembled, 96, true>(sc, s, regime);
+  const Equations& eq = computeEquations(sc, s, regime);
   out.M = eq.M;
   out.f = eq.f;
   out.momentum = eq.momentum;
@@ -100,7 +113,7 @@ void equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regim
 
 void accelerations(const model::Spacecraft& sc, const State& s, model::Regime regime,
                    Eigen::VectorXd& qdd) {
-  const Equations& eq = detail::dispatch<Assembled, 96, true>(sc, s, regime);
+  const Equations& eq = computeEquations(sc, s, regime);
   qdd = eq.f;
   factorize(sc, s, eq.M).solveInPlace(qdd);
   if (!qdd.allFinite())

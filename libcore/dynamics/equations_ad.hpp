@@ -1,8 +1,10 @@
 #pragma once
 // What the two AD routes to the equations of motion share (equations.cpp: from the
-// appendage moments; equations_pointwise.cpp: point by point, the reference): the AD
-// variables, Lagrange's equations from L and the material part of M, and the choice of
-// the derivative size. Internal to libcore/dynamics.
+// appendage moments by reverse-mode AD, tape.hpp; equations_pointwise.cpp: point by point
+// with the forward Dual<Jet<N>>, the reference): the check of the state and the finish of M
+// (the body's J0, the Koenig term, nu) and f (the generalized forces); for the reference
+// route the AD variables, Lagrange's equations from L and the choice of the derivative size.
+// Internal to libcore/dynamics.
 #include <string>
 #include <vector>
 
@@ -83,19 +85,14 @@ void finishEquations(const model::Spacecraft& sc, const State& st,
   finishMassMatrix(sc, st, s.nu.a.value(), Gsum, eq);
 }
 
-/// The same for the assembled route, whose body rate Jacobian d omega / d(yaw', roll',
-/// pitch') comes from mass_matrix.hpp (it is zero on the other coordinates).
-template <int N>
-void finishEquations(const model::Spacecraft& sc, const State& st,
-                     const SystemSample<Dual<Jet<N>>>& s, const Dual<Jet<N>>& L,
-                     const Eigen::Matrix3d& body_rate_jac, const Eigen::MatrixXd& Gsum,
-                     Equations& eq) {
+/// Throws EvaluationError unless the state has the spacecraft's size and is regular
+/// (finite, away from the Bryant singularity).
+inline void checkState(const model::Spacecraft& sc, const State& s) {
   const int n = sc.dof();
-  eq.lagrangian = L.a.value();
-  eq.momentum = L.a.derivatives().segment(n, n);
-  eq.f = L.a.derivatives().head(n) - L.b.derivatives().segment(n, n);
-  addBodyInertia(sc, body_rate_jac, eq.M);
-  finishMassMatrix(sc, st, s.nu.a.value(), Gsum, eq);
+  if (s.q.size() != n || s.qd.size() != n)
+    throw EvaluationError("state has " + std::to_string(s.q.size()) +
+                          " coordinates, the spacecraft " + std::to_string(n));
+  checkRegular(s.q[1], s.q.data(), s.qd.data(), n);
 }
 
 /// Checks the state and picks the derivative size N >= 2 dof of the AD route.
@@ -104,11 +101,8 @@ void finishEquations(const model::Spacecraft& sc, const State& st,
 /// N: the SFU, 5 DOF, and the Shuttle beam, 7 DOF, need exactly 10 and 14).
 template <template <int> class Route, int max_size = 96, bool exact_small = false>
 decltype(auto) dispatch(const model::Spacecraft& sc, const State& s, model::Regime regime) {
+  checkState(sc, s);
   const int n = sc.dof();
-  if (s.q.size() != n || s.qd.size() != n)
-    throw EvaluationError("state has " + std::to_string(s.q.size()) +
-                          " coordinates, the spacecraft " + std::to_string(n));
-  checkRegular(s.q[1], s.q.data(), s.qd.data(), n);
   const int need = 2 * n;
   if (need > max_size)
     throw InputError("the spacecraft has " + std::to_string(n) + " degrees of freedom; at most " +

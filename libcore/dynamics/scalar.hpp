@@ -54,6 +54,8 @@ template <class S>
 S thetaTimes(const ThetaScalar<S>& x, const S& y) {
   if constexpr (std::is_same_v<ThetaScalar<S>, S>) {
     return x * y;
+  } else if constexpr (!requires { y.a.derivatives(); }) {
+    return ThetaScalarOf<S>::lift(x) * y;  // the tape scalar (tape.hpp): one recorded product
   } else {
     using J = decltype(y.a);
     return S(J(x.a * y.a.value(), y.a.derivatives() * x.a),

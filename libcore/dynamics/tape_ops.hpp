@@ -1,0 +1,200 @@
+#pragma once
+// The frequent operations of the assembled route (assembled.hpp, vec3.hpp) for the tape
+// scalar (tape.hpp), each recorded as one operation with an edge per operand instead of one
+// node per product and sum: the same values (the same sums in the same order), a shorter
+// tape. Found by argument-dependent lookup from the templates, which they overload.
+#include <initializer_list>
+
+#include "dynamics/assembled.hpp"
+#include "dynamics/tape.hpp"
+
+namespace dsdsa::dynamics {
+
+inline TapeScalar dot(const V3<TapeScalar>& a, const V3<TapeScalar>& b) {
+  TapeSum s;
+  s.addProduct(a.x, b.x);
+  s.addProduct(a.y, b.y);
+  s.addProduct(a.z, b.z);
+  return s.result();
+}
+
+inline V3<TapeScalar> cross(const V3<TapeScalar>& a, const V3<TapeScalar>& b) {
+  TapeSum x, y, z;
+  x.addProduct(a.y, b.z);
+  x.subProduct(a.z, b.y);
+  V3<TapeScalar> r;
+  r.x = x.result();
+  y.addProduct(a.z, b.x);
+  y.subProduct(a.x, b.z);
+  r.y = y.result();
+  z.addProduct(a.x, b.y);
+  z.subProduct(a.y, b.x);
+  r.z = z.result();
+  return r;
+}
+
+/// Row r of A times v, A constant.
+inline TapeScalar constRowTimes(const Eigen::Matrix3d& A, int r, const V3<TapeScalar>& v) {
+  TapeSum s;
+  s.add(A(r, 0), v.x);
+  s.add(A(r, 1), v.y);
+  s.add(A(r, 2), v.z);
+  return s.result();
+}
+
+inline V3<TapeScalar> constTimes(const Eigen::Matrix3d& A, const V3<TapeScalar>& v) {
+  V3<TapeScalar> r;
+  r.x = constRowTimes(A, 0, v);
+  r.y = constRowTimes(A, 1, v);
+  r.z = constRowTimes(A, 2, v);
+  return r;
+}
+
+inline M3<TapeScalar> constTimes(const Eigen::Matrix3d& A, const M3<TapeScalar>& B) {
+  M3<TapeScalar> C;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      TapeSum s;
+      s.add(A(r, 0), B(0, c));
+      s.add(A(r, 1), B(1, c));
+      s.add(A(r, 2), B(2, c));
+      C(r, c) = s.result();
+    }
+  return C;
+}
+
+inline V3<TapeScalar> crossConst(const V3<TapeScalar>& a, const Eigen::Vector3d& h) {
+  V3<TapeScalar> r;
+  TapeSum x, y, z;
+  x.add(h.z(), a.y);
+  x.add(-h.y(), a.z);
+  r.x = x.result();
+  y.add(h.x(), a.z);
+  y.add(-h.z(), a.x);
+  r.y = y.result();
+  z.add(h.y(), a.x);
+  z.add(-h.x(), a.y);
+  r.z = z.result();
+  return r;
+}
+
+inline V3<TapeScalar> operator*(const M3<TapeScalar>& A, const V3<TapeScalar>& v) {
+  V3<TapeScalar> r;
+  for (int k = 0; k < 3; ++k) {
+    TapeSum s;
+    s.addProduct(A(k, 0), v.x);
+    s.addProduct(A(k, 1), v.y);
+    s.addProduct(A(k, 2), v.z);
+    r[k] = s.result();
+  }
+  return r;
+}
+
+/// One entry of a matrix or vector function of (up to) five tape scalars: its value and
+/// its partial derivatives with respect to them.
+inline TapeScalar tapeFunction(const Dual<double>& value,
+                               std::initializer_list<const TapeScalar*> x,
+                               std::initializer_list<Dual<double>> partial) {
+  TapeSum s;
+  auto d = partial.begin();
+  for (const TapeScalar* xi : x) s.addPartial(*xi, *d++);
+  return s.resultWithValue(value);
+}
+
+/// The Bryant matrix (vec3.hpp, model/bryant.hpp) as nine operations of the three angles.
+inline M3<TapeScalar> bryantMatrix(const TapeScalar& a, const TapeScalar& b, const TapeScalar& c) {
+  using D1 = Dual<double>;
+  M3<D1> A;
+  model::fillBryantMatrix(a.v, b.v, c.v, A);
+  const D1 ca = cos(a.v), sa = sin(a.v), cb = cos(b.v), sb = sin(b.v), cc = cos(c.v), sc = sin(c.v);
+  // d A / d(a, b, c), entry by entry, from A = R3(c) R2(b) R1(a) (thesis eq. 2.1).
+  const D1 dA[9][3] = {{D1(0.0), -sb * cc, -cb * sc},
+                       {-sa * sc + ca * sb * cc, sa * cb * cc, ca * cc - sa * sb * sc},
+                       {ca * sc + sa * sb * cc, -ca * cb * cc, sa * cc + ca * sb * sc},
+                       {D1(0.0), sb * sc, -cb * cc},
+                       {-sa * cc - ca * sb * sc, -sa * cb * sc, -ca * sc - sa * sb * cc},
+                       {ca * cc - sa * sb * sc, ca * cb * sc, -sa * sc + ca * sb * cc},
+                       {D1(0.0), cb, D1(0.0)},
+                       {-ca * cb, sa * sb, D1(0.0)},
+                       {-sa * cb, -ca * sb, D1(0.0)}};
+  M3<TapeScalar> R;
+  for (int k = 0; k < 9; ++k)
+    R.m[k] = tapeFunction(A.m[k], {&a, &b, &c}, {dA[k][0], dA[k][1], dA[k][2]});
+  return R;
+}
+
+/// The Bryant rate (vec3.hpp) as three operations of the two angles and the three rates.
+inline V3<TapeScalar> bryantRate(const TapeScalar& b, const TapeScalar& c, const TapeScalar& ad,
+                                 const TapeScalar& bd, const TapeScalar& cd) {
+  using D1 = Dual<double>;
+  const D1 cb = cos(b.v), sb = sin(b.v), cc = cos(c.v), sc = sin(c.v);
+  const D1 x = ad.v * cb * cc + bd.v * sc, y = -ad.v * cb * sc + bd.v * cc, z = ad.v * sb + cd.v;
+  V3<TapeScalar> w;
+  w.x = tapeFunction(x, {&b, &c, &ad, &bd},
+                     {-ad.v * sb * cc, -ad.v * cb * sc + bd.v * cc, cb * cc, sc});
+  w.y = tapeFunction(y, {&b, &c, &ad, &bd},
+                     {ad.v * sb * sc, -ad.v * cb * cc - bd.v * sc, -cb * sc, cc});
+  w.z = tapeFunction(z, {&b, &ad, &cd}, {ad.v * cb, sb, D1(1.0)});
+  return w;
+}
+
+/// The strain energy (kinematics.hpp) as one operation of the modal coordinates:
+/// V = sum_mk 1/2 stiff_mk(l) u_m u_k, dV/du_j = 1/2 sum_k (stiff_jk + stiff_kj) u_k.
+inline TapeScalar strainEnergy(const model::Spacecraft& sc, size_t i,
+                               const std::vector<TapeScalar>& q, const TapeScalar& length) {
+  using D1 = Dual<double>;
+  const model::AppendageTables& tab = sc.tables(i);
+  const model::AppendageCoordinates& coords = sc.layout().appendages[i];
+  const int nm = coords.modal_count;
+  const int off = coords.modal_offset;
+  const D1 l = length.v;
+  const D1 inv_l = 1.0 / l;
+  const D1 c3 = inv_l * inv_l * inv_l;
+  D1 energy(0.0);
+  TapeSum s;
+  for (int m = 0; m < nm; ++m) {
+    D1 dV(0.0);
+    for (int k = 0; k < nm; ++k) {
+      const double k3 = tab.K_l3(m, k), k1 = tab.K_l1(m, k), km1 = tab.K_lm1(m, k);
+      if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
+      const D1 half_stiff = 0.5 * (k3 * c3 + k1 * inv_l + km1 * l);
+      energy += half_stiff * (q[off + m].v * q[off + k].v);
+      dV += half_stiff * q[off + k].v;  // d/du_m of the (m, k) term
+    }
+    for (int k = 0; k < nm; ++k) {  // d/du_m of the (k, m) terms
+      const double k3 = tab.K_l3(k, m), k1 = tab.K_l1(k, m), km1 = tab.K_lm1(k, m);
+      if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
+      dV += 0.5 * (k3 * c3 + k1 * inv_l + km1 * l) * q[off + k].v;
+    }
+    s.addPartial(q[off + m], dV);
+  }
+  return s.resultWithValue(energy);
+}
+
+/// sum_a sum_b x_a gram(a, b) y_b: d/dx_a = sum_b gram(a, b) y_b, d/dy_b = sum_a x_a gram(a, b).
+inline TapeScalar gramForm(const Eigen::MatrixXd& gram, const Combination<TapeScalar>& x,
+                           const Combination<TapeScalar>& y) {
+  using D1 = Dual<double>;
+  TapeSum s;
+  for (const BasisTerm<TapeScalar>& xa : x) {
+    D1 row(0.0);
+    for (const BasisTerm<TapeScalar>& yb : y) row += gram(xa.basis, yb.basis) * yb.coeff.v;
+    s.addScaled(xa.coeff, row);
+  }
+  for (const BasisTerm<TapeScalar>& yb : y) {
+    if (yb.coeff.i < 0) continue;
+    D1 col(0.0);
+    for (const BasisTerm<TapeScalar>& xa : x) col += gram(xa.basis, yb.basis) * xa.coeff.v;
+    s.addPartial(yb.coeff, col);
+  }
+  return s.result();
+}
+
+/// sum_a gram(0, a) x_a.
+inline TapeScalar gramMean(const Eigen::MatrixXd& gram, const Combination<TapeScalar>& x) {
+  TapeSum s;
+  for (const BasisTerm<TapeScalar>& xa : x) s.add(gram(model::kBasisOne, xa.basis), xa.coeff);
+  return s.result();
+}
+
+}  // namespace dsdsa::dynamics
