@@ -94,6 +94,10 @@ void addShorteningTerms(const model::AppendageTables& tab, const std::vector<S>&
   }
 }
 
+/// Whether a value and its directional derivative (for Dual<double>) are both exactly 0.
+inline bool isExactZero(double x) { return x == 0.0; }
+inline bool isExactZero(const Dual<double>& x) { return x.a == 0.0 && x.b == 0.0; }
+
 /// Fills `am` (its combinations keep their capacity from one call to the next, so that the
 /// right-hand side allocates nothing after its first call).
 template <class S>
@@ -132,6 +136,7 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
   using Th = ThetaScalarOf<S>;
   const ThetaScalar<S> length = Th::part(f.motion.length);
   const ThetaScalar<S> stretch = Th::part(f.motion.length_rate) / length;
+  const bool stretching = !isExactZero(stretch);
   am.r[1].push_back({model::kBasisY, S(1.0)});
   am.r[2].push_back({model::kBasisXi, f.motion.length});
   am.rate[2].push_back({model::kBasisOne, f.motion.length_rate});
@@ -139,7 +144,8 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
     const int ax = tab.mode_axis[m];
     am.r[ax].push_back({model::basisShape(m), q[off + m]});
     am.rate[ax].push_back({model::basisShape(m), qd[off + m]});
-    am.rate[ax].push_back({model::basisStretch(nm, m), thetaTimes<S>(stretch, q[off + m])});
+    if (stretching)  // at a fixed length the stretch terms vanish exactly: left out
+      am.rate[ax].push_back({model::basisStretch(nm, m), thetaTimes<S>(stretch, q[off + m])});
   }
   if (!tab.shortening_pairs.empty())
     addShorteningTerms(tab, q, qd, off, length, stretch, !a.length.isConstant(), am);

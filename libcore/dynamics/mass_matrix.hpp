@@ -178,10 +178,16 @@ void MassMatrixFromMoments::addBlock(const AppendageMoments<S>& am) {
     at(mA_, 1, j) = at(P1_, 1, j) - (S1_[2] * b0 - S1_[0] * b2);
     at(mA_, 2, j) = at(P1_, 2, j) - (S1_[0] * b1 - S1_[1] * b0);
   }
+  // A and B vanish on the modal columns (l, j >= frame_cols_): there only K is left.
   for (int j = 0; j < k; ++j) {
     const int gj = cols_[static_cast<size_t>(j)];
     for (int l = 0; l <= j; ++l) {
       double sum = K_[static_cast<size_t>(l + k * j)];
+      if (l >= frame_cols_) {
+        M(cols_[static_cast<size_t>(l)], gj) += sum;
+        if (l != j) M(gj, cols_[static_cast<size_t>(l)]) += sum;
+        continue;
+      }
       for (int c = 0; c < 3; ++c) {
         const double al = at(A_, c, l), aj = at(A_, c, j), bl = at(B_, c, l), bj = at(B_, c, j);
         sum += m * al * aj + al * at(mA_, c, j) + at(mA_, c, l) * aj + bl * at(X_, c, j) +
