@@ -177,6 +177,19 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
     for (int d = 0; d < c; ++d) am.S2(c, d) = am.S2(d, c);
 }
 
+/// sum m |w|^2 over one appendage's material from its moments (appendage components):
+/// m |v0|^2 + Omega^T (tr S2 - S2) Omega + K + 2 v0.(Omega x S1 + P1) + 2 Omega.X.
+template <class S>
+S appendageKinetic(const AppendageMoments<S>& am) {
+  const M3<S>& S2 = am.S2;
+  const V3<S>& W = am.Omega;
+  const S trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
+  const V3<S> S2W = S2 * W;
+  const V3<S> WxS1 = cross(W, am.S1);
+  return am.mass_kg * dot(am.v0, am.v0) + (trS2 * dot(W, W) - dot(W, S2W)) + am.K +
+         2.0 * (dot(am.v0, WxS1 + am.P1) + dot(W, am.X));
+}
+
 /// Adds one appendage's moments to the energy sums (body components):
 ///   sum m |w|^2 = m |v0|^2 + Omega^T (tr S2 - S2) Omega + K + 2 v0.(Omega x S1 + P1) + 2 Omega.X,
 ///   sum m w = C (m v0 + Omega x S1 + P1),  sum m pos = m h + C S1,
@@ -191,10 +204,8 @@ void addAppendage(EnergySums<S>& sums, const AppendageMoments<S>& am) {
   const V3<S>& W = am.Omega;
   const double m = am.mass_kg;
   const S trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
-  const V3<S> S2W = S2 * W;
   const V3<S> WxS1 = cross(W, am.S1);
-  sums.kinetic += m * dot(am.v0, am.v0) + (trS2 * dot(W, W) - dot(W, S2W)) + am.K +
-                  2.0 * (dot(am.v0, WxS1 + am.P1) + dot(W, am.X));
+  sums.kinetic += appendageKinetic(am);
   const V3<S> mv = scale(m, am.v0) + WxS1 + am.P1;
   V3<S> ea, Ct_h;
   if (am.frame.constant_C) {

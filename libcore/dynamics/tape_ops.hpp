@@ -171,6 +171,37 @@ inline TapeScalar strainEnergy(const model::Spacecraft& sc, size_t i,
   return s.resultWithValue(energy);
 }
 
+/// assembled.hpp's appendageKinetic as one operation of the moments, with
+///   d/dv0 = 2 m v0 + 2 (Omega x S1 + P1),  d/dS1 = 2 v0 x Omega,  d/dP1 = 2 v0,  d/dK = 1,
+///   d/dOmega = 2 tr S2 Omega - (S2 + S2^T) Omega + 2 S1 x v0 + 2 X,  d/dX = 2 Omega,
+///   d/dS2(c, d) = delta_cd |Omega|^2 - Omega_c Omega_d.
+inline TapeScalar appendageKinetic(const AppendageMoments<TapeScalar>& am) {
+  using D1 = Dual<double>;
+  const auto val = [](const V3<TapeScalar>& x) { return V3<D1>(x.x.v, x.y.v, x.z.v); };
+  const V3<D1> v0 = val(am.v0), W = val(am.Omega), S1 = val(am.S1), P1 = val(am.P1), X = val(am.X);
+  M3<D1> S2;
+  for (int k = 0; k < 9; ++k) S2.m[k] = am.S2.m[k].v;
+  const double m = am.mass_kg;
+  const D1 trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
+  const V3<D1> S2W = S2 * W, S2tW = transpose(S2) * W;
+  const V3<D1> WxS1 = cross(W, S1);
+  const D1 WW = dot(W, W);
+  const D1 value =
+      m * dot(v0, v0) + (trS2 * WW - dot(W, S2W)) + am.K.v + 2.0 * (dot(v0, WxS1 + P1) + dot(W, X));
+  const V3<D1> S1xv0 = cross(S1, v0), v0xW = cross(v0, W);
+  TapeSum s;
+  for (int c = 0; c < 3; ++c) {
+    s.addPartial(am.v0[c], 2.0 * m * v0[c] + 2.0 * (WxS1[c] + P1[c]));
+    s.addPartial(am.Omega[c], 2.0 * trS2 * W[c] - (S2W[c] + S2tW[c]) + 2.0 * S1xv0[c] + 2.0 * X[c]);
+    s.addPartial(am.S1[c], 2.0 * v0xW[c]);
+    s.addPartial(am.P1[c], 2.0 * v0[c]);
+    s.addPartial(am.X[c], 2.0 * W[c]);
+    for (int d = 0; d < 3; ++d) s.addPartial(am.S2(c, d), (c == d ? WW : D1(0.0)) - W[c] * W[d]);
+  }
+  s.addPartial(am.K, D1(1.0));
+  return s.resultWithValue(value);
+}
+
 /// sum_a sum_b x_a gram(a, b) y_b: d/dx_a = sum_b gram(a, b) y_b, d/dy_b = sum_a x_a gram(a, b).
 inline TapeScalar gramForm(const Eigen::MatrixXd& gram, const Combination<TapeScalar>& x,
                            const Combination<TapeScalar>& y) {
