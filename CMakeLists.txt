@@ -16,7 +16,9 @@ option(DSDSA_PYTHON "Build the Python module dsdsa (pybind11) into build/python"
 # Off by default: results then differ from the portable build in the last digits (FMA).
 option(DSDSA_NATIVE "Optimise for the building machine's CPU (-march=native)" OFF)
 if(DSDSA_NATIVE)
-  add_compile_options(-march=native)
+  # GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 reductions (minCoeff in
+  # analysis/chart.cpp); it is kept in the portable build.
+  add_compile_options(-march=native -Wno-maybe-uninitialized)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
