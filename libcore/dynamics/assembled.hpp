@@ -52,6 +52,9 @@ S gramMean(const Eigen::MatrixXd& gram, const Combination<S>& x) {
 template <class S>
 struct AppendageMoments {
   const Eigen::MatrixXd* gram = nullptr;  ///< the appendage's AppendageTables::gram
+  const model::AppendageTables* tables = nullptr;
+  const model::AppendageCoordinates* coords = nullptr;  ///< where its coordinates sit in q
+  Eigen::Vector3d hinge_body_m = Eigen::Vector3d::Zero();
   AppendageFrame<S> frame;
   V3<S> v0, Omega;
   S deployed_mass{0.0}, mass{0.0};
@@ -91,6 +94,10 @@ void addShorteningTerms(const model::AppendageTables& tab, const std::vector<S>&
   }
 }
 
+/// Whether a value and its directional derivative (for Dual<double>) are both exactly 0.
+inline bool isExactZero(double x) { return x == 0.0; }
+inline bool isExactZero(const Dual<double>& x) { return x.a == 0.0 && x.b == 0.0; }
+
 /// Fills `am` (its combinations keep their capacity from one call to the next, so that the
 /// right-hand side allocates nothing after its first call).
 template <class S>
@@ -102,6 +109,9 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
   const model::AppendageCoordinates& coords = sc.layout().appendages[i];
   const Eigen::MatrixXd& G = tab.gram;
   am.gram = &G;
+  am.tables = &tab;
+  am.coords = &coords;
+  am.hinge_body_m = a.hinge_body_m;
   for (int c = 0; c < 3; ++c) {
     am.r[c].clear();
     am.rate[c].clear();
@@ -126,6 +136,7 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
   using Th = ThetaScalarOf<S>;
   const ThetaScalar<S> length = Th::part(f.motion.length);
   const ThetaScalar<S> stretch = Th::part(f.motion.length_rate) / length;
+  const bool stretching = !isExactZero(stretch);
   am.r[1].push_back({model::kBasisY, S(1.0)});
   am.r[2].push_back({model::kBasisXi, f.motion.length});
   am.rate[2].push_back({model::kBasisOne, f.motion.length_rate});
@@ -133,7 +144,8 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
     const int ax = tab.mode_axis[m];
     am.r[ax].push_back({model::basisShape(m), q[off + m]});
     am.rate[ax].push_back({model::basisShape(m), qd[off + m]});
-    am.rate[ax].push_back({model::basisStretch(nm, m), thetaTimes<S>(stretch, q[off + m])});
+    if (stretching)  // at a fixed length the stretch terms vanish exactly: left out
+      am.rate[ax].push_back({model::basisStretch(nm, m), thetaTimes<S>(stretch, q[off + m])});
   }
   if (!tab.shortening_pairs.empty())
     addShorteningTerms(tab, q, qd, off, length, stretch, !a.length.isConstant(), am);
@@ -165,6 +177,19 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
     for (int d = 0; d < c; ++d) am.S2(c, d) = am.S2(d, c);
 }
 
+/// sum m |w|^2 over one appendage's material from its moments (appendage components):
+/// m |v0|^2 + Omega^T (tr S2 - S2) Omega + K + 2 v0.(Omega x S1 + P1) + 2 Omega.X.
+template <class S>
+S appendageKinetic(const AppendageMoments<S>& am) {
+  const M3<S>& S2 = am.S2;
+  const V3<S>& W = am.Omega;
+  const S trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
+  const V3<S> S2W = S2 * W;
+  const V3<S> WxS1 = cross(W, am.S1);
+  return am.mass_kg * dot(am.v0, am.v0) + (trS2 * dot(W, W) - dot(W, S2W)) + am.K +
+         2.0 * (dot(am.v0, WxS1 + am.P1) + dot(W, am.X));
+}
+
 /// Adds one appendage's moments to the energy sums (body components):
 ///   sum m |w|^2 = m |v0|^2 + Omega^T (tr S2 - S2) Omega + K + 2 v0.(Omega x S1 + P1) + 2 Omega.X,
 ///   sum m w = C (m v0 + Omega x S1 + P1),  sum m pos = m h + C S1,
@@ -179,10 +204,8 @@ void addAppendage(EnergySums<S>& sums, const AppendageMoments<S>& am) {
   const V3<S>& W = am.Omega;
   const double m = am.mass_kg;
   const S trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
-  const V3<S> S2W = S2 * W;
   const V3<S> WxS1 = cross(W, am.S1);
-  sums.kinetic += m * dot(am.v0, am.v0) + (trS2 * dot(W, W) - dot(W, S2W)) + am.K +
-                  2.0 * (dot(am.v0, WxS1 + am.P1) + dot(W, am.X));
+  sums.kinetic += appendageKinetic(am);
   const V3<S> mv = scale(m, am.v0) + WxS1 + am.P1;
   V3<S> ea, Ct_h;
   if (am.frame.constant_C) {

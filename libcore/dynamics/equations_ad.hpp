@@ -1,8 +1,10 @@
 #pragma once
 // What the two AD routes to the equations of motion share (equations.cpp: from the
-// appendage moments; equations_pointwise.cpp: point by point, the reference): the AD
-// variables, Lagrange's equations from L and the material part of M, and the choice of
-// the derivative size. Internal to libcore/dynamics.
+// appendage moments by reverse-mode AD, tape.hpp; equations_pointwise.cpp: point by point
+// with the forward Dual<Jet<N>>, the reference): the check of the state and the finish of M
+// (the body's J0, the Koenig term, nu) and f (the generalized forces); for the reference
+// route the AD variables, Lagrange's equations from L and the choice of the derivative size.
+// Internal to libcore/dynamics.
 #include <string>
 #include <vector>
 
@@ -41,6 +43,26 @@ Eigen::VectorXd rateGradient(const Dual<Jet<N>>& x, int n) {
   return x.a.derivatives().segment(n, n);
 }
 
+/// The central body's part of M: sum_a J0_a g_a g_a^T, g_a = d omega_a / dq' (nonzero on
+/// the libration angles 0..2 only).
+inline void addBodyInertia(const model::Spacecraft& sc, const Eigen::Matrix3d& body_rate_jac,
+                           Eigen::MatrixXd& M) {
+  const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
+  for (int a = 0; a < 3; ++a)
+    M.topLeftCorner<3, 3>().noalias() +=
+        J0[a] * body_rate_jac.row(a).transpose() * body_rate_jac.row(a);
+}
+
+/// The Koenig term and the scale of M (-M_tot^-1 Gsum^T Gsum, times nu), then the
+/// generalized forces (the hook's and the hinge dampers') into f.
+inline void finishMassMatrix(const model::Spacecraft& sc, const State& st, double nu,
+                             const Eigen::MatrixXd& Gsum, Equations& eq) {
+  eq.M.noalias() -= (1.0 / sc.totalMass_kg()) * Gsum.transpose() * Gsum;
+  eq.M *= nu;
+  // Generalized forces (the hook, modal and hinge damping, control): Q_theta / n = Q / (n^2 nu).
+  eq.control_torque_nm = addGeneralizedForces(sc, st, eq.M, nu, eq.f);
+}
+
 /// Lagrange's equations from L and the material part of M (sum over the material of
 /// m G^T G and sum m G, G = d w / dq'): adds the central body's J0 terms and the centre-of-
 /// mass (Koenig) term to M, scales by nu, and adds the generalized forces (the hook's and the
@@ -60,11 +82,17 @@ void finishEquations(const model::Spacecraft& sc, const State& st,
     const auto g = s.omega[a].a.derivatives().segment(n, n);
     eq.M.noalias() += J0[a] * g * g.transpose();
   }
-  eq.M.noalias() -= (1.0 / sc.totalMass_kg()) * Gsum.transpose() * Gsum;
-  eq.M *= s.nu.a.value();
+  finishMassMatrix(sc, st, s.nu.a.value(), Gsum, eq);
+}
 
-  // Generalized forces (the hook, modal and hinge damping, control): Q_theta / n = Q / (n^2 nu).
-  eq.control_torque_nm = addGeneralizedForces(sc, st, eq.M, s.nu.a.value(), eq.f);
+/// Throws EvaluationError unless the state has the spacecraft's size and is regular
+/// (finite, away from the Bryant singularity).
+inline void checkState(const model::Spacecraft& sc, const State& s) {
+  const int n = sc.dof();
+  if (s.q.size() != n || s.qd.size() != n)
+    throw EvaluationError("state has " + std::to_string(s.q.size()) +
+                          " coordinates, the spacecraft " + std::to_string(n));
+  checkRegular(s.q[1], s.q.data(), s.qd.data(), n);
 }
 
 /// Checks the state and picks the derivative size N >= 2 dof of the AD route.
@@ -73,11 +101,8 @@ void finishEquations(const model::Spacecraft& sc, const State& st,
 /// N: the SFU, 5 DOF, and the Shuttle beam, 7 DOF, need exactly 10 and 14).
 template <template <int> class Route, int max_size = 96, bool exact_small = false>
 decltype(auto) dispatch(const model::Spacecraft& sc, const State& s, model::Regime regime) {
+  checkState(sc, s);
   const int n = sc.dof();
-  if (s.q.size() != n || s.qd.size() != n)
-    throw EvaluationError("state has " + std::to_string(s.q.size()) +
-                          " coordinates, the spacecraft " + std::to_string(n));
-  checkRegular(s.q[1], s.q.data(), s.qd.data(), n);
   const int need = 2 * n;
   if (need > max_size)
     throw InputError("the spacecraft has " + std::to_string(n) + " degrees of freedom; at most " +
