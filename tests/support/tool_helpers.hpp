@@ -2,10 +2,12 @@
 // Running the built tools from tests and reading their output (shared by the tool tests).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -23,12 +25,27 @@ inline std::string slurp(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-/// A scratch directory per test.
+/// The scratch directories of this test process, removed when it ends (DSDSA_KEEP_TEST_DIRS=1
+/// keeps them for a look).
+struct ScratchDirs {
+  std::set<std::filesystem::path> dirs;
+  ~ScratchDirs() {
+    if (std::getenv("DSDSA_KEEP_TEST_DIRS")) return;
+    std::error_code ec;
+    for (const auto& d : dirs) std::filesystem::remove_all(d, ec);
+  }
+};
+
+/// A scratch directory per test and process: two test runs at once (two build directories)
+/// never share one.
 inline std::filesystem::path scratchDir() {
+  static ScratchDirs made;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   auto dir = std::filesystem::path(::testing::TempDir()) /
-             (std::string("dsdsa-sim-") + info->test_suite_name() + "-" + info->name());
+             (std::string("dsdsa-sim-") + info->test_suite_name() + "-" + info->name() + "-" +
+              std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
+  made.dirs.insert(dir);
   return dir;
 }
 

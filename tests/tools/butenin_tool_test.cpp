@@ -2,6 +2,7 @@
 // dsdsa-sim on the same files, and its refusals.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -27,7 +28,8 @@ class ButeninTool : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
            ("dsdsa-butenin-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));  // two test runs at once never share it
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -1,6 +1,7 @@
 // dsdsa-compare end to end: the built binary on small files in a temp directory.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -23,7 +24,8 @@ class CompareTool : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
            ("dsdsa-compare-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));  // two test runs at once never share it
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // A at theta 0, 2, ..., 20; B at the odd theta 1..19 (so A's 0 and 20 lie outside B).

@@ -2,6 +2,7 @@
 // binary on small spacecraft files and on data/ch4.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -78,7 +79,8 @@ class EquilibriaPeriodic : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
            ("dsdsa-equilibria-periodic-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));  // two test runs at once never share it
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -1,6 +1,7 @@
 // dsdsa-equilibria end to end: the built binary on small spacecraft files (issue 5).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -63,7 +64,8 @@ class EquilibriaTool : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
            ("dsdsa-equilibria-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+            std::to_string(::getpid()));  // two test runs at once never share it
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     write("rigid.toml",
