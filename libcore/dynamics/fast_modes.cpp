@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dsdsa_error.hpp"
+#include "dynamics/method_choice.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/system_properties.hpp"
 
@@ -186,6 +187,7 @@ void QuasiStaticModes::recordSample(const State& s) {
 std::string QuasiStaticModes::report(const model::Spacecraft& sc) const {
   std::ostringstream os;
   os.precision(3);
+  if (!reason_.empty()) os << reason_ << ": ";
   os << "quasi-static";
   for (size_t k = 0; k < coords_.size(); ++k) {
     const auto kk = static_cast<Eigen::Index>(k);
@@ -198,14 +200,35 @@ std::string QuasiStaticModes::report(const model::Spacecraft& sc) const {
 }
 
 std::optional<QuasiStaticModes> quasiStaticModes(const model::Spacecraft& sc,
-                                                 const IntegratorOptions& opt, double theta_begin,
+                                                 const IntegratorOptions& opt, const State& initial,
                                                  double theta_end) {
-  if (opt.fast_modes != FastModes::QuasiStatic) return std::nullopt;
-  std::optional<QuasiStaticModes> q(std::in_place, sc, theta_begin, theta_end, opt.fast_mode_ratio,
-                                    opt.rtol, opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol);
+  if (opt.fast_modes == FastModes::Resolved) return std::nullopt;
+  std::string reason;
+  if (opt.fast_modes == FastModes::Auto) {
+    // Only where the resolved run would be integrated by BDF: its modes are stiff and BDF
+    // damps their vibration instead of following it (where the run starts vibrating, or H
+    // is conserved, Auto follows the vibration and so the modes stay resolved). The
+    // quasi-static limit is what BDF's damped solution tends to, at a small fraction of the
+    // cost: measured on Figure 6-11 at its defaults (rtol 1e-10), 1.6k evaluations and pitch
+    // within 3.8e-5 deg of the resolved rkf78 run, against BDF's 2.7M evaluations to 75 deg
+    // (BDF order 2 at the angles' atol 1e-12 follows the paddles' reaction on the pitch).
+    if (opt.method != Method::Auto) return std::nullopt;
+    const MethodChoice resolved = chooseMethod(sc, opt, initial, theta_end);
+    if (resolved.method != Method::Bdf) return std::nullopt;
+    std::ostringstream why;
+    why.precision(3);
+    why << "auto (the resolved run is stiff, largest modal frequency "
+        << resolved.max_modal_rate_per_rad << " per rad: BDF, which damps the vibration; modes"
+        << " slowest at >= " << opt.fast_mode_ratio << " times the orbital rate are not resolved)";
+    reason = why.str();
+  }
+  std::optional<QuasiStaticModes> q(std::in_place, sc, initial.theta, theta_end,
+                                    opt.fast_mode_ratio, opt.rtol,
+                                    opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol);
   if (q->empty()) return std::nullopt;
   if (opt.method == Method::Rosenbrock4)
     throw InputError("quasi-static modes need a method other than rosenbrock4");
+  q->setReason(reason);
   return q;
 }
 

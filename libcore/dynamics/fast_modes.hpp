@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dynamics/equations.hpp"
@@ -58,10 +59,15 @@ class QuasiStaticModes {
   /// largest deflection, the estimated neglected inertia and the dropped vibration [m].
   std::string report(const model::Spacecraft& sc) const;
 
+  /// Why the modes are quasi-static (FastModes::Auto: the resolved run's method choice),
+  /// prefixed to the report; empty for FastModes::QuasiStatic.
+  void setReason(std::string why) { reason_ = std::move(why); }
+
  private:
   std::vector<int> coords_;
   std::vector<double> slowest_rate_;  ///< per rad of true anomaly, per coordinate in coords_
   double rtol_, atol_m_;
+  std::string reason_;
   Eigen::VectorXd guess_;     ///< the last solution (warm start)
   Eigen::MatrixXd jacobian_;  ///< d a_f / d q_f, empty until first needed
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
@@ -75,10 +81,11 @@ class QuasiStaticModes {
                        const Eigen::VectorXd& qdd, long& evaluations);
 };
 
-/// The quasi-static modes of a run with opt.fast_modes = QuasiStatic, none (nullopt) when
-/// resolved or when no mode is above the ratio. InputError with Method::Rosenbrock4.
+/// The quasi-static modes of a run with opt.fast_modes = QuasiStatic, or with Auto (and
+/// Method::Auto) where the resolved run would get BDF; none (nullopt) when resolved or when
+/// no mode is above the ratio. InputError with Method::Rosenbrock4 and QuasiStatic.
 std::optional<QuasiStaticModes> quasiStaticModes(const model::Spacecraft& sc,
-                                                 const IntegratorOptions& opt, double theta_begin,
+                                                 const IntegratorOptions& opt, const State& initial,
                                                  double theta_end);
 
 }  // namespace dsdsa::dynamics

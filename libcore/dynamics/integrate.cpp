@@ -10,6 +10,7 @@
 #include "dynamics/arkode_cvode.hpp"
 #include "dynamics/fast_modes.hpp"
 #include "dynamics/method_choice.hpp"
+#include "dynamics/odeint_retry.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/stiff_stepper.hpp"
 
@@ -80,7 +81,7 @@ struct Run {
   // Each segment between break points evaluates the profiles' pieces of its own interior
   // (model::Regime), so a step that overshoots the segment end continues smoothly.
   model::Regime regime;
-  // Not null with run.fast_modes = "quasi-static": those modes follow their static
+  // Not null with quasi-static modes (run.fast_modes, or auto): those modes follow their static
   // deflection (dynamics/fast_modes.hpp); their entries of x stay constant.
   QuasiStaticModes* quasi = nullptr;
 
@@ -161,6 +162,15 @@ struct Run {
           throw Diverged{os.str()};
         }
   }
+  template <class Stepper>
+  using Retrying = RetryOnInvalidState<odeint::controlled_runge_kutta<Stepper>>;
+  /// Odeint's controller of `Stepper` at the run's tolerances, as make_controlled builds it.
+  template <class Stepper>
+  Retrying<Stepper> retrying() const {
+    using Controller = odeint::controlled_runge_kutta<Stepper>;
+    return Retrying<Stepper>(Controller(typename Controller::error_checker_type(opt.atol, opt.rtol),
+                                        typename Controller::step_adjuster_type(), Stepper()));
+  }
   /// x through `times` (times[0] the segment start) with `method`, observer at each.
   void segment(Method method, const SegmentProblem& sundials, Vec& x,
                const std::vector<double>& times,
@@ -168,13 +178,14 @@ struct Run {
     const double a = times.front(), b = times.back();
     auto f = [this](const Vec& xs, Vec& dxdt, double theta) { rhs(xs, dxdt, theta); };
     const double dt0 = std::max(1e-9, std::min(1e-3, (b - a) / 10.0));
+    // Odeint's make_dense_output / make_controlled, with the controller retrying a trial step
+    // that leaves the admissible set (dynamics/odeint_retry.hpp).
     if (method == Method::Dopri5) {
-      auto stepper =
-          odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
+      odeint::dense_output_runge_kutta<Retrying<odeint::runge_kutta_dopri5<Vec>>> stepper(
+          retrying<odeint::runge_kutta_dopri5<Vec>>());
       odeint::integrate_times(stepper, f, x, times.begin(), times.end(), dt0, observer);
     } else if (method == Method::Rkf78) {
-      auto stepper =
-          odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
+      auto stepper = retrying<odeint::runge_kutta_fehlberg78<Vec>>();
       odeint::integrate_times(stepper, f, x, times.begin(), times.end(), dt0, observer);
     } else if (method == Method::Rosenbrock4) {
       Vec y = x;
@@ -242,7 +253,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   if (samples.empty()) return res;
   const std::vector<double> bounds = segmentBounds(sc, initial.theta, samples);
 
-  std::optional<QuasiStaticModes> quasi = quasiStaticModes(sc, opt, initial.theta, samples.back());
+  std::optional<QuasiStaticModes> quasi = quasiStaticModes(sc, opt, initial, samples.back());
   const std::vector<int> quasi_coords = quasi ? quasi->coordinates() : std::vector<int>{};
   run.quasi = quasi ? &*quasi : nullptr;
 

@@ -35,8 +35,10 @@ const std::vector<std::string>& methodNames();
 
 /// Resolved: every mode is integrated. QuasiStatic: modes whose slowest frequency over the
 /// run is at least fast_mode_ratio times the orbital rate follow their static deflection
-/// under the current loads instead of vibrating (dynamics/fast_modes.hpp).
-enum class FastModes { Resolved, QuasiStatic };
+/// under the current loads instead of vibrating (dynamics/fast_modes.hpp). Auto: QuasiStatic
+/// where Method::Auto would choose BDF for the resolved run (stiff modes, BDF damps their
+/// vibration rather than follows it; dynamics/fast_modes.cpp), Resolved otherwise.
+enum class FastModes { Resolved, QuasiStatic, Auto };
 
 struct IntegratorOptions {
   double rtol = 1e-10;
@@ -57,7 +59,7 @@ struct IntegratorOptions {
   /// Whether IntegrationResult::samples keeps the samples (false: on_sample alone sees them,
   /// memory independent of their number).
   bool keep_samples = true;
-  FastModes fast_modes = FastModes::Resolved;
+  FastModes fast_modes = FastModes::Auto;
   /// The threshold of FastModes::QuasiStatic: the slowest clamped modal frequency over the
   /// run (longest length, fastest orbital rate) per orbital rate.
   double fast_mode_ratio = kDefaultFastModeRatio;

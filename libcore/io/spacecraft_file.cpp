@@ -78,7 +78,7 @@ RunSettings readRun(const Section& s) {
   if (!(r.atol_modal_m > 0) || !std::isfinite(r.atol_modal_m))
     s.fail("atol_modal_m", num(r.atol_modal_m) + " is not allowed (must be > 0)");
   r.angle_limit_deg = s.number("angle_limit_deg", r.angle_limit_deg);
-  r.fast_modes = s.choice("fast_modes", {"resolved", "quasi-static"}, r.fast_modes);
+  r.fast_modes = s.choice("fast_modes", {"auto", "resolved", "quasi-static"}, r.fast_modes);
   r.fast_mode_ratio = s.number("fast_mode_ratio", r.fast_mode_ratio);
   if (!(r.fast_mode_ratio > 0) || !std::isfinite(r.fast_mode_ratio))
     s.fail("fast_mode_ratio", num(r.fast_mode_ratio) + " is not allowed (must be > 0)");

@@ -70,9 +70,9 @@ void checkRunSettings(const io::RunSettings& run) {
           run.atol_modal_m, "must be > 0");
   require(std::isfinite(run.fast_mode_ratio) && run.fast_mode_ratio > 0, "run.fast_mode_ratio",
           run.fast_mode_ratio, "must be > 0");
-  if (run.fast_modes != "resolved" && run.fast_modes != "quasi-static")
+  if (run.fast_modes != "auto" && run.fast_modes != "resolved" && run.fast_modes != "quasi-static")
     throw InputError("run.fast_modes \"" + run.fast_modes +
-                     "\" is not one of \"resolved\", \"quasi-static\"");
+                     "\" is not one of \"auto\", \"resolved\", \"quasi-static\"");
   (void)parseMethod(run.method);
 }
 
@@ -143,7 +143,8 @@ dynamics::IntegratorOptions integratorOptions(const io::RunSettings& run) {
   opt.atol_angle_rad = run.atol_angle;
   opt.atol_modal_m = run.atol_modal_m;
   opt.fast_modes = run.fast_modes == "quasi-static" ? dynamics::FastModes::QuasiStatic
-                                                    : dynamics::FastModes::Resolved;
+                   : run.fast_modes == "resolved"   ? dynamics::FastModes::Resolved
+                                                    : dynamics::FastModes::Auto;
   opt.fast_mode_ratio = run.fast_mode_ratio;
   return opt;
 }
