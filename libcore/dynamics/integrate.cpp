@@ -322,6 +322,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
                       std::to_string(run.last_sample_theta * 180.0 / M_PI) + " deg)";
   }
   if (quasi) res.fast_modes_report = quasi->report(sc);
+  res.quasi_static_coordinates = quasi_coords;
   return res;
 }
 

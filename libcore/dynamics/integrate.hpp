@@ -78,6 +78,9 @@ struct IntegrationResult {
   std::string method_report;  ///< the method used, and for Auto why (for the metadata)
   /// Empty, or which modes were quasi-static and what that neglected (for the metadata).
   std::string fast_modes_report;
+  /// The coordinates (indices into q) that were quasi-static: their columns show the static
+  /// deflection, not a vibration (so no sampling note calls them aliased).
+  std::vector<int> quasi_static_coordinates;
 };
 
 /// Integrates from `initial` through the increasing true anomalies `sample_thetas`

@@ -119,6 +119,8 @@ SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
     r.rhs_evaluations = res.rhs_evaluations;
     r.method_report = res.method_report;
     r.fast_modes_report = res.fast_modes_report;
+    for (int c : res.quasi_static_coordinates)
+      r.quasi_static_modes.push_back(sc.layout().names[static_cast<size_t>(c)]);
   } catch (const InputError&) {
     throw;
   } catch (const SinkFailure& f) {  // e.g. a failed write: the caller's, unchanged
@@ -194,9 +196,13 @@ std::vector<AliasedMode> aliasedModes(const model::Spacecraft& sc, const io::Run
       if (res.columns[k] == lname) length = last[k];
     const Eigen::VectorXd w = dynamics::clampedModalFrequencies(sc, i, length);
     for (int m = 0; m < c.modal_count; ++m) {
+      const std::string& name = sc.layout().names[c.modal_offset + m];
+      if (std::find(res.quasi_static_modes.begin(), res.quasi_static_modes.end(), name) !=
+          res.quasi_static_modes.end())
+        continue;  // no vibration to alias: the column is the static deflection
       const double period = spanInTime(run) ? 2.0 * M_PI / w[m] / 60.0 : 360.0 * rate / w[m];
       if (step.step <= 0.5 * period) continue;
-      out.push_back({sc.layout().names[c.modal_offset + m], i, period, length});
+      out.push_back({name, i, period, length});
     }
   }
   return out;

@@ -24,6 +24,8 @@ struct SimResult {
   long rhs_evaluations = 0;
   std::string method_report;      ///< the method used and why (auto's choice), for the metadata
   std::string fast_modes_report;  ///< empty, or the quasi-static modes and what they neglect
+  /// The quasi-static modes' names (u1_x1, ...): their columns follow the static deflection.
+  std::vector<std::string> quasi_static_modes;
   bool jacobi_conserved = false;  ///< jacobi_rel is filled (circular, nothing prescribed, Q = 0)
 };
 
@@ -65,7 +67,8 @@ SimResult simulate(const io::SpacecraftFile& f, const io::RunSettings& run,
 /// Warnings on the output sampling of a finished run: for each mode whose period in true
 /// anomaly at the appendage's final deployed length (dynamics::clampedModalFrequencies) is
 /// shorter than twice the output step, the modal column is aliased; the note names the mode,
-/// its period and a step of an eighth of it.
+/// its period and a step of an eighth of it. Quasi-static modes (SimResult::quasi_static_modes)
+/// are not aliased: they have no vibration, their column follows the static deflection.
 std::vector<std::string> samplingNotes(const model::Spacecraft& sc, const io::RunSettings& run,
                                        const SimResult& res);
 

@@ -51,6 +51,26 @@ TEST(SamplingNotes, TheSummaryCountsTheColumnsInOneLine) {
   EXPECT_EQ(run::samplingSummary(sc, settings, finished(sc, 180.0, 10.0)), "");
 }
 
+// A quasi-static mode has no vibration to alias (its column is the static deflection): no note
+// calls it aliased, the others keep theirs.
+TEST(SamplingNotes, QuasiStaticColumnsAreNotAliased) {
+  const io::SpacecraftFile f =
+      io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch6/sfu/fig6-09a.toml");
+  const model::Spacecraft sc(f.description);
+  io::RunSettings settings = f.run;
+  settings.step_deg = 1.0;
+  run::SimResult r = finished(sc, 180.0, 10.0);
+  r.quasi_static_modes = {"u1_x1"};
+  const std::vector<std::string> notes = run::samplingNotes(sc, settings, r);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("mode u2_x1"), std::string::npos) << notes[0];
+  EXPECT_NE(run::samplingSummary(sc, settings, r).find("1 modal column is aliased"),
+            std::string::npos);
+  r.quasi_static_modes = {"u1_x1", "u2_x1"};
+  EXPECT_TRUE(run::samplingNotes(sc, settings, r).empty());
+  EXPECT_EQ(run::samplingSummary(sc, settings, r), "");
+}
+
 TEST(SamplingNotes, NoModesNoNotes) {
   const io::SpacecraftFile f =
       io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR) + "/data/ch4/orientation-b.toml");
