@@ -10,6 +10,7 @@
 // along the run (the mode's inertia against its stiffness, the vibration dropped at the
 // start) and reported.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
@@ -58,6 +59,16 @@ class QuasiStaticModes {
   /// One line for the metadata and stderr: the coordinates, their slowest rates, the
   /// largest deflection, the estimated neglected inertia and the dropped vibration [m].
   std::string report(const model::Spacecraft& sc) const;
+
+  /// The largest neglected inertia (as a deflection [m]) over the samples so far.
+  double maxNeglectedInertia_m() const {
+    return max_inertia_.size() > 0 ? max_inertia_.maxCoeff() : 0.0;
+  }
+  /// The slowest rate of the quasi-static modes [per rad of true anomaly].
+  double slowestRatePerRad() const {
+    return slowest_rate_.empty() ? 0.0
+                                 : *std::min_element(slowest_rate_.begin(), slowest_rate_.end());
+  }
 
   /// Why the modes are quasi-static (FastModes::Auto: the resolved run's method choice),
   /// prefixed to the report; empty for FastModes::QuasiStatic.

@@ -241,19 +241,19 @@ const std::vector<std::string>& methodNames() {
   return names;
 }
 
-IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
-                            const std::vector<double>& sample_thetas, const IntegratorOptions& opt,
-                            const std::function<void(const State&)>& on_sample) {
+namespace {
+
+/// The run through `samples` (not empty, from initial.theta on), `quasi` (may be empty) the
+/// quasi-static modes.
+IntegrationResult integrateWith(const model::Spacecraft& sc, const State& initial,
+                                std::vector<double> samples, const IntegratorOptions& opt,
+                                const std::function<void(const State&)>& on_sample,
+                                std::optional<QuasiStaticModes>& quasi) {
   const int n = sc.dof();
   IntegrationResult res;
   Run run{sc, opt, on_sample, res, n, {}, nullptr, {}, {}, initial.theta};
-  std::vector<double> samples;
-  for (double th : sample_thetas)
-    if (th >= initial.theta) samples.push_back(th);
-  if (samples.empty()) return res;
   const std::vector<double> bounds = segmentBounds(sc, initial.theta, samples);
 
-  std::optional<QuasiStaticModes> quasi = quasiStaticModes(sc, opt, initial, samples.back());
   const std::vector<int> quasi_coords = quasi ? quasi->coordinates() : std::vector<int>{};
   run.quasi = quasi ? &*quasi : nullptr;
 
@@ -323,6 +323,64 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   }
   if (quasi) res.fast_modes_report = quasi->report(sc);
   res.quasi_static_coordinates = quasi_coords;
+  return res;
+}
+
+/// FastModes::Auto's check of its quasi-static modes before the run: a probe run without
+/// output, sampled three times per period of the slowest quasi-static mode, estimates the
+/// neglected inertia (QuasiStaticModes::recordSample); above the modal tolerance (or when the
+/// probe stops) the modes are resolved after all and `rejected` says why. Measured at rtol
+/// 1e-7 with a 0.04 deg step: Figure 6-11's estimate is 3.8e-9 m (quasi-static pitch within
+/// 4e-5 deg of the resolved run), Figure 6-43(b)'s 5.2e-4 m (the slew's end excites a
+/// vibration of that size, which moves the yaw by 0.16 deg).
+long probeQuasiStatic(const model::Spacecraft& sc, const State& initial, double theta_end,
+                      const IntegratorOptions& opt, std::optional<QuasiStaticModes>& quasi,
+                      std::string& rejected) {
+  const double spacing = 2.0 / quasi->slowestRatePerRad();
+  std::vector<double> probe;
+  for (long k = 0; initial.theta + static_cast<double>(k) * spacing < theta_end; ++k)
+    probe.push_back(initial.theta + static_cast<double>(k) * spacing);
+  probe.push_back(theta_end);
+  IntegratorOptions o = opt;
+  o.keep_samples = false;
+  const IntegrationResult r = integrateWith(sc, initial, probe, o, {}, quasi);
+  const double atol_modal = opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol;
+  if (r.interrupted) return r.rhs_evaluations;
+  if (r.stopped || quasi->maxNeglectedInertia_m() > atol_modal) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "auto: resolved (quasi-static modes ";
+    if (r.stopped)
+      os << "stopped: " << r.stop_reason;
+    else
+      os << "would neglect an inertia of ~" << quasi->maxNeglectedInertia_m()
+         << " m > the modal tolerance " << atol_modal << " m";
+    os << ")";
+    rejected = os.str();
+    quasi.reset();
+  } else {
+    quasi = quasiStaticModes(sc, opt, initial, theta_end);  // afresh for the run itself
+  }
+  return r.rhs_evaluations;
+}
+
+}  // namespace
+
+IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
+                            const std::vector<double>& sample_thetas, const IntegratorOptions& opt,
+                            const std::function<void(const State&)>& on_sample) {
+  std::vector<double> samples;
+  for (double th : sample_thetas)
+    if (th >= initial.theta) samples.push_back(th);
+  if (samples.empty()) return {};
+  std::optional<QuasiStaticModes> quasi = quasiStaticModes(sc, opt, initial, samples.back());
+  std::string rejected;
+  long probe_evaluations = 0;
+  if (quasi && opt.fast_modes == FastModes::Auto)
+    probe_evaluations = probeQuasiStatic(sc, initial, samples.back(), opt, quasi, rejected);
+  IntegrationResult res = integrateWith(sc, initial, samples, opt, on_sample, quasi);
+  res.rhs_evaluations += probe_evaluations;
+  if (!rejected.empty()) res.fast_modes_report = rejected;
   return res;
 }
 
