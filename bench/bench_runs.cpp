@@ -1,8 +1,9 @@
 // Whole runs of thesis cases through run::simulate (what dsdsa-sim does): wall time and
 // evaluations of the equations of motion, at two tolerances.
 //   cmake -DDSDSA_BENCH=ON ... && build/bench/bench_runs
-// The goal rows of issue 13 are the *Defaults entries: the files' own settings (method auto),
-// the SFU retrievals also with run.fast_modes = "quasi-static", and 10 beams x 4 modes.
+// The goal rows of issue 13 are the *Defaults entries: the files' own settings (method auto,
+// fast_modes auto), the SFU retrievals also with run.fast_modes = "quasi-static", and 10 beams
+// x 4 modes.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -33,7 +34,7 @@ void run(benchmark::State& state, const std::string& file, double theta_end_deg)
                                                        benchmark::Counter::kInvert);
 }
 
-/// A file with its own [run] settings, `fast_modes` "resolved" or "quasi-static".
+/// A file with its own [run] settings, `fast_modes` "auto", "resolved" or "quasi-static".
 void runDefaults(benchmark::State& state, const std::string& file, const std::string& fast_modes) {
   const auto f = dsdsa::io::loadSpacecraftFile(std::string(DSDSA_SOURCE_DIR "/") + file);
   dsdsa::io::RunSettings r = f.run;
@@ -52,6 +53,9 @@ void Case1Defaults(benchmark::State& s) { runDefaults(s, "data/ch5/case1.toml", 
 void ShuttleReferenceDefaults(benchmark::State& s) {
   runDefaults(s, "data/ch6/shuttle/reference.toml", "resolved");
 }
+// The retrievals exactly as `dsdsa-sim FILE` runs them (issue 13: <= 100k evaluations, < 5 s).
+void Fig611Defaults(benchmark::State& s) { runDefaults(s, "data/ch6/sfu/fig6-11.toml", "auto"); }
+void Fig612bDefaults(benchmark::State& s) { runDefaults(s, "data/ch6/sfu/fig6-12b.toml", "auto"); }
 void Fig611QuasiStatic(benchmark::State& s) {
   runDefaults(s, "data/ch6/sfu/fig6-11.toml", "quasi-static");
 }
@@ -97,6 +101,8 @@ void ShuttleReference5Orbits(benchmark::State& s) {
 
 BENCHMARK(Case1Defaults)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(ShuttleReferenceDefaults)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(Fig611Defaults)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+BENCHMARK(Fig612bDefaults)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(Fig611QuasiStatic)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(Fig612bQuasiStatic)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK(TenBeamsFourModesOneOrbit)
