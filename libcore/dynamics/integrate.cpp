@@ -327,16 +327,21 @@ IntegrationResult integrateWith(const model::Spacecraft& sc, const State& initia
 }
 
 /// FastModes::Auto's check of its quasi-static modes before the run: a probe run without
-/// output, sampled three times per period of the slowest quasi-static mode, estimates the
+/// output, sampled three times per period of the slowest quasi-static mode or at the run's
+/// shortest sample spacing if finer (so that the run's own report stays within), estimates the
 /// neglected inertia (QuasiStaticModes::recordSample); above the modal tolerance (or when the
 /// probe stops) the modes are resolved after all and `rejected` says why. Measured at rtol
 /// 1e-7 with a 0.04 deg step: Figure 6-11's estimate is 3.8e-9 m (quasi-static pitch within
 /// 4e-5 deg of the resolved run), Figure 6-43(b)'s 5.2e-4 m (the slew's end excites a
 /// vibration of that size, which moves the yaw by 0.16 deg).
-long probeQuasiStatic(const model::Spacecraft& sc, const State& initial, double theta_end,
-                      const IntegratorOptions& opt, std::optional<QuasiStaticModes>& quasi,
-                      std::string& rejected) {
-  const double spacing = 2.0 / quasi->slowestRatePerRad();
+long probeQuasiStatic(const model::Spacecraft& sc, const State& initial,
+                      const std::vector<double>& samples, const IntegratorOptions& opt,
+                      std::optional<QuasiStaticModes>& quasi, std::string& rejected) {
+  const double theta_end = samples.back();
+  double spacing = 2.0 / quasi->slowestRatePerRad();
+  for (size_t k = 1; k < samples.size(); ++k)
+    if (samples[k] - samples[k - 1] > 1e-9)
+      spacing = std::min(spacing, samples[k] - samples[k - 1]);
   std::vector<double> probe;
   for (long k = 0; initial.theta + static_cast<double>(k) * spacing < theta_end; ++k)
     probe.push_back(initial.theta + static_cast<double>(k) * spacing);
@@ -377,7 +382,7 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
   std::string rejected;
   long probe_evaluations = 0;
   if (quasi && opt.fast_modes == FastModes::Auto)
-    probe_evaluations = probeQuasiStatic(sc, initial, samples.back(), opt, quasi, rejected);
+    probe_evaluations = probeQuasiStatic(sc, initial, samples, opt, quasi, rejected);
   IntegrationResult res = integrateWith(sc, initial, samples, opt, on_sample, quasi);
   res.rhs_evaluations += probe_evaluations;
   if (!rejected.empty()) res.fast_modes_report = rejected;
