@@ -13,14 +13,19 @@ namespace dsdsa::dynamics {
 namespace {
 
 /// omega_max h_accuracy above which a run counts as stiff. The explicit Fehlberg 7(8) is
-/// stable up to |h lambda| ~ 4.5 on the imaginary axis, but modes up to ~70 times that are
+/// stable up to |h lambda| ~ 4.5 on the imaginary axis, but modes up to ~20 times that are
 /// cheaper followed than damped: the Shuttle reference (223 per rad, ratio 12.6) takes 1.6k
 /// evaluations with Adams (8.8k with dopri5) against 94k with BDF; the SFU's 1 m paddles
-/// (ratio 1.3e4) 5.1M with rkf78 against 29k with BDF (Figure 6-11). At 100, the array and
-/// the 10 m SFU paddles at rtol 1e-7 (ratios 143, 133) went to BDF: Figure 6-43(b) took 1.06M
-/// evaluations and its yaw was 1.8e-3 deg from rkf78's at rtol 1e-10, where Adams (rtol 1e-9)
-/// takes 134k and is within 1.6e-6 deg (Figure 6-41(c): 111k, 1.7e-6 deg; BDF 662k, 1.8e-3).
-constexpr double kStiffnessRatio = 300.0;
+/// (ratio 1.3e4) 5.1M with rkf78 against 29k with BDF (Figure 6-11).
+constexpr double kStiffnessRatio = 100.0;
+/// The ratio above which BDF is chosen (a stiff run, H not conserved, no initial vibration);
+/// between kStiffnessRatio and this, Adams. At 100, the array and the 10 m SFU paddles at
+/// rtol 1e-7 (ratios 143, 133) went to BDF: Figure 6-43(b) took 1.06M evaluations and its yaw
+/// was 1.8e-3 deg from rkf78's at rtol 1e-10, where Adams (rtol 1e-9) takes 134k and is within
+/// 1.6e-6 deg (Figure 6-41(c): 111k, 1.7e-6 deg; BDF 662k, 1.8e-3 deg). Runs that start
+/// vibrating keep rkf78 above kStiffnessRatio: Adams' angles on Figure 6-37(b) were 0.013 deg
+/// from the rtol 1e-10 reference, rkf78's at 1e-7 3e-3 deg.
+constexpr double kBdfStiffnessRatio = 300.0;
 /// Initial modal amplitude, in modal tolerances, above which the vibration is followed: BDF
 /// damps it (Figure 6-28, the Shuttle's beam deploying from 3 m with u1_x1 = 0.2 m: BDF's
 /// first mode ends 0.075 m from rkf78's, yaw 0.009 deg).
@@ -108,9 +113,10 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
         << stiffness;
   }
   const bool stiff = stiffness > kStiffnessRatio;
-  if (stiff && !jacobi_conserved && vibration <= kFollowedVibration) {
+  const bool damped = stiff && !jacobi_conserved && vibration <= kFollowedVibration;
+  if (damped && stiffness > kBdfStiffnessRatio) {
     c.method = Method::Bdf;
-    why << " > " << kStiffnessRatio << ": stiff, CVODE BDF (vibration below the modal "
+    why << " > " << kBdfStiffnessRatio << ": stiff, CVODE BDF (vibration below the modal "
         << "tolerance is not followed)";
   } else if (stiff && vibration > kFollowedVibration) {
     // The vibration is followed (it was there at the start) and sets the steps: rkf78
@@ -118,7 +124,7 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
     c.method = Method::Rkf78;
     why << " > " << kStiffnessRatio << " but the initial vibration is " << vibration
         << " times the modal tolerance: followed, rkf78";
-  } else if (stiff) {
+  } else if (stiff && !damped) {
     c.method = Method::Dopri5;
     why << " > " << kStiffnessRatio
         << " but the Jacobi integral is conserved: vibration followed, dopri5";
@@ -132,7 +138,10 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
     // than rkf78.
     c.method = Method::Adams;
     c.rtol_factor = kAdamsRtolFactor;
-    if (c.max_modal_rate_per_rad > 0.0) why << " <= " << kStiffnessRatio << ": not stiff";
+    if (damped)
+      why << " <= " << kBdfStiffnessRatio << ": mildly stiff, followed";
+    else if (c.max_modal_rate_per_rad > 0.0)
+      why << " <= " << kStiffnessRatio << ": not stiff";
     why << ", CVODE Adams at rtol " << opt.rtol * kAdamsRtolFactor;
   }
   c.reason = "auto -> " + methodName(c.method) + " (" + why.str() + ")";

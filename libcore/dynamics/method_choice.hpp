@@ -25,7 +25,8 @@ struct MethodChoice {
 /// (circular orbit, nothing prescribed, no generalized force): BDF's damping would show
 /// there as a drift of H, and where the run starts vibrating (modal amplitude above 1e3 modal
 /// tolerances): then the vibration is followed by Odeint's rkf78 (initial vibration) or
-/// dopri5 (H conserved). Every other run gets CVODE's Adams methods at rtol / 100.
+/// dopri5 (H conserved). Every other run gets CVODE's Adams methods at rtol / 100, the mildly
+/// stiff ones too (a ratio up to 300, where BDF was both slower and less accurate).
 /// `quasi_static`: modal coordinates that are not integrated (dynamics/fast_modes.hpp).
 MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& opt,
                           const State& initial, double theta_end,
