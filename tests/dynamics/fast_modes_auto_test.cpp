@@ -68,7 +68,8 @@ TEST(DynamicsFastModesAuto, StiffRunsGetQuasiStaticModes) {
     EXPECT_LT(
         (resolved.samples[k].q.head(3) - automatic.samples[k].q.head(3)).cwiseAbs().maxCoeff(),
         1e-5 * s0.q[1]);
-  EXPECT_LT(50 * automatic.rhs_evaluations, resolved.rhs_evaluations);
+  // The probe run (three samples per period of the 1e5-per-rad paddles) included.
+  EXPECT_LT(10 * automatic.rhs_evaluations, resolved.rhs_evaluations);
 }
 
 // Where the resolved run is not BDF's, Auto resolves every mode: H conserved (free paddles),
