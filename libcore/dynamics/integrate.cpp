@@ -10,6 +10,7 @@
 #include "dynamics/arkode_cvode.hpp"
 #include "dynamics/fast_modes.hpp"
 #include "dynamics/method_choice.hpp"
+#include "dynamics/odeint_retry.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/stiff_stepper.hpp"
 
@@ -80,7 +81,7 @@ struct Run {
   // Each segment between break points evaluates the profiles' pieces of its own interior
   // (model::Regime), so a step that overshoots the segment end continues smoothly.
   model::Regime regime;
-  // Not null with run.fast_modes = "quasi-static": those modes follow their static
+  // Not null with quasi-static modes (run.fast_modes, or auto): those modes follow their static
   // deflection (dynamics/fast_modes.hpp); their entries of x stay constant.
   QuasiStaticModes* quasi = nullptr;
 
@@ -161,19 +162,29 @@ struct Run {
           throw Diverged{os.str()};
         }
   }
+  template <class Stepper>
+  using Retrying = RetryOnInvalidState<odeint::controlled_runge_kutta<Stepper>>;
+  /// Odeint's controller of `Stepper` at the run's tolerances, as make_controlled builds it.
+  template <class Stepper>
+  Retrying<Stepper> retrying() const {
+    using Controller = odeint::controlled_runge_kutta<Stepper>;
+    return Retrying<Stepper>(Controller(typename Controller::error_checker_type(opt.atol, opt.rtol),
+                                        typename Controller::step_adjuster_type(), Stepper()));
+  }
   /// x through `times` (times[0] the segment start) with `method`, observer at each.
   void segment(Method method, const SegmentProblem& sundials, Vec& x, const SampleTimes& times,
                const std::function<void(const Vec&, double)>& observer) {
     const double a = times.front(), b = times.back();
     auto f = [this](const Vec& xs, Vec& dxdt, double theta) { rhs(xs, dxdt, theta); };
     const double dt0 = std::max(1e-9, std::min(1e-3, (b - a) / 10.0));
+    // Odeint's make_dense_output / make_controlled, with the controller retrying a trial step
+    // that leaves the admissible set (dynamics/odeint_retry.hpp).
     if (method == Method::Dopri5) {
-      auto stepper =
-          odeint::make_dense_output(opt.atol, opt.rtol, odeint::runge_kutta_dopri5<Vec>());
+      odeint::dense_output_runge_kutta<Retrying<odeint::runge_kutta_dopri5<Vec>>> stepper(
+          retrying<odeint::runge_kutta_dopri5<Vec>>());
       odeint::integrate_times(stepper, f, x, times.begin(), times.end(), dt0, observer);
     } else if (method == Method::Rkf78) {
-      auto stepper =
-          odeint::make_controlled(opt.atol, opt.rtol, odeint::runge_kutta_fehlberg78<Vec>());
+      auto stepper = retrying<odeint::runge_kutta_fehlberg78<Vec>>();
       odeint::integrate_times(stepper, f, x, times.begin(), times.end(), dt0, observer);
     } else if (method == Method::Rosenbrock4) {
       Vec y = x;
@@ -268,18 +279,20 @@ const std::vector<std::string>& methodNames() {
   return names;
 }
 
-IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
-                            const SampleTimes& sample_thetas, const IntegratorOptions& opt,
-                            const std::function<void(const State&)>& on_sample) {
+namespace {
+
+/// The run through `from` (not empty, from initial.theta on), `quasi` (may be empty) the
+/// quasi-static modes.
+IntegrationResult integrateWith(const model::Spacecraft& sc, const State& initial,
+                                const SampleTimes& from, const IntegratorOptions& opt,
+                                const std::function<void(const State&)>& on_sample,
+                                std::optional<QuasiStaticModes>& quasi) {
   const int n = sc.dof();
   IntegrationResult res;
   Run run{sc, opt, on_sample, res, n, {}, nullptr, {}, {}, initial.theta};
-  const size_t first = sample_thetas.lowerBound(initial.theta);
-  if (first == sample_thetas.size()) return res;
-  const std::vector<double> bounds = segmentBounds(sc, initial.theta, sample_thetas.back());
-  const SampleTimes samples = snappedSamples(sample_thetas, first, bounds);
+  const std::vector<double> bounds = segmentBounds(sc, initial.theta, from.back());
+  const SampleTimes samples = snappedSamples(from, 0, bounds);
 
-  std::optional<QuasiStaticModes> quasi = quasiStaticModes(sc, opt, initial.theta, samples.back());
   const std::vector<int> quasi_coords = quasi ? quasi->coordinates() : std::vector<int>{};
   run.quasi = quasi ? &*quasi : nullptr;
 
@@ -337,6 +350,74 @@ IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
                       std::to_string(run.last_sample_theta * 180.0 / M_PI) + " deg)";
   }
   if (quasi) res.fast_modes_report = quasi->report(sc);
+  res.quasi_static_coordinates = quasi_coords;
+  return res;
+}
+
+/// FastModes::Auto's check of its quasi-static modes before the run: a probe run without
+/// output, sampled three times per period of the slowest quasi-static mode or at the run's
+/// shortest sample spacing if finer (so that the run's own report stays within), estimates the
+/// neglected inertia (QuasiStaticModes::recordSample); above the modal tolerance (or when the
+/// probe stops) the modes are resolved after all and `rejected` says why. Measured at rtol
+/// 1e-7 with a 0.04 deg step: Figure 6-11's estimate is 3.8e-9 m (quasi-static pitch within
+/// 4e-5 deg of the resolved run), Figure 6-43(b)'s 5.2e-4 m (the slew's end excites a
+/// vibration of that size, which moves the yaw by 0.16 deg).
+long probeQuasiStatic(const model::Spacecraft& sc, const State& initial,
+                      const SampleTimes& samples, const IntegratorOptions& opt,
+                      std::optional<QuasiStaticModes>& quasi, std::string& rejected) {
+  const double theta_end = samples.back();
+  double spacing = 2.0 / quasi->slowestRatePerRad();
+  for (size_t k = 1; k < samples.size(); ++k)
+    if (samples[k] - samples[k - 1] > 1e-9)
+      spacing = std::min(spacing, samples[k] - samples[k - 1]);
+  // theta0 + k spacing below theta_end (k = 0 .. last), then theta_end: a rule, not a list.
+  const double theta0 = initial.theta;
+  auto last = static_cast<size_t>(std::floor((theta_end - theta0) / spacing));
+  while (last > 0 && theta0 + static_cast<double>(last) * spacing >= theta_end) --last;
+  while (theta0 + static_cast<double>(last + 1) * spacing < theta_end) ++last;
+  const SampleTimes probe(last + 2, [theta0, spacing, last, theta_end](size_t k) {
+    return k <= last ? theta0 + static_cast<double>(k) * spacing : theta_end;
+  });
+  IntegratorOptions o = opt;
+  o.keep_samples = false;
+  const IntegrationResult r = integrateWith(sc, initial, probe, o, {}, quasi);
+  const double atol_modal = opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol;
+  if (r.interrupted) return r.rhs_evaluations;
+  if (r.stopped || quasi->maxNeglectedInertia_m() > atol_modal) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "auto: resolved (quasi-static modes ";
+    if (r.stopped)
+      os << "stopped: " << r.stop_reason;
+    else
+      os << "would neglect an inertia of ~" << quasi->maxNeglectedInertia_m()
+         << " m > the modal tolerance " << atol_modal << " m";
+    os << ")";
+    rejected = os.str();
+    quasi.reset();
+  } else {
+    quasi = quasiStaticModes(sc, opt, initial, theta_end);  // afresh for the run itself
+  }
+  return r.rhs_evaluations;
+}
+
+}  // namespace
+
+IntegrationResult integrate(const model::Spacecraft& sc, const State& initial,
+                            const SampleTimes& sample_thetas, const IntegratorOptions& opt,
+                            const std::function<void(const State&)>& on_sample) {
+  const size_t first = sample_thetas.lowerBound(initial.theta);
+  if (first == sample_thetas.size()) return {};
+  const SampleTimes samples(sample_thetas.size() - first,
+                            [&sample_thetas, first](size_t k) { return sample_thetas[first + k]; });
+  std::optional<QuasiStaticModes> quasi = quasiStaticModes(sc, opt, initial, samples.back());
+  std::string rejected;
+  long probe_evaluations = 0;
+  if (quasi && opt.fast_modes == FastModes::Auto)
+    probe_evaluations = probeQuasiStatic(sc, initial, samples, opt, quasi, rejected);
+  IntegrationResult res = integrateWith(sc, initial, samples, opt, on_sample, quasi);
+  res.rhs_evaluations += probe_evaluations;
+  if (!rejected.empty()) res.fast_modes_report = rejected;
   return res;
 }
 
