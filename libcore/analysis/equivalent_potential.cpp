@@ -22,6 +22,8 @@ model::SpacecraftDescription frozenDescription(const model::SpacecraftDescriptio
       }
     }
     a.length = model::Profile::constant(a.length.value(t_s));
+    if (a.translation)  // the hinge where its translation has it at t_s
+      a.translation->offset = model::Profile::constant(a.translation->offset.value(t_s));
   }
   f.generalized_force = nullptr;
   return f;

@@ -16,9 +16,9 @@ namespace dsdsa::analysis {
 
 /// A copy of `d` with every prescribed quantity frozen at time t_s [s from the start of
 /// the run]: each prescribed slew becomes Held at its value at t_s, each length profile
-/// Profile::constant(l(t_s)); free axes keep their mode. The generalized-force hook is
-/// dropped (V_e is the potential of the conservative system). So the equilibrium after
-/// (or during) any maneuver can be asked for.
+/// Profile::constant(l(t_s)), each hinge translation its offset at t_s; free axes keep
+/// their mode. The generalized-force hook is dropped (V_e is the potential of the
+/// conservative system). So the equilibrium after (or during) any maneuver can be asked for.
 model::SpacecraftDescription frozenDescription(const model::SpacecraftDescription& d, double t_s);
 
 /// The same description with the central body's reference orientation (the chart the

@@ -145,6 +145,7 @@ PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
   const Eigen::Vector3d& h = a.hinge_body_m;
   if (!(h.x() > 0) || std::abs(h.y()) > kGeometryTol || std::abs(h.z()) > kGeometryTol)
     refuse("the hinge must lie on +x0 (L, 0, 0) with L > 0");
+  if (a.translation) refuse("the hinge is translated ([appendage.translation]); it must be fixed");
   Eigen::Matrix3d C;
   C << 0, 0, 1, 1, 0, 0, 0, 1, 0;
   if (!a.nominal_orientation.isApprox(C, kGeometryTol) &&

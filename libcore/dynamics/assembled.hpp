@@ -4,7 +4,8 @@
 // r = [defl_x, y + defl_y, l xi] and rate r' = [defl_x', defl_y', l'], each component a
 // combination of the basis of AppendageTables::gram with coefficients that depend on
 // (q, q', theta) but not on the point. Its inertial velocity relative to o0 is
-// C (v0 + Omega x r + r'), with v0 = C^T (omega x hinge) and Omega = C^T omega + w_rel,
+// C (v0 + Omega x r + r'), with v0 = C^T (omega x hinge + hinge') (hinge' = 0 but for a
+// translating hinge, docs/model.md section 1.9) and Omega = C^T omega + w_rel,
 // so every sum over the material needs only the moments
 //   m = sum m_p, S1 = sum m_p r, S2 = sum m_p r r^T, P1 = sum m_p r', X = sum m_p r x r',
 //   K = sum m_p |r'|^2,
@@ -109,7 +110,9 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
   am.K = S(0.0);
   am.frame = appendageFrame(sc, i, q, qd, body, regime);
   const AppendageFrame<S>& f = am.frame;
-  const V3<S> omega_x_hinge = crossConst(body.omega, a.hinge_body_m);
+  // The hinge's inertial velocity relative to o0 (docs/model.md section 1.9 when it moves).
+  const V3<S> omega_x_hinge = f.moving_hinge ? cross(body.omega, f.hinge) + f.hinge_rate
+                                             : crossConst(body.omega, a.hinge_body_m);
   if (f.constant_C) {
     const Eigen::Matrix3d Ct = f.C_const.transpose();
     am.v0 = constTimes(Ct, omega_x_hinge);

@@ -131,11 +131,31 @@ struct AppendageFrame {
   M3<S> C;
   V3<S> w_rel;
   V3<S> hinge;
+  /// A translating hinge (docs/model.md section 1.9): its rate per radian of true anomaly,
+  /// body frame, added to every point's velocity. Otherwise the hinge is hinge_body_m.
+  bool moving_hinge = false;
+  V3<S> hinge_rate;
   /// Every slew axis held: C is constant, C_const its value (products by C then need no
   /// AD multiplications).
   bool constant_C = false;
   Eigen::Matrix3d C_const;
 };
+
+/// The hinge of a translating appendage (docs/model.md section 1.9): L_i(t) = L_i + s(t) e and
+/// L_i' = s'(t) dt/dtheta e, on the profile's segment `regime` as the other prescribed motions.
+template <class S>
+void translateHinge(const model::Appendage& a, const ThetaScalar<S>& t,
+                    const ThetaScalar<S>& dt_dtheta, model::Regime regime, AppendageFrame<S>& f) {
+  using Th = ThetaScalarOf<S>;
+  const model::HingeTranslation& tr = *a.translation;
+  const ThetaScalar<S> s = tr.offset.value(t, regime);
+  const ThetaScalar<S> s_rate = tr.offset.rate(t, regime) * dt_dtheta;
+  for (int k = 0; k < 3; ++k) {
+    f.hinge[k] = Th::lift(a.hinge_body_m[k] + tr.axis_body[k] * s);
+    f.hinge_rate[k] = Th::lift(tr.axis_body[k] * s_rate);
+  }
+  f.moving_hinge = true;
+}
 
 template <class S>
 AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
@@ -164,6 +184,7 @@ AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const st
   f.w_rel =
       bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1], mo.alpha_rate[2]);
   f.hinge = toScalar<S>(a.hinge_body_m);
+  if (a.translation) translateHinge(a, Th::part(frame.time_s), dt_dtheta, regime, f);
   return f;
 }
 
@@ -237,7 +258,8 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
 
     auto addPoint = [&](const S& mass, const V3<S>& r, const V3<S>& r_rate) {
       const V3<S> pos = af.hinge + C * r;
-      const V3<S> vel = cross(out.omega, pos) + C * (cross(af.w_rel, r) + r_rate);
+      V3<S> vel = cross(out.omega, pos) + C * (cross(af.w_rel, r) + r_rate);
+      if (af.moving_hinge) vel += af.hinge_rate;  // docs/model.md section 1.9
       visit.point(mass, pos, vel);
     };
 

@@ -22,7 +22,7 @@ using model::ParameterKey;
 const std::vector<std::string> kCommonKeys = {
     "name",    "type",   "mass_kg",    "length_m",        "deployed_m",
     "hinge_m", "z_axis", "y_axis",     "orientation_deg", "slew_x",
-    "slew_y",  "slew_z", "deployment", "geometric_stiffening", "damping_ratio"};
+    "slew_y",  "slew_z", "deployment", "geometric_stiffening", "damping_ratio", "translation"};
 
 void addUnique(std::vector<std::string>& list, const std::string& s) {
   if (std::ranges::find(list, s) == list.end()) list.push_back(s);
@@ -189,6 +189,8 @@ model::Appendage readAppendage(const Section& s) {
     a.length = model::Profile::constant(s.number("deployed_m", a.length_m));
   }
   a.damping_ratio = readDamping(s, a);
+  if (const toml::table* t = s.table("translation"))
+    a.translation = readTranslation(s.sub(*t, "translation"), a, s.path());
   return a;
 }
 

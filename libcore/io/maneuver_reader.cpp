@@ -1,8 +1,34 @@
 #include "io/maneuver_reader.hpp"
 
+#include "dsdsa_error.hpp"
 #include "model/units.hpp"
 
 namespace dsdsa::io {
+namespace {
+
+/// Runs `read`; an InputError about one of t's `keys` ("file: appendage[1].translation.to_m:
+/// ...", from the Section or from the model's checks) gets the line of that key's value, or of
+/// the table for a missing key: "file:31: appendage[1].translation.to_m: ...".
+template <class F>
+auto withLines(const Section& t, const std::vector<std::string>& keys, F&& read) {
+  try {
+    return read();
+  } catch (const InputError& e) {
+    const std::string file = t.source() + ": ";
+    std::string msg = e.what();
+    if (msg.rfind(file, 0) == 0) msg = msg.substr(file.size());
+    for (const std::string& k : keys) {
+      if (msg.rfind(t.key(k) + ":", 0) != 0) continue;
+      const toml::node* n = t.node(k);
+      const auto line = (n ? n->source() : t.raw().source()).begin.line;  // 0 with overrides
+      throw InputError(t.source() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+                       msg);
+    }
+    throw InputError(file + msg);
+  }
+}
+
+}  // namespace
 
 using model::kDeg;
 using model::kMin;
@@ -71,6 +97,30 @@ model::Profile readDeployment(const Section& d) {
   }
   return model::Profile::constantRate(l0, d.number("to_m"), d.number("start_min", 0.0) * kMin,
                                       d.number("duration_min") * kMin);
+}
+
+model::HingeTranslation readTranslation(const Section& t, const model::Appendage& a,
+                                        const std::string& path) {
+  const std::vector<std::string> keys = {"axis",         "from_m",  "to_m",  "start_min",
+                                         "duration_min", "profile", "failed"};
+  t.allow(keys);
+  return withLines(t, keys, [&] {
+    // docs/model.md section 1.9: hinge(t) = hinge_m + s(t) e, s from from_m to to_m.
+    model::HingeTranslation tr;
+    tr.axis_body = axisVector(t, "axis", t.string("axis"), "0");
+    const std::string profile =
+        t.choice("profile", {"constant_rate", "sinusoidal"}, "constant_rate");
+    const double s0 = t.number("from_m"), s1 = t.number("to_m");
+    const double t0 = t.number("start_min", 0.0) * kMin, T = t.number("duration_min") * kMin;
+    tr.offset = profile == "sinusoidal" ? model::Profile::sinusoidal(s0, s1, t0, T)
+                                        : model::Profile::constantRate(s0, s1, t0, T);
+    model::Appendage nominal = a;  // the keys are checked whether or not the translation fails
+    nominal.translation = tr;
+    model::validateTranslation(nominal, path);
+    // docs/model.md section 4 [choice], as a failed deployment: the hinge stays at from_m.
+    if (t.boolean("failed", false)) tr.offset = model::Profile::constant(s0);
+    return tr;
+  });
 }
 
 }  // namespace dsdsa::io

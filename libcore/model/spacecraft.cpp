@@ -70,6 +70,8 @@ std::vector<double> Spacecraft::breakPoints() const {
   std::vector<double> t;
   for (const Appendage& a : d_.appendages) {
     for (double b : a.length.breakPoints()) t.push_back(b);
+    if (a.translation)
+      for (double b : a.translation->offset.breakPoints()) t.push_back(b);
     for (const SlewAxis& s : a.slew)
       if (s.mode == AxisMode::Prescribed)
         for (double b : s.profile.breakPoints()) t.push_back(b);
@@ -82,6 +84,7 @@ std::vector<double> Spacecraft::breakPoints() const {
 bool Spacecraft::hasPrescribedMotion() const {
   for (const Appendage& a : d_.appendages) {
     if (!a.length.isConstant()) return true;
+    if (a.translation && !a.translation->offset.isConstant()) return true;
     for (const SlewAxis& s : a.slew)
       if (s.mode == AxisMode::Prescribed && !s.profile.isConstant()) return true;
   }

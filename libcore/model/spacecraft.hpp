@@ -50,6 +50,14 @@ struct PlateMode {
   int k = 0;
 };
 
+/// A specified translation of the hinge along a body axis, e.g. an appendage carried along a
+/// track (thesis Section 7.2 (a); docs/model.md section 1.9): the hinge is at
+/// L_i(t) = hinge_body_m + s(t) e, moving at s'(t) e relative to the body.
+struct HingeTranslation {
+  Eigen::Vector3d axis_body = Eigen::Vector3d::UnitX();  ///< e: a unit vector, body frame
+  Profile offset = Profile::constant(0.0);               ///< s(t) [m] along e from hinge_body_m
+};
+
 struct Appendage {
   std::string name;
   AppendageKind kind = AppendageKind::Beam;
@@ -69,6 +77,8 @@ struct Appendage {
   std::vector<PlateMode> plate_modes;       ///< plate: deflection along x_i
   std::array<SlewAxis, 3> slew;             ///< alpha_1..3 about x_i, y_i, z_i (Bryant x-y-z)
   Profile length = Profile::constant(0.0);  ///< deployed length l(t) [m]
+  /// The hinge's translation along a body axis; empty: the hinge stays at hinge_body_m.
+  std::optional<HingeTranslation> translation;
   /// The axial shortening of the deflected appendage (to second order in the deflection) in
   /// the kinematics, so that centrifugal, gravity-gradient and deployment loads stiffen the
   /// modes (docs/model.md section 2.3). false: the thesis' model (no stress stiffening).
@@ -165,5 +175,8 @@ class Spacecraft {
 
 /// Throws InputError for the first nonphysical or inconsistent input found.
 void validate(const SpacecraftDescription& d);
+/// The checks of appendage `a`'s translation (none when it has none), each InputError naming
+/// the key under `path` ("appendage[1]"): "appendage[1].translation.to_m: ...".
+void validateTranslation(const Appendage& a, const std::string& path);
 
 }  // namespace dsdsa::model

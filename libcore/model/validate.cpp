@@ -122,6 +122,7 @@ void validateAppendage(const Appendage& a, const std::string& p) {
   kind.validate(a, p);
   validateDeployment(a, p);
   validateSlews(a, p);
+  validateTranslation(a, p);
   validateDamping(a, kind, p);
 }
 
