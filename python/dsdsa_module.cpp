@@ -3,6 +3,7 @@
 //   import dsdsa
 //   sc = dsdsa.load("data/ch5/case1.toml", set=["orbit.period_min=100"])
 //   r = dsdsa.simulate("data/ch5/case1.toml", theta_end_deg=30, step_deg=0.1)
+//   r = dsdsa.simulate("data/ch5/case1.toml", minutes=2, step_min=0.1)  # a span in time
 //   r["pitch_deg"], r["metadata"]["rhs_evaluations"]
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -41,16 +42,25 @@ SpacecraftFile load(const std::string& path, const std::vector<std::string>& set
 struct RunOptions {
   std::optional<double> theta_end_deg, orbits, step_deg, rtol, atol, angle_limit_deg;
   std::optional<std::string> method;
+  /// A span in time (dsdsa-sim --minutes, --step-min; run.minutes, run.step_min).
+  std::optional<double> minutes, step_min;
 };
 
 dsdsa::io::RunSettings settings(const SpacecraftFile& f, const RunOptions& o) {
   dsdsa::io::RunSettings r = f.run;
   if (o.theta_end_deg && o.orbits) throw dsdsa::InputError("give theta_end_deg or orbits, not both");
+  // As dsdsa-sim's options: a span in time excludes one in true anomaly, and each step its span's.
+  if (o.minutes && (o.theta_end_deg || o.orbits))
+    throw dsdsa::InputError(std::string("give minutes or ") +
+                            (o.orbits ? "orbits" : "theta_end_deg") + ", not both");
+  if (o.step_min && o.step_deg) throw dsdsa::InputError("give step_min or step_deg, not both");
   if (o.theta_end_deg) r.theta_end_deg = *o.theta_end_deg;
   if (o.orbits) r.theta_end_deg = 360.0 * *o.orbits;
   if (o.theta_end_deg || o.orbits) r.minutes = 0.0;  // a span in true anomaly replaces one in time
   if (o.step_deg) r.step_deg = *o.step_deg;
   if (o.step_deg) r.step_min = 0.0;
+  if (o.minutes) r.minutes = *o.minutes;
+  if (o.step_min) r.step_min = *o.step_min;
   if (o.rtol) r.rtol = *o.rtol;
   if (o.atol) r.atol = *o.atol;
   if (o.method) r.method = *o.method;
@@ -84,6 +94,8 @@ py::dict simulate(const std::string& path, const std::vector<std::string>& set,
   meta["set"] = set;
   meta["theta_end_deg"] = r.theta_end_deg;
   meta["step_deg"] = r.step_deg;
+  meta["minutes"] = r.minutes;  // 0: the span is in true anomaly
+  meta["step_min"] = r.step_min;
   meta["rtol"] = r.rtol;
   meta["atol"] = r.atol;
   meta["method"] = r.method;
@@ -180,17 +192,21 @@ PYBIND11_MODULE(dsdsa, m) {
       [](const std::string& path, const std::vector<std::string>& set,
          std::optional<double> theta_end_deg, std::optional<double> orbits,
          std::optional<double> step_deg, std::optional<double> rtol, std::optional<double> atol,
-         std::optional<std::string> method, std::optional<double> angle_limit_deg) {
+         std::optional<std::string> method, std::optional<double> angle_limit_deg,
+         std::optional<double> minutes, std::optional<double> step_min) {
         return simulate(path, set,
-                        {theta_end_deg, orbits, step_deg, rtol, atol, angle_limit_deg, method});
+                        {theta_end_deg, orbits, step_deg, rtol, atol, angle_limit_deg, method,
+                         minutes, step_min});
       },
       py::arg("path"), py::kw_only(), py::arg("set") = std::vector<std::string>{},
       py::arg("theta_end_deg") = py::none(), py::arg("orbits") = py::none(),
       py::arg("step_deg") = py::none(), py::arg("rtol") = py::none(),
       py::arg("atol") = py::none(), py::arg("method") = py::none(),
-      py::arg("angle_limit_deg") = py::none(),
+      py::arg("angle_limit_deg") = py::none(), py::arg("minutes") = py::none(),
+      py::arg("step_min") = py::none(),
       "Integrate a spacecraft file as dsdsa-sim does; a dict of numpy arrays keyed by dsdsa-sim's "
-      "column names (theta_deg, pitch_deg, u1_x1_m, ...) and 'metadata'.");
+      "column names (theta_deg, pitch_deg, u1_x1_m, ...) and 'metadata'. A span in time: "
+      "minutes and step_min (as --minutes, --step-min), not with theta_end_deg/orbits, step_deg.");
   m.def(
       "linearize",
       [](const std::string& path, const std::vector<std::string>& set, double at_minute,

@@ -58,6 +58,50 @@ class Simulate(unittest.TestCase):
         nominal = dsdsa.simulate(SHUTTLE, orbits=0.05, step_deg=2, rtol=1e-8)
         self.assertFalse(np.array_equal(nominal["pitch_deg"], r["pitch_deg"]))
 
+    def test_span_in_time_matches_dsdsa_sim(self):
+        r = dsdsa.simulate(CASE, minutes=3, step_min=0.25)
+        columns, rows, rc, _ = cli(CASE, "--minutes", "3", "--step-min", "0.25")
+        self.assertEqual(rc, 0)
+        self.check_same(r, columns, rows)
+        self.assertEqual(len(rows), 13)  # t = 0, 0.25, ..., 3 min
+        self.assertEqual(r["metadata"]["minutes"], 3.0)
+        self.assertEqual(r["metadata"]["step_min"], 0.25)
+        np.testing.assert_allclose(r["t_min"], 0.25 * np.arange(13), rtol=0, atol=1e-9)
+        # A span in true anomaly leaves none in time.
+        by_angle = dsdsa.simulate(CASE, theta_end_deg=5, step_deg=0.5)
+        self.assertEqual(by_angle["metadata"]["minutes"], 0.0)
+
+    def test_span_in_time_is_checked_as_dsdsa_sim_checks_it(self):
+        cases = [  # keywords, the same options of dsdsa-sim
+            ({"minutes": 3}, ["--minutes", "3"]),  # no step in time
+            ({"step_min": 0.5}, ["--step-min", "0.5"]),  # no span in time
+            ({"minutes": -1, "step_min": 0.5}, ["--minutes", "-1", "--step-min", "0.5"]),
+            ({"minutes": 3, "step_min": 0}, ["--minutes", "3", "--step-min", "0"]),
+            ({"minutes": 1e9, "step_min": 1e-6}, ["--minutes", "1e9", "--step-min", "1e-6"]),
+        ]
+        for kwargs, args in cases:
+            with self.subTest(kwargs=kwargs):
+                with self.assertRaises(ValueError) as e:
+                    dsdsa.simulate(CASE, **kwargs)
+                _, _, rc, err = cli(CASE, *args)
+                self.assertEqual(rc, 2)
+                self.assertEqual("dsdsa-sim: " + str(e.exception), err.strip())
+        # A span in time with one in true anomaly, or a step of each, and a NaN: refused by
+        # both (by CLI11 on the command line, with its own words).
+        for kwargs, args in [
+            ({"minutes": float("nan"), "step_min": 1}, ["--minutes", "nan", "--step-min", "1"]),
+            ({"minutes": 3, "step_min": 0.5, "theta_end_deg": 5},
+             ["--minutes", "3", "--step-min", "0.5", "--theta-end", "5"]),
+            ({"minutes": 3, "step_min": 0.5, "orbits": 1},
+             ["--minutes", "3", "--step-min", "0.5", "--orbits", "1"]),
+            ({"minutes": 3, "step_min": 0.5, "step_deg": 1},
+             ["--minutes", "3", "--step-min", "0.5", "--step", "1"]),
+        ]:
+            with self.subTest(kwargs=kwargs):
+                with self.assertRaises(ValueError):
+                    dsdsa.simulate(CASE, **kwargs)
+                self.assertEqual(cli(CASE, *args)[2], 2)
+
 
 class Load(unittest.TestCase):
     def test_columns_and_coordinates(self):
