@@ -4,7 +4,10 @@
 // of a spinning spacecraft whose rigid appendage is carried outward (I0 w0 = I1 w1).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iomanip>
 #include <random>
+#include <sstream>
 
 #include "analysis/equivalent_potential.hpp"
 #include "analysis/planar_slew.hpp"
@@ -24,6 +27,13 @@ int indexOf(const model::Spacecraft& sc, const std::string& name) {
   const int i = sc.layout().indexOf(name);
   EXPECT_GE(i, 0) << name;
   return i;
+}
+
+/// A measured number for the test report (--gtest_output=xml), 3 significant digits.
+void record(const std::string& key, double value) {
+  std::ostringstream os;
+  os << std::setprecision(3) << value;
+  ::testing::Test::RecordProperty(key, os.str());
 }
 
 State zeroState(const model::Spacecraft& sc) {
@@ -98,7 +108,7 @@ TEST(DynamicsTranslation, MomentumConservedThroughConstantRateTravel) {
   EXPECT_TRUE(sc.hasPrescribedMotion());
   const double n = sc.meanMotion();
   const double drift = momentumDrift(d, tumblingVibratingState(sc), n * 15 * 60);
-  RecordProperty("momentum_drift_constant_rate", std::to_string(drift));
+  record("momentum_drift_constant_rate", drift);
   EXPECT_LT(drift, kMomentumTol);
 }
 
@@ -114,7 +124,7 @@ TEST(DynamicsTranslation, MomentumConservedWithDeploymentAndSlew) {
   const model::Spacecraft sc(d);
   const double n = sc.meanMotion();
   const double drift = momentumDrift(d, tumblingVibratingState(sc), n * 16 * 60);
-  RecordProperty("momentum_drift_with_deployment", std::to_string(drift));
+  record("momentum_drift_with_deployment", drift);
   EXPECT_LT(drift, kMomentumTol);
 }
 
@@ -128,7 +138,7 @@ TEST(DynamicsTranslation, AssembledRouteEqualsPointRoute) {
   slewing.appendages[0].slew[1].mode = model::AxisMode::Free;
   slewing.appendages[0].length = model::Profile::constantRate(5, 30, 0, 15 * 60);
   cases.push_back(slewing);
-  // The SFU's flexible paddles: one carried across its width, one along its length (inward).
+  // The SFU's flexible paddles: one carried across its width, one along its length (outward).
   model::SpacecraftDescription plates = testing::sfu('B', 10.0);
   plates.appendages[0].translation =
       model::HingeTranslation{Eigen::Vector3d::UnitZ(), model::Profile::constantRate(0, 3, 0, 900)};
@@ -139,6 +149,7 @@ TEST(DynamicsTranslation, AssembledRouteEqualsPointRoute) {
   cases.push_back(plates);
   std::mt19937 rng(19);
   std::uniform_real_distribution<double> u(-1, 1);
+  double worst = 0;
   for (size_t c = 0; c < cases.size(); ++c) {
     const model::Spacecraft sc(cases[c]);
     for (int trial = 0; trial < 6; ++trial) {
@@ -159,8 +170,10 @@ TEST(DynamicsTranslation, AssembledRouteEqualsPointRoute) {
       EXPECT_LE(rel(a.M, p.M), 1e-12);
       EXPECT_LE(rel(a.f, p.f), 1e-12) << a.f.transpose() << "\n" << p.f.transpose();
       EXPECT_LE(rel(a.momentum, p.momentum), 1e-12);
+      worst = std::max({worst, rel(a.M, p.M), rel(a.f, p.f), rel(a.momentum, p.momentum)});
     }
   }
+  record("assembled_vs_point_max_rel", worst);
 }
 
 /// A spinning spacecraft with gravity off whose rigid beam lies along x0 and is carried out
@@ -221,8 +234,8 @@ TEST(DynamicsTranslation, SpinChangesAsAngularMomentumPredicts) {
     }
     const State& last = r.samples.back();
     const double ratio = (1.0 + last.qd[2]) / (1.0 + s0.qd[2]);
-    RecordProperty(sinusoidal ? "spin_ratio_sinusoidal" : "spin_ratio_constant_rate",
-                   std::to_string(ratio));
+    record(sinusoidal ? "spin_ratio_sinusoidal" : "spin_ratio_constant_rate", ratio);
+    record(sinusoidal ? "spin_error_sinusoidal" : "spin_error_constant_rate", worst);
     EXPECT_NEAR(ratio, track.inertia(0) / track.inertia(s1), 1e-9);
     EXPECT_LT(worst, 1e-9) << "largest relative error of the spin during the travel";
     EXPECT_LT(ratio, 0.3);  // the travel is not a small effect: I1 / I0 = 3.65
