@@ -120,6 +120,8 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
   am.K = S(0.0);
   am.frame = appendageFrame(sc, i, q, qd, body, regime);
   const AppendageFrame<S>& f = am.frame;
+  if (f.moving_hinge)  // mass_matrix.hpp's v0 Jacobian needs the hinge where it is now
+    for (int c = 0; c < 3; ++c) am.hinge_body_m[c] = scalarValue(f.hinge[c]);
   // The hinge's inertial velocity relative to o0 (docs/model.md section 1.9 when it moves).
   const V3<S> omega_x_hinge = f.moving_hinge ? cross(body.omega, f.hinge) + f.hinge_rate
                                              : crossConst(body.omega, a.hinge_body_m);
