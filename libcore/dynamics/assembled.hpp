@@ -55,7 +55,7 @@ struct AppendageMoments {
   const Eigen::MatrixXd* gram = nullptr;  ///< the appendage's AppendageTables::gram
   const model::AppendageTables* tables = nullptr;
   const model::AppendageCoordinates* coords = nullptr;  ///< where its coordinates sit in q
-  Eigen::Vector3d hinge_body_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hinge_body_m = Eigen::Vector3d::Zero();  ///< the hinge now (it may move)
   AppendageFrame<S> frame;
   V3<S> v0, Omega;
   S deployed_mass{0.0}, mass{0.0};
