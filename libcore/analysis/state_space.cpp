@@ -29,7 +29,8 @@ StateSpace stateSpace(const model::Spacecraft& sc, const model::State& s, Contro
   for (int rate = 0; rate < 2; ++rate)
     for (int i = 0; i < n; ++i)
       ss.states.push_back(lay.names[static_cast<size_t>(i)] + (rate ? "_rate" : "") +
-                          (lay.isAngle(i) ? "_rad" : "_m") + (rate ? "_per_rad" : ""));
+                          (lay.isAngle(i) || lay.isTwist(i) ? "_rad" : "_m") +
+                          (rate ? "_per_rad" : ""));
 
   ss.A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   ss.A.topRightCorner(n, n).setIdentity();

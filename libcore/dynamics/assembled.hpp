@@ -60,6 +60,7 @@ struct AppendageMoments {
   V3<S> S1, P1, X;
   M3<S> S2;
   S K{0.0};
+  SectionRotationMass section;  ///< the sections' rotary inertia (section_rotation.hpp)
 };
 
 /// The geometric stiffening's terms of the axial position and rate (kinematics.hpp's
@@ -216,6 +217,8 @@ SystemSample<S> assembleSystem(const model::Spacecraft& sc, const std::vector<S>
   for (size_t i = 0; i < sc.appendages().size(); ++i) {
     appendageMoments(sc, i, q, qd, out, regime, am);
     addAppendage(sums, am);
+    am.section = addSectionRotation(sc, i, q, qd, am.frame.C, am.Omega, am.frame.motion.length,
+                                    am.frame.motion.length_rate, sums);
     visit(am);
     out.strain_energy += strainEnergy(sc, i, q, am.frame.motion.length);
   }

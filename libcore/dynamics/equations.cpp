@@ -88,6 +88,7 @@ struct MassMatrixFromMoments {
     BtRot.noalias() = B.transpose() * rot;
     BtRotB.noalias() = BtRot * B;
     M.noalias() += AtA + AB + AB.transpose() + BtRotB + BX + BX.transpose() + K;
+    addSectionRotationMass(am.section, B, M);  // the sections' rotary inertia
     W = m * A - S1xB + P1;
     Gsum.noalias() += C * W;
   }

@@ -9,6 +9,7 @@
 
 #include "dsdsa_error.hpp"
 #include "dynamics/orbit_time.hpp"
+#include "dynamics/section_rotation.hpp"
 #include "dynamics/vec3.hpp"
 #include "model/appendage_tables.hpp"
 #include "model/spacecraft.hpp"
@@ -187,7 +188,7 @@ S strainEnergy(const model::Spacecraft& sc, size_t i, const std::vector<S>& q, c
       const T stiff = k3 * c3 + k1 * inv_l + km1 * l;
       energy += thetaTimes<S>(0.5 * stiff, q[off + m] * q[off + k]);
     }
-  return energy;
+  return energy + torsionStrainEnergy(sc, i, q, l);  // docs/model.md section 2.5
 }
 
 /// The geometric stiffening at deployed point p (docs/model.md section 2.3): the point
@@ -283,6 +284,10 @@ SystemSample<S> sampleSystem(const model::Spacecraft& sc, const std::vector<S>& 
       visit.point(half_moment, b, a_rate);
       visit.point(half_moment, nb, na);
     }
+
+    // The sections' rotary inertia and torsion (dynamics/section_rotation.hpp).
+    visitSectionRotation(sc, i, q, qd, C, out.omega + C * af.w_rel, mo.length, mo.length_rate,
+                         visit);
 
     out.strain_energy += strainEnergy(sc, i, q, mo.length);
   }

@@ -27,13 +27,13 @@ std::vector<InitialKey> readInitial(const Section& s, std::map<std::string, doub
     if (ends("_rate_deg_per_deg")) {
       ik.angle = ik.rate = true;
       initial_qd[ik.coordinate] = s.number(key) * kDeg / kDeg;  // deg per deg = rad per rad
-    } else if (ends("_rate_m_per_rad")) {
+    } else if (ends("_rate_m_per_rad") || ends("_rate_rad_per_rad")) {
       ik.rate = true;
       initial_qd[ik.coordinate] = s.number(key);
     } else if (ends("_deg")) {
       ik.angle = true;
       initial_q[ik.coordinate] = s.number(key) * kDeg;
-    } else if (ends("_m")) {
+    } else if (ends("_m") || ends("_rad")) {  // a modal length or a torsion twist
       initial_q[ik.coordinate] = s.number(key);
     } else {
       ik.coordinate = key;  // no unit suffix: reported with the valid names by checkInitialNames
@@ -49,7 +49,7 @@ void checkInitialNames(const std::string& source, const std::vector<InitialKey>&
   for (int i = 0; i < layout.size; ++i) {
     const std::string& n = layout.names[static_cast<size_t>(i)];
     valid.push_back(layout.columnName(i));
-    valid.push_back(n + (layout.isAngle(i) ? "_rate_deg_per_deg" : "_rate_m_per_rad"));
+    valid.push_back(layout.rateName(i));
   }
   for (const InitialKey& k : keys) {
     if (std::ranges::find(valid, k.key) != valid.end()) continue;
@@ -58,8 +58,9 @@ void checkInitialNames(const std::string& source, const std::vector<InitialKey>&
     std::string msg = source + ": ";
     if (known) {
       msg += "initial." + k.key + ": '" + k.coordinate + "' is " +
-             (layout.isAngle(index) ? "an angle: use _deg (rates _rate_deg_per_deg)"
-                                    : "a modal coordinate: use _m (rates _rate_m_per_rad)");
+             (layout.isAngle(index)   ? "an angle: use _deg (rates _rate_deg_per_deg)"
+              : layout.isTwist(index) ? "a torsion twist: use _rad (rates _rate_rad_per_rad)"
+                                      : "a modal coordinate: use _m (rates _rate_m_per_rad)");
     } else {
       msg += "unknown key 'initial." + k.key + "'";
       msg += k.coordinate == k.key ? std::string(

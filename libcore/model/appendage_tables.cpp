@@ -115,6 +115,9 @@ void fillMoments(AppendageTables& t) {
 modes::QuadratureRule alongRule(const Appendage& a, const std::vector<ModeSpec>& modes) {
   int max_j = 1;
   for (const ModeSpec& s : modes) max_j = std::max(max_j, s.j);
+  // Torsion (docs/model.md section 2.5): products of two shaft modes, which are not
+  // polynomials; twice the index keeps the rule's error far below round-off of the energies.
+  if (a.torsion_modes > 0) max_j = std::max(max_j, 2 * a.torsion_modes);
   // The shortening puts products of four shapes into the moments (H_ab H_cd, H_ab phi_c).
   const bool four = a.geometric_stiffening && !modes.empty();
   return modes::gaussLegendre(modes::quadratureOrderFor(four ? 2 * max_j : max_j));
@@ -137,6 +140,8 @@ AppendageTables buildAppendageTables(const Appendage& a) {
   for (size_t m = 0; m < specs.size(); ++m)
     t.tip_shape(static_cast<int>(m)) = kind.shape(specs[m], 1.0, 0.5).w;
   fillMoments(t);
+  if (a.kind == AppendageKind::Beam)
+    t.torsion = modes::torsionTables(a.torsion_modes, a.gj_nm2, t.xi, t.mass_frac);
   return t;
 }
 

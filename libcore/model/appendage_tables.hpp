@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/spacecraft.hpp"
+#include "modes/torsion_modes.hpp"
 
 namespace dsdsa::model {
 
@@ -53,6 +54,10 @@ struct AppendageTables {
   Eigen::MatrixXd gram;
   double stowed_y_mean_m = 0.0;    ///< sum stowed_frac y
   double stowed_y2_mean_m2 = 0.0;  ///< sum stowed_frac y^2
+
+  /// A beam's torsion modes at its deployed points (docs/model.md section 2.5; count 0
+  /// without them).
+  modes::TorsionTables torsion;
 };
 
 /// Basis indices of gram (see AppendageTables::gram).

@@ -11,8 +11,7 @@ namespace dsdsa::model {
 namespace {
 
 std::string rateKey(const CoordinateLayout& layout, int i) {
-  return "initial." + layout.names[static_cast<size_t>(i)] +
-         (layout.isAngle(i) ? "_rate_deg_per_deg" : "_rate_m_per_rad");
+  return "initial." + layout.rateName(i);
 }
 
 /// The full length of the appendage that owns modal coordinate i.
@@ -33,7 +32,11 @@ void checkMagnitudes(const Spacecraft& sc, const State& s) {
   for (int i = 0; i < layout.size; ++i) {
     const std::string key = "initial." + layout.columnName(i);
     const double v = s.q[i];
-    if (layout.isAngle(i)) {
+    if (layout.isTwist(i)) {  // a torsion mode (docs/model.md section 2.5)
+      if (!std::isfinite(v) || std::abs(v) > kMaxTwist_rad)
+        fail(key, num(v) + " rad is not allowed (must be finite, within +-" + num(kMaxTwist_rad) +
+                      " rad: the torsion model is for small twists)");
+    } else if (layout.isAngle(i)) {
       if (!std::isfinite(v) || std::abs(v) > kMaxAngle_rad)
         fail(key, num(toDeg(v)) + " deg is not allowed (must be finite, within +-" +
                       num(toDeg(kMaxAngle_rad)) + " deg)");

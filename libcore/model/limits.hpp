@@ -18,6 +18,8 @@ inline constexpr double kMinDeployedFraction = 0.01;
 /// Largest magnitude of an angle in the input (initial values, held angles, slew ends,
 /// the true anomaly at the start) [rad]: ten turns.
 inline constexpr double kMaxAngle_rad = 3600.0 * kDeg;
+/// Largest magnitude of an initial torsion twist [rad]: one turn (docs/model.md section 2.5).
+inline constexpr double kMaxTwist_rad = 2.0 * M_PI;
 /// Largest magnitude of an initial rate dq/dtheta [rad/rad or m/rad].
 inline constexpr double kMaxInitialRate = 1e6;
 /// |cos(roll)| below this: the Bryant angles are singular (docs/model.md section 1); the

@@ -33,12 +33,25 @@ Spacecraft::Spacecraft(SpacecraftDescription description) : d_(std::move(descrip
       layout_.names.push_back("u" + std::to_string(i + 1) + "_" + m);
       layout_.kinds.push_back(CoordinateKind::Length);
     }
+    c.torsion_offset = next;
+    c.torsion_count = d_.appendages[i].torsion_modes;
+    next += c.torsion_count;
+    for (int j = 1; j <= c.torsion_count; ++j) {
+      layout_.names.push_back("u" + std::to_string(i + 1) + "_t" + std::to_string(j));
+      layout_.kinds.push_back(CoordinateKind::Twist);
+    }
   }
   layout_.size = next;
 }
 
 std::string CoordinateLayout::columnName(int i) const {
-  return names[static_cast<size_t>(i)] + (isAngle(i) ? "_deg" : "_m");
+  return names[static_cast<size_t>(i)] + (isAngle(i) ? "_deg" : isTwist(i) ? "_rad" : "_m");
+}
+
+std::string CoordinateLayout::rateName(int i) const {
+  return names[static_cast<size_t>(i)] + (isAngle(i)   ? "_rate_deg_per_deg"
+                                          : isTwist(i) ? "_rate_rad_per_rad"
+                                                       : "_rate_m_per_rad");
 }
 
 double CoordinateLayout::toColumnUnit(int i, double value_si) const {

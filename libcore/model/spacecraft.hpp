@@ -76,6 +76,11 @@ struct Appendage {
   /// Modal viscous damping ratio zeta_j of each mode, in the order of the modal coordinates;
   /// empty: undamped (docs/model.md section 3.7).
   std::vector<double> damping_ratio;
+  /// Beam torsion (docs/model.md section 2.5): clamped-free shaft modes 1..torsion_modes,
+  /// torsional stiffness GJ [N m^2] and the section's mass polar moment per length I_p [kg m].
+  int torsion_modes = 0;
+  double gj_nm2 = 0.0;
+  double polar_inertia_kgm = 0.0;
 };
 
 struct Orbit {
@@ -109,11 +114,16 @@ struct AppendageCoordinates {
   std::array<int, 3> slew_index{-1, -1, -1};  ///< index in q of free alpha_1..3, -1 if not free
   int modal_offset = 0;
   int modal_count = 0;
+  /// Beam torsion (docs/model.md section 2.5): the twist coordinates, right after the
+  /// appendage's bending modes.
+  int torsion_offset = 0;
+  int torsion_count = 0;
 };
 
 /// What a generalized coordinate measures: an angle [rad] (the libration angles, the free
-/// slews) or a length [m] (the modal coordinates). At the I/O edge angles are in degrees.
-enum class CoordinateKind { Angle, Length };
+/// slews), a length [m] (the modal coordinates) or a twist [rad] (a beam's torsion mode,
+/// docs/model.md section 2.5). At the I/O edge angles are in degrees, twists in radians.
+enum class CoordinateKind { Angle, Length, Twist };
 
 struct CoordinateLayout {
   int size = 3;
@@ -122,8 +132,13 @@ struct CoordinateLayout {
   std::vector<AppendageCoordinates> appendages;
 
   bool isAngle(int i) const { return kinds[static_cast<size_t>(i)] == CoordinateKind::Angle; }
-  /// The coordinate's name with the unit of its kind at the I/O edge: "pitch_deg", "u1_x1_m".
+  bool isTwist(int i) const { return kinds[static_cast<size_t>(i)] == CoordinateKind::Twist; }
+  /// The coordinate's name with the unit of its kind at the I/O edge: "pitch_deg", "u1_x1_m",
+  /// "u1_t1_rad".
   std::string columnName(int i) const;
+  /// The key of the coordinate's rate per radian of theta: "pitch_rate_deg_per_deg",
+  /// "u1_x1_rate_m_per_rad", "u1_t1_rate_rad_per_rad".
+  std::string rateName(int i) const;
   /// A value of coordinate i in the unit of its column (deg for angles, m for lengths).
   double toColumnUnit(int i, double value_si) const;
   /// The index of a coordinate by name, -1 when the layout has none.

@@ -56,9 +56,7 @@ std::vector<std::string> periodicColumns(const model::Spacecraft& sc) {
   std::vector<std::string> cols = {"equilibrium",       "orientation",  "chart",
                                    "linear_verdict_e0", "eccentricity", "true_anomaly_deg"};
   for (int i = 0; i < L.size; ++i) cols.push_back(L.columnName(i));
-  for (int i = 0; i < L.size; ++i)
-    cols.push_back(L.names[static_cast<size_t>(i)] +
-                   (L.isAngle(i) ? "_rate_deg_per_deg" : "_rate_m_per_rad"));
+  for (int i = 0; i < L.size; ++i) cols.push_back(L.rateName(i));
   cols.insert(cols.end(), {"closure", "continuation_steps", "max_abs_multiplier",
                            "multiplier_product", "verdict_floquet"});
   return cols;

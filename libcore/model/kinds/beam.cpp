@@ -23,6 +23,16 @@ class BeamKind final : public AppendageKindModel {
         {"ei_y_nm2", KeyType::Number, "N m^2", false, 0.0, kNonNegative, &Appendage::ei_y_nm2, {}},
         {"modes_x", KeyType::Integer, "", false, 0.0, {}, &Appendage::modes_x, {}},
         {"modes_y", KeyType::Integer, "", false, 0.0, {}, &Appendage::modes_y, {}},
+        {"torsion_modes", KeyType::Integer, "", false, 0.0, {}, &Appendage::torsion_modes, {}},
+        {"gj_nm2", KeyType::Number, "N m^2", false, 0.0, kNonNegative, &Appendage::gj_nm2, {}},
+        {"polar_inertia_kgm",
+         KeyType::Number,
+         "kg m",
+         false,
+         0.0,
+         kNonNegative,
+         &Appendage::polar_inertia_kgm,
+         {}},
     };
     return k;
   }
@@ -30,12 +40,17 @@ class BeamKind final : public AppendageKindModel {
   void validate(const Appendage& a, const std::string& p) const override {
     if (!a.plate_modes.empty()) fail(p + ".plate_modes", "a beam takes modes_x and modes_y");
     if (a.planform != Planform::Rectangle) fail(p + ".planform", "only a plate has a planform");
-    for (auto [n, key] : {std::pair{a.modes_x, ".modes_x"}, std::pair{a.modes_y, ".modes_y"}})
+    for (auto [n, key] : {std::pair{a.modes_x, ".modes_x"}, std::pair{a.modes_y, ".modes_y"},
+                          std::pair{a.torsion_modes, ".torsion_modes"}})
       if (n < 0 || n > kMaxModeIndex)
         fail(p + key, "unknown mode count " + std::to_string(n) + " (allowed 0.." +
                           std::to_string(kMaxModeIndex) + ")");
     if (a.modes_x > 0) requirePositive(p + ".ei_x_nm2", a.ei_x_nm2, "N m^2");
     if (a.modes_y > 0) requirePositive(p + ".ei_y_nm2", a.ei_y_nm2, "N m^2");
+    if (a.torsion_modes > 0) {  // docs/model.md section 2.5
+      requirePositive(p + ".gj_nm2", a.gj_nm2, "N m^2");
+      requirePositive(p + ".polar_inertia_kgm", a.polar_inertia_kgm, "kg m");
+    }
   }
 
   std::vector<ModeSpec> modes(const Appendage& a) const override {

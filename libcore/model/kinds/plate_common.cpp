@@ -55,6 +55,10 @@ const std::vector<ParameterKey>& PlateKindBase::keys() const {
 void PlateKindBase::validate(const Appendage& a, const std::string& p) const {
   if (a.modes_x != 0 || a.modes_y != 0)
     fail(p + ".modes_x", "a plate deflects only normal to its plane; give plate_modes instead");
+  if (a.torsion_modes != 0 || a.gj_nm2 != 0.0 || a.polar_inertia_kgm != 0.0)
+    fail(p + ".torsion_modes",
+         "only a beam has torsion modes (torsion_modes, gj_nm2, "
+         "polar_inertia_kgm)");
   for (size_t i = 0; i < a.plate_modes.size(); ++i) {
     const PlateMode& m = a.plate_modes[i];
     if (m.j < 1 || m.j > kMaxModeIndex)

@@ -1,0 +1,152 @@
+#pragma once
+// The rotary inertia of a beam's cross-sections and its torsion (docs/model.md section 2.5).
+// Each deployed section is a thin disc of polar moment I_p dx about the beam axis t = z_i and
+// I_p/2 dx about the two transverse axes (t is the undeformed axis: the bending slope does not
+// tilt the section). Its angular velocity is the appendage frame's Omega plus the twist rate
+// tau' t, tau(xi) = sum_j phi_j(xi) t_j, so that (rates per radian of theta)
+//   2 T_rot / theta_dot^2 = I_p l int_0^1 [(Omega_z + tau')^2 + (Omega_x^2 + Omega_y^2) / 2] dxi,
+// with tau' = sum_j (phi_j t_j' + phi_j,xi (1 - xi) (l'/l) t_j) for the extruded material,
+// and the section's inertia enters the gravity-gradient potential as
+//   3 e^T J_s e - tr J_s = I_p l (1 - 3 (e_x^2 + e_y^2) / 2)   (e = C^T e_R).
+// The point route (kinematics.hpp) represents each section's disc exactly as two pairs of
+// points at +-b1, +-b2 (unit vectors across the section, turned by the twist) of mass
+// I_p dx / 4, moving with (omega + C (w_rel + tau' e_z)) x b: they carry no first moment, so
+// every sum over the material is exact. The assembled route (assembled.hpp) takes the same
+// sums from the moments of modes::TorsionTables.
+#include <vector>
+
+#include "dynamics/scalar.hpp"
+#include "dynamics/vec3.hpp"
+#include "model/appendage_tables.hpp"
+#include "model/spacecraft.hpp"
+
+namespace dsdsa::dynamics {
+
+/// The torsion strain energy of appendage i at deployed length l [J]:
+/// V = 1/2 GJ / l sum_ij (int phi_i' phi_j' dxi) t_i t_j.
+template <class S>
+S torsionStrainEnergy(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                      const ThetaScalar<S>& length) {
+  const model::AppendageCoordinates& c = sc.layout().appendages[i];
+  if (c.torsion_count == 0) return S(0.0);
+  const modes::TorsionTables& tt = sc.tables(i).torsion;
+  const ThetaScalar<S> inv_l = 1.0 / length;
+  S energy(0.0);
+  for (int m = 0; m < c.torsion_count; ++m) {
+    const S& t = q[static_cast<size_t>(c.torsion_offset + m)];
+    energy += thetaTimes<S>(0.5 * tt.K_l1(m, m) * inv_l, t * t);  // K_l1 is diagonal
+  }
+  return energy;
+}
+
+/// The twist tau and its rate tau' at deployed point p (stretch = l'/l).
+template <class S>
+void twistAt(const modes::TorsionTables& tt, size_t p, const std::vector<S>& q,
+             const std::vector<S>& qd, int off, const S& stretch, S& tau, S& tau_rate) {
+  tau = S(0.0);
+  tau_rate = S(0.0);
+  const int row = static_cast<int>(p);
+  for (int j = 0; j < tt.count; ++j) {
+    const size_t k = static_cast<size_t>(off + j);
+    tau += tt.shape(row, j) * q[k];
+    tau_rate += tt.shape(row, j) * qd[k] + tt.stretch(row, j) * (stretch * q[k]);
+  }
+}
+
+/// Point route: the sections of appendage i as pairs of points (see the top of this file),
+/// given to `visit.point`. C: appendage -> body; omega_frame = omega + C w_rel (body).
+template <class S, class Visitor>
+void visitSectionRotation(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                          const std::vector<S>& qd, const M3<S>& C, const V3<S>& omega_frame,
+                          const S& length, const S& length_rate, Visitor& visit) {
+  const model::Appendage& a = sc.appendages()[i];
+  if (a.polar_inertia_kgm == 0.0) return;
+  using std::cos;
+  using std::sin;
+  const modes::TorsionTables& tt = sc.tables(i).torsion;
+  const int off = sc.layout().appendages[i].torsion_offset;
+  const S quarter = (0.25 * a.polar_inertia_kgm) * length;
+  const S stretch = length_rate / length;
+  const V3<S> t = C.col(2);
+  for (size_t p = 0; p < tt.weight.size(); ++p) {
+    S tau, tau_rate;
+    twistAt(tt, p, q, qd, off, stretch, tau, tau_rate);
+    const S ct = cos(tau), st = sin(tau);
+    const V3<S> w = omega_frame + tau_rate * t;
+    const S m = quarter * tt.weight[p];
+    for (const V3<S>& b : {ct * C.col(0) + st * C.col(1), ct * C.col(1) - st * C.col(0)}) {
+      const V3<S> v = cross(w, b);
+      visit.point(m, b, v);
+      visit.point(m, scale(-1.0, b), scale(-1.0, v));
+    }
+  }
+}
+
+/// What the assembled mass matrix needs of one appendage's sections (assembled route).
+struct SectionRotationMass {
+  const modes::TorsionTables* tables = nullptr;
+  double ip_l = 0.0;  ///< I_p l [kg m^2]; 0: no section inertia
+  int offset = 0;     ///< the first twist coordinate
+};
+
+/// Assembled route: adds the sections of appendage i to the energy sums (`kinetic`, `gravity`,
+/// with `e_R`) from the moments; C: appendage -> body, Omega in appendage components. Returns
+/// what the mass matrix needs.
+template <class S, class Sums>
+SectionRotationMass addSectionRotation(const model::Spacecraft& sc, size_t i,
+                                       const std::vector<S>& q, const std::vector<S>& qd,
+                                       const M3<S>& C, const V3<S>& Omega, const S& length_s,
+                                       const S& length_rate_s, Sums& sums) {
+  const model::Appendage& a = sc.appendages()[i];
+  SectionRotationMass out;
+  if (a.polar_inertia_kgm == 0.0) return out;
+  const modes::TorsionTables& tt = sc.tables(i).torsion;
+  const int off = sc.layout().appendages[i].torsion_offset;
+  const int n = tt.count;
+  using Th = ThetaScalarOf<S>;
+  const ThetaScalar<S> length = Th::part(length_s);
+  const ThetaScalar<S> ip_l = a.polar_inertia_kgm * length;
+  const ThetaScalar<S> stretch = Th::part(length_rate_s) / length;
+  const V3<S> ea = transpose(C) * sums.e_R;
+  // The twist rate's coefficients on the basis [phi_j, phi_j,xi (1 - xi)].
+  thread_local std::vector<S> c;
+  c.resize(static_cast<size_t>(2 * n));
+  for (int j = 0; j < n; ++j) {
+    c[static_cast<size_t>(j)] = qd[static_cast<size_t>(off + j)];
+    c[static_cast<size_t>(n + j)] = thetaTimes<S>(stretch, q[static_cast<size_t>(off + j)]);
+  }
+  S mean_rate(0.0), mean_sq(0.0);
+  for (int r = 0; r < 2 * n; ++r) {
+    mean_rate += tt.mean(r) * c[static_cast<size_t>(r)];
+    S row(0.0);
+    for (int k = 0; k < 2 * n; ++k) row += tt.gram(r, k) * c[static_cast<size_t>(k)];
+    mean_sq += c[static_cast<size_t>(r)] * row;
+  }
+  const S kin = 0.5 * (Omega.x * Omega.x + Omega.y * Omega.y) + Omega.z * Omega.z +
+                2.0 * (Omega.z * mean_rate) + mean_sq;
+  sums.kinetic += thetaTimes<S>(ip_l, kin);
+  sums.gravity += thetaTimes<S>(ip_l, 1.0 - 1.5 * (ea.x * ea.x + ea.y * ea.y));
+  out.tables = &tt;
+  out.ip_l = scalarValue(ip_l);
+  out.offset = off;
+  return out;
+}
+
+/// Assembled route: adds the sections' part of the material mass matrix (sum of G^T I G over
+/// the sections, the Hessian of 1/2 Ttilde in q'), B = d Omega / dq' (3 x n).
+inline void addSectionRotationMass(const SectionRotationMass& s, const Eigen::Matrix3Xd& B,
+                                   Eigen::MatrixXd& M) {
+  if (s.ip_l == 0.0) return;
+  const modes::TorsionTables& tt = *s.tables;
+  const int n = tt.count;
+  M.noalias() +=
+      (0.5 * s.ip_l) * (B.row(0).transpose() * B.row(0) + B.row(1).transpose() * B.row(1));
+  M.noalias() += s.ip_l * (B.row(2).transpose() * B.row(2));
+  if (n == 0) return;
+  const Eigen::VectorXd mean = s.ip_l * tt.mean.head(n);
+  M.middleRows(s.offset, n).noalias() += mean * B.row(2);
+  M.middleCols(s.offset, n).noalias() += B.row(2).transpose() * mean.transpose();
+  M.block(s.offset, s.offset, n, n) += s.ip_l * tt.gram.topLeftCorner(n, n);
+}
+
+}  // namespace dsdsa::dynamics
