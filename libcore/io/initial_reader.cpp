@@ -47,7 +47,6 @@ void checkInitialNames(const std::string& source, const std::vector<InitialKey>&
                        const model::CoordinateLayout& layout) {
   std::vector<std::string> valid;
   for (int i = 0; i < layout.size; ++i) {
-    const std::string& n = layout.names[static_cast<size_t>(i)];
     valid.push_back(layout.columnName(i));
     valid.push_back(layout.rateName(i));
   }

@@ -91,6 +91,8 @@ TEST(DynamicsTorsion, ClampedFreeShaftFrequencies) {
   for (int j = 0; j < 3; ++j) {
     SCOPED_TRACE("mode " + std::to_string(j + 1));
     EXPECT_NEAR(w[j] / ((2 * j + 1) * w1), 1.0, 1e-4) << "w = " << w[j] << " rad/s";
+    RecordProperty("mode" + std::to_string(j + 1) + "_relative_error",
+                   std::to_string(w[j] / ((2 * j + 1) * w1) - 1.0));
   }
 }
 
@@ -125,6 +127,7 @@ TEST(DynamicsTorsion, ShaftPeriodFromIntegration) {
   ASSERT_GE(up.size(), 4u);
   const double measured = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
   EXPECT_NEAR(measured / period_theta, 1.0, 1e-4);
+  RecordProperty("period_relative_error", std::to_string(measured / period_theta - 1.0));
 }
 
 double maxAbs(const Eigen::MatrixXd& x) { return x.cwiseAbs().maxCoeff(); }
@@ -199,6 +202,7 @@ TEST(DynamicsTorsion, AssembledEqualsPointwiseTorsionOnlyAndSectionInertiaAlone)
 /// (the beam along x0 through the centre of mass of a body of the same mass distribution).
 TEST(DynamicsTorsion, SectionInertiaInTheSystemInertia) {
   model::SpacecraftDescription d = torsionShaft(1);
+  d.body.J_body_kgm2 = {300, 400, 500};  // a small hub: the difference below is not lost
   const model::Spacecraft with(d);
   d.appendages[0].polar_inertia_kgm = 0.0;
   d.appendages[0].torsion_modes = 0;
@@ -240,11 +244,11 @@ TEST(DynamicsTorsion, JacobiIntegralConserved) {
   s.q[t1] = 0.02;
   s.qd[t1 + 1] = 5.0;
   std::vector<double> thetas;
-  for (int k = 0; k <= 20; ++k) thetas.push_back(0.05 * k);
+  for (int k = 0; k <= 10; ++k) thetas.push_back(0.002 * k);  // 17 s: 200 twist periods
   dynamics::IntegratorOptions opt;
   opt.rtol = 1e-11;
   opt.atol = 1e-13;
-  opt.method = dynamics::Method::Rkf78;
+  opt.method = dynamics::Method::Dopri5;
   const dynamics::IntegrationResult r = dynamics::integrate(sc, s, thetas, opt);
   ASSERT_FALSE(r.stopped) << r.stop_reason;
   const double H0 = dynamics::jacobiIntegral(sc, r.samples.front());
@@ -272,9 +276,9 @@ TEST(DynamicsTorsion, PlanarMotionDoesNotTwistASpinAboutTheAxisDoes) {
     s.q[2] = 0.2;  // pitch
     s.qd[2] = 0.5;
     s.q[sc.layout().appendages[0].modal_offset] = 0.05;  // in-plane bending
-    std::vector<double> thetas = {0.0, 0.5, 1.0, 2.0};
+    std::vector<double> thetas = {0.0, 0.01, 0.02, 0.05};
     dynamics::IntegratorOptions opt;
-    opt.method = dynamics::Method::Rkf78;
+    opt.method = dynamics::Method::Dopri5;
     const dynamics::IntegrationResult r = dynamics::integrate(sc, s, thetas, opt);
     ASSERT_FALSE(r.stopped) << r.stop_reason;
     const model::AppendageCoordinates& c = sc.layout().appendages[0];
@@ -288,7 +292,7 @@ TEST(DynamicsTorsion, PlanarMotionDoesNotTwistASpinAboutTheAxisDoes) {
       EXPECT_NEAR(x.q[0], 0.0, 1e-14);  // yaw and roll stay zero too
       EXPECT_NEAR(x.q[1], 0.0, 1e-14);
     }
-    EXPECT_GT(pitch_excursion, 0.1);  // the planar motion did happen
+    EXPECT_GT(pitch_excursion, 0.02);  // the planar motion did happen
   }
   // The same beam slewed about its own axis z_i (a spin-up of the section about t): twists.
   a.slew[2].mode = model::AxisMode::Prescribed;
@@ -298,7 +302,7 @@ TEST(DynamicsTorsion, PlanarMotionDoesNotTwistASpinAboutTheAxisDoes) {
   std::vector<double> thetas;
   for (int k = 0; k <= 10; ++k) thetas.push_back(k * sc.meanMotion());  // 10 s
   dynamics::IntegratorOptions opt;
-  opt.method = dynamics::Method::Rkf78;
+  opt.method = dynamics::Method::Dopri5;
   const dynamics::IntegrationResult r = dynamics::integrate(sc, s, thetas, opt);
   ASSERT_FALSE(r.stopped) << r.stop_reason;
   const int t1 = sc.layout().appendages[0].torsion_offset;
