@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "dynamics/equations.hpp"
@@ -16,6 +17,13 @@ namespace {
 
 using model::State;
 using testing::kDeg;
+
+/// A number in scientific notation, for RecordProperty (the measured errors in the XML).
+std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3e", x);
+  return buf;
+}
 
 constexpr double kLength = 10.0, kGJ = 500.0, kIp = 0.05;  // m, N m^2, kg m
 
@@ -92,7 +100,7 @@ TEST(DynamicsTorsion, ClampedFreeShaftFrequencies) {
     SCOPED_TRACE("mode " + std::to_string(j + 1));
     EXPECT_NEAR(w[j] / ((2 * j + 1) * w1), 1.0, 1e-4) << "w = " << w[j] << " rad/s";
     RecordProperty("mode" + std::to_string(j + 1) + "_relative_error",
-                   std::to_string(w[j] / ((2 * j + 1) * w1) - 1.0));
+                   sci(w[j] / ((2 * j + 1) * w1) - 1.0));
   }
 }
 
@@ -127,7 +135,7 @@ TEST(DynamicsTorsion, ShaftPeriodFromIntegration) {
   ASSERT_GE(up.size(), 4u);
   const double measured = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
   EXPECT_NEAR(measured / period_theta, 1.0, 1e-4);
-  RecordProperty("period_relative_error", std::to_string(measured / period_theta - 1.0));
+  RecordProperty("period_relative_error", sci(measured / period_theta - 1.0));
 }
 
 double maxAbs(const Eigen::MatrixXd& x) { return x.cwiseAbs().maxCoeff(); }
