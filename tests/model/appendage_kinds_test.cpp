@@ -46,7 +46,9 @@ TEST(AppendageKinds, RegistryFindsTheKindOfEachDescription) {
 
 TEST(AppendageKinds, EachKindDeclaresItsFileKeys) {
   const auto& b = model::kindModelOf(beam(), "a");
-  EXPECT_EQ(keyNames(b), (std::vector<std::string>{"ei_x_nm2", "ei_y_nm2", "modes_x", "modes_y"}));
+  EXPECT_EQ(keyNames(b),
+            (std::vector<std::string>{"ei_x_nm2", "ei_y_nm2", "modes_x", "modes_y", "torsion_modes",
+                                      "gj_nm2", "polar_inertia_kgm"}));
   const auto& p = model::kindModelOf(plate(), "a");
   EXPECT_EQ(keyNames(p),
             (std::vector<std::string>{"width_m", "planform", "d_nm", "poisson", "plate_modes"}));
