@@ -53,6 +53,7 @@ struct MassMatrixFromMoments {
     setFrameJacobians(am);
     setRateJacobian(am);
     addBlock(am);
+    addSections(am.section);
   }
 
  private:
@@ -145,6 +146,29 @@ struct MassMatrixFromMoments {
 
   template <class S>
   void addBlock(const AppendageMoments<S>& am);
+
+  /// The sections' rotary inertia and twist (section_rotation.hpp, docs/model.md section 2.5),
+  /// the Hessian in q' of 1/2 I_p l int [(Omega_z + tau')^2 + (Omega_x^2 + Omega_y^2) / 2]:
+  /// I_p l (B_x^T B_x + B_y^T B_y) / 2 + I_p l B_z^T B_z on the frame columns (B vanishes on
+  /// the modal ones), I_p l mean(phi_t) B_z between a twist and them, I_p l gram on the twists.
+  void addSections(const SectionRotationMass& s) {
+    if (s.ip_l == 0.0) return;
+    for (int j = 0; j < frame_cols_; ++j)
+      for (int l = 0; l < frame_cols_; ++l)
+        M(cols_[static_cast<size_t>(l)], cols_[static_cast<size_t>(j)]) +=
+            0.5 * s.ip_l * (at(B_, 0, l) * at(B_, 0, j) + at(B_, 1, l) * at(B_, 1, j)) +
+            s.ip_l * (at(B_, 2, l) * at(B_, 2, j));
+    const modes::TorsionTables& tt = *s.tables;
+    for (int t = 0; t < tt.count; ++t) {
+      const double mean = s.ip_l * tt.mean(t);
+      for (int j = 0; j < frame_cols_; ++j) {
+        const double v = mean * at(B_, 2, j);
+        M(s.offset + t, cols_[static_cast<size_t>(j)]) += v;
+        M(cols_[static_cast<size_t>(j)], s.offset + t) += v;
+      }
+      for (int u = 0; u < tt.count; ++u) M(s.offset + t, s.offset + u) += s.ip_l * tt.gram(t, u);
+    }
+  }
 };
 
 /// The block of one appendage: with W = P1 - [S1]x B,

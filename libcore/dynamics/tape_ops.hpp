@@ -168,7 +168,11 @@ inline TapeScalar strainEnergy(const model::Spacecraft& sc, size_t i,
     }
     s.addPartial(q[off + m], dV);
   }
-  return s.resultWithValue(energy);
+  // The twists' strain energy (section_rotation.hpp, docs/model.md section 2.5), as in the
+  // generic strainEnergy of kinematics.hpp.
+  const TapeScalar bending = s.resultWithValue(energy);
+  if (coords.torsion_count == 0) return bending;
+  return bending + torsionStrainEnergy(sc, i, q, ThetaScalarOf<TapeScalar>::part(length));
 }
 
 /// assembled.hpp's appendageKinetic as one operation of the moments, with
