@@ -23,7 +23,10 @@
 namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<long> g_live_bytes{0}, g_peak_live_bytes{0};
+}  // namespace
 
+#if DSDSA_COUNT_ALLOCATIONS
+namespace {
 void addLive(long bytes) {
   const long live = g_live_bytes += bytes;
   long peak = g_peak_live_bytes.load();
@@ -33,7 +36,6 @@ void addLive(long bytes) {
 long usable(void* p) { return p ? static_cast<long>(malloc_usable_size(p)) : 0; }
 }  // namespace
 
-#if DSDSA_COUNT_ALLOCATIONS
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
