@@ -1,15 +1,24 @@
 #include "analysis/periodic.hpp"
 
 #include <algorithm>
-#include <boost/numeric/odeint.hpp>
 #include <cmath>
 
 #include "analysis/equivalent_potential.hpp"
+#include "analysis/periodic_shooting.hpp"
 #include "dsdsa_error.hpp"
-#include "dynamics/equations.hpp"
 #include "model/bryant.hpp"
 
 namespace dsdsa::analysis {
+
+PeriodicWork& PeriodicWork::operator+=(const PeriodicWork& o) {
+  state_arcs += o.state_arcs;
+  variational_arcs += o.variational_arcs;
+  steps += o.steps;
+  rhs += o.rhs;
+  newton_iterations += o.newton_iterations;
+  refused_steps += o.refused_steps;
+  return *this;
+}
 
 std::string name(FloquetVerdict v) { return v == FloquetVerdict::Stable ? "stable" : "unstable"; }
 
@@ -31,124 +40,6 @@ FloquetReport floquetReport(const Eigen::MatrixXd& monodromy, double multiplier_
 }
 
 namespace {
-
-namespace odeint = boost::numeric::odeint;
-using Buffer = std::vector<double>;
-
-/// x' = F(theta, x) = [q'; M^-1 f] with the variational equations Phi' = J Phi, packed as
-/// [x (2n) | Phi column-major (2n x 2n)].
-class Variational {
- public:
-  Variational(const model::Spacecraft& sc, double step) : sc_(sc), n_(sc.dof()), step_(step) {}
-
-  Eigen::VectorXd accel(double theta, const Eigen::VectorXd& x) const {
-    model::State s;
-    s.theta = theta;
-    s.q = x.head(n_);
-    s.qd = x.tail(n_);
-    return dynamics::accelerations(sc_, s);
-  }
-
-  void operator()(const Buffer& y, Buffer& dy, double theta) const {
-    const int m = 2 * n_;
-    const Eigen::Map<const Eigen::VectorXd> x(y.data(), m);
-    const Eigen::Map<const Eigen::MatrixXd> Phi(y.data() + m, m, m);
-    Eigen::Map<Eigen::VectorXd> dx(dy.data(), m);
-    Eigen::Map<Eigen::MatrixXd> dPhi(dy.data() + m, m, m);
-    dx.head(n_) = x.tail(n_);
-    dx.tail(n_) = accel(theta, x);
-    // d q''/d x by central differences (second order).
-    Eigen::MatrixXd A(n_, m);
-    Eigen::VectorXd xp = x;
-    for (int j = 0; j < m; ++j) {
-      const double h = step_ * std::max(1.0, std::abs(x[j]));
-      xp[j] = x[j] + h;
-      const Eigen::VectorXd ap = accel(theta, xp);
-      xp[j] = x[j] - h;
-      const Eigen::VectorXd am = accel(theta, xp);
-      xp[j] = x[j];
-      A.col(j) = (ap - am) / (2.0 * h);
-    }
-    dPhi.topRows(n_) = Phi.bottomRows(n_);
-    dPhi.bottomRows(n_) = A * Phi;
-  }
-
- private:
-  const model::Spacecraft& sc_;
-  int n_;
-  double step_;
-};
-
-struct Runaway {};
-
-/// Over [a, b] from x0: x(b) and dx(b)/dx0; ok false when the integration failed (the
-/// mass matrix singular, a libration angle beyond opt.max_angle_rad, or opt.max_steps).
-OneOrbitMap flow(const model::Spacecraft& sc, const Eigen::VectorXd& x0, double a, double b,
-                 const PeriodicOptions& opt) {
-  const int m = 2 * sc.dof();
-  Buffer y(static_cast<size_t>(m + m * m), 0.0);
-  std::copy(x0.data(), x0.data() + m, y.begin());
-  for (int i = 0; i < m; ++i) y[static_cast<size_t>(m + i * m + i)] = 1.0;
-  const Variational sys(sc, opt.jacobian_step);
-  auto stepper =
-      odeint::make_controlled<odeint::runge_kutta_fehlberg78<Buffer>>(opt.atol, opt.rtol);
-  long steps = 0;
-  auto watch = [&](const Buffer& u, double) {
-    if (++steps > opt.max_steps) throw Runaway{};
-    for (int i = 0; i < 3; ++i)
-      if (!(std::abs(u[static_cast<size_t>(i)]) <= opt.max_angle_rad)) throw Runaway{};
-  };
-  OneOrbitMap out;
-  try {
-    odeint::integrate_adaptive(stepper, sys, y, a, b, 0.05, watch);
-  } catch (const Runaway&) {
-    return out;
-  } catch (const EvaluationError&) {
-    return out;
-  }
-  out.ok = true;
-  out.x_end = Eigen::Map<const Eigen::VectorXd>(y.data(), m);
-  out.monodromy = Eigen::Map<const Eigen::MatrixXd>(y.data() + m, m, m);
-  return out;
-}
-
-/// Multiple shooting (opt.segments arcs of the orbit) with Newton on the matching
-/// conditions x_k(theta_{k+1}) = X_{k+1}, X_N = X_0, from X (updated in place). Returns
-/// the closure reached (max mismatch); the monodromy (the product of the arcs' Jacobians)
-/// at the returned X.
-double shoot(const model::Spacecraft& sc, std::vector<Eigen::VectorXd>& X, double theta0,
-             const PeriodicOptions& opt, Eigen::MatrixXd& monodromy) {
-  const int N = static_cast<int>(X.size()), m = static_cast<int>(X[0].size());
-  double closure = INFINITY;
-  std::vector<OneOrbitMap> arcs(static_cast<size_t>(N));
-  for (int it = 0; it <= opt.newton_iterations; ++it) {
-    Eigen::VectorXd R(N * m);
-    for (int k = 0; k < N; ++k) {
-      const double a = theta0 + 2.0 * M_PI * k / N, b = theta0 + 2.0 * M_PI * (k + 1) / N;
-      arcs[k] = flow(sc, X[k], a, b, opt);
-      if (!arcs[k].ok) return INFINITY;
-      R.segment(k * m, m) = arcs[k].x_end - X[(k + 1) % N];
-    }
-    closure = R.cwiseAbs().maxCoeff();
-    if (!std::isfinite(closure)) return INFINITY;
-    if (closure < opt.closure_tol) break;
-    if (it == opt.newton_iterations) return closure;
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N * m, N * m);
-    for (int k = 0; k < N; ++k) {
-      J.block(k * m, k * m, m, m) += arcs[k].monodromy;
-      J.block(k * m, ((k + 1) % N) * m, m, m) -= Eigen::MatrixXd::Identity(m, m);
-    }
-    // Minimum-norm step (a multiplier at 1 leaves a direction undetermined), limited to
-    // opt.max_newton_step so a poor prediction cannot throw the iterate far off.
-    Eigen::VectorXd dX = -J.completeOrthogonalDecomposition().solve(R);
-    const double big = dX.cwiseAbs().maxCoeff();
-    if (big > opt.max_newton_step) dX *= opt.max_newton_step / big;
-    for (int k = 0; k < N; ++k) X[k] += dX.segment(k * m, m);
-  }
-  monodromy = Eigen::MatrixXd::Identity(m, m);
-  for (int k = 0; k < N; ++k) monodromy = arcs[k].monodromy * monodromy;
-  return closure;
-}
 
 /// The chart centred on the equilibrium's orientation A = A_s A_B(q): the signed permutation
 /// of the axes nearest to A when A is one (within 1e-9; the angles then its tiny remainder),
@@ -176,7 +67,8 @@ OneOrbitMap oneOrbitMap(const model::Spacecraft& sc, const Eigen::VectorXd& x0, 
   if (x0.size() != m)
     throw InputError("periodic: state has " + std::to_string(x0.size()) + " entries, need " +
                      std::to_string(m));
-  return flow(sc, x0, theta0, theta0 + 2.0 * M_PI, opt);
+  PeriodicWork work;
+  return detail::flow(sc, x0, theta0, theta0 + 2.0 * M_PI, opt, true, work);
 }
 
 model::SpacecraftDescription circularDescription(const model::SpacecraftDescription& d) {
@@ -206,13 +98,21 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
   std::vector<Eigen::VectorXd> X(static_cast<size_t>(opt.segments), x_eq), X_prev = X;
   double e = 0.0, e_prev = 0.0, step = opt.e_step;
   int halvings = 0;
-  Eigen::MatrixXd monodromy;
-  auto solveAt = [&](double ecc, std::vector<Eigen::VectorXd>& Xs) {
+  detail::ArcJacobians jac;  // Newton's, kept across the steps (chord)
+  Eigen::MatrixXd monodromy;  // at (e, X) when monodromy_current
+  bool monodromy_current = false;
+  auto solveAt = [&](double ecc, std::vector<Eigen::VectorXd>& Xs, bool need_monodromy) {
     model::SpacecraftDescription de = withChart(d, p.chart);
     de.orbit.eccentricity = ecc;
-    return shoot(model::Spacecraft(de), Xs, p.theta0, opt, monodromy);
+    return detail::shoot(model::Spacecraft(de), Xs, p.theta0, opt, need_monodromy, jac, p.work);
   };
   auto record = [&](bool converged) {
+    if (!monodromy_current) {  // a continuation that stopped: the last solution's monodromy
+      std::vector<Eigen::VectorXd> Xm = X;
+      solveAt(e, Xm, true);
+      if (jac.at_solution) monodromy = jac.monodromy();
+      monodromy_current = true;
+    }
     p.eccentricity = e;
     p.converged = converged;
     p.q0 = X[0].head(n);
@@ -222,8 +122,11 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
   };
   std::vector<PeriodicSolution> out;
   // e = 0 first: the equilibrium is the periodic solution (polished, and its monodromy).
-  p.closure = solveAt(0.0, X);
+  p.closure = solveAt(0.0, X, true);
   bool alive = p.closure < opt.closure_tol;
+  if (alive) monodromy = jac.monodromy();
+  monodromy_current = alive;
+  const bool solved = alive;
   for (double target : eccentricities) {
     while (alive && e < target) {
       const double e_next = std::min(target, e + step);
@@ -233,8 +136,7 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
         for (size_t k = 0; k < X.size(); ++k)
           Xs[k] = X[k] + (X[k] - X_prev[k]) * ((e_next - e) / (e - e_prev));
       const std::vector<Eigen::VectorXd> predicted = Xs;
-      const Eigen::MatrixXd kept = monodromy;
-      const double c = solveAt(e_next, Xs);
+      const double c = solveAt(e_next, Xs, e_next == target);
       // A correction far beyond the predictor's error (O(step^2)) means Newton left for
       // another branch (near a resonance several periodic solutions coexist): refused.
       double correction = 0.0;
@@ -247,15 +149,17 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
         e = e_next;
         p.closure = c;
         ++p.continuation_steps;
+        monodromy_current = jac.at_solution;
+        if (monodromy_current) monodromy = jac.monodromy();
         halvings = std::max(0, halvings - 1);
         step = std::min(opt.e_step, 1.5 * step);
         continue;
       }
-      monodromy = kept;  // of the last solution
+      ++p.work.refused_steps;
       if (++halvings > opt.max_step_halvings) alive = false;
       step *= 0.5;
     }
-    if (alive || monodromy.size() > 0)
+    if (alive || solved)
       out.push_back(record(alive));
     else
       out.push_back(p);  // not even e = 0 converged

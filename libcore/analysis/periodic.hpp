@@ -18,10 +18,15 @@
 // product 1, so stability means all on the unit circle.
 //
 // Numerics: Boost.Odeint runge_kutta_fehlberg78 (controlled, integrate_adaptive) on the
-// first-order system with the variational equations Phi' = J Phi; J = d[q'; q'']/d[q; q']
-// by central differences of dynamics::accelerations (an AD Jacobian of M^-1 f is not
-// available through the dynamics interface; the differences are second order, error
-// ~ step^2 ~ 1e-12 relative).
+// first-order system, with the variational equations Phi' = J Phi where a Jacobian is
+// needed; J = d[q'; q'']/d[q; q'] by central differences of dynamics::accelerations (an AD
+// Jacobian of M^-1 f is not available through the dynamics interface; the differences are
+// second order, error ~ step^2 ~ 1e-12 relative). Each right-hand side of the variational
+// system costs 1 + 4n evaluations of q'' against 1 for the state alone, so Newton is a chord
+// method (PeriodicOptions::reuse_jacobian): it keeps the arcs' Jacobians of the last
+// variational integration, even from an earlier e, integrates the state alone while the
+// closure falls fast enough, and integrates the variational equations again only when it
+// does not, and once at each recorded e for the monodromy at the solution itself.
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
@@ -50,6 +55,11 @@ struct PeriodicOptions {
   double max_newton_step = 0.5;  ///< largest Newton correction (max norm) [rad, m, per rad]
   double max_angle_rad = 3.0;    ///< an arc whose libration angle leaves this fails
   long max_steps = 20000;        ///< integrator steps per arc before it fails
+  /// Chord Newton (the arcs' Jacobians reused across iterations and continuation steps,
+  /// refreshed when the closure falls by less than `chord_rate` per iteration); false: a
+  /// fresh Jacobian every iteration (full Newton, every arc with the variational equations).
+  bool reuse_jacobian = true;
+  double chord_rate = 0.1;
   /// Stable when every multiplier has modulus <= 1 + this: the monodromy is accurate to
   /// ~1e-9 (integration and differences); symplectic pairs on the unit circle split off it
   /// only by that error.
@@ -83,6 +93,17 @@ struct OneOrbitMap {
 OneOrbitMap oneOrbitMap(const model::Spacecraft& sc, const Eigen::VectorXd& x0, double theta0,
                         const PeriodicOptions& opt = {});
 
+/// What a periodic solution cost, summed over its continuation (the tables' metadata).
+struct PeriodicWork {
+  long state_arcs = 0;        ///< arcs integrated with the state alone
+  long variational_arcs = 0;  ///< arcs integrated with the variational equations
+  long steps = 0;             ///< integrator steps, every arc
+  long rhs = 0;               ///< evaluations of q'' (dynamics::accelerations)
+  int newton_iterations = 0;  ///< one-orbit residuals evaluated
+  int refused_steps = 0;      ///< continuation steps refused (then halved)
+  PeriodicWork& operator+=(const PeriodicWork& o);
+};
+
 struct PeriodicSolution {
   Equilibrium origin;  ///< the circular-orbit equilibrium it grows from
   /// A_s the angles are measured from: the origin's orientation (the signed permutation of
@@ -96,6 +117,7 @@ struct PeriodicSolution {
   Eigen::VectorXd qd0;         ///< initial dq/dtheta [rad or m per rad of true anomaly]
   double closure = 0;          ///< max |x(theta0 + 2 pi) - x(theta0)|
   FloquetReport floquet;       ///< at `eccentricity`
+  PeriodicWork work;           ///< from e = 0 to `eccentricity`
 };
 
 /// The periodic solution grown from `origin` (an equilibrium of the circular copy of

@@ -84,6 +84,20 @@ std::vector<an::PeriodicChartPoint> gridPoints(const EquilibriaRun& r,
   return out;
 }
 
+/// The work of every continuation: with an eccentricity key, a continuation's last point
+/// (the highest e) holds its whole work; otherwise each point is a continuation.
+an::PeriodicWork chartWork(const an::ChartAxis& a, const an::ChartAxis& b,
+                           const std::vector<an::PeriodicChartPoint>& pts) {
+  an::PeriodicWork w;
+  const size_t na = a.values().size(), nb = b.values().size();
+  for (size_t i = 0; i < na; ++i)
+    for (size_t j = 0; j < nb; ++j) {
+      const bool last = a.key == kEccentricity ? i + 1 == na : b.key != kEccentricity || j + 1 == nb;
+      if (last) w += pts[i * nb + j].solution.work;
+    }
+  return w;
+}
+
 }  // namespace
 
 void writePeriodicChart(const EquilibriaRun& r, std::ostream& out) {
@@ -113,6 +127,7 @@ void writePeriodicChart(const EquilibriaRun& r, std::ostream& out) {
                        : "from e = 0 to the file's e at each grid point") +
       ", " + std::to_string(pts.size()) + " points");
   for (const std::string& line : periodicNotes(opt)) meta.push_back(line);
+  meta.push_back(periodicWorkLine(chartWork(a, b, pts), continuations));
   int invalid = 0;
   for (const an::PeriodicChartPoint& p : pts)
     if (!p.valid && invalid++ == 0)

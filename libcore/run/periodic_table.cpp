@@ -27,6 +27,16 @@ double since(Clock::time_point t0) {
 
 }  // namespace
 
+std::string periodicWorkLine(const an::PeriodicWork& w, int count) {
+  return "work: " + std::to_string(count) + (count == 1 ? " continuation, " : " continuations, ") +
+         std::to_string(w.newton_iterations) + " Newton passes over the orbit, " +
+         std::to_string(w.state_arcs) + " arcs with the state alone and " +
+         std::to_string(w.variational_arcs) + " with the variational equations, " +
+         std::to_string(w.steps) + " integrator steps, " + std::to_string(w.rhs) +
+         " evaluations of q'', " + std::to_string(w.refused_steps) +
+         " continuation steps refused";
+}
+
 std::vector<std::string> periodicNotes(const an::PeriodicOptions& o) {
   return {
       "periodic solutions (beyond the thesis): x(theta + 2 pi) = x(theta), x = [q; dq/dtheta], "
@@ -120,6 +130,9 @@ void writePeriodicTable(const EquilibriaRun& r, std::ostream& out,
                  " continued to e = " + io::formatNumber(frozen.orbit.eccentricity) + ", " +
                  std::to_string(stable) + " stable by Floquet");
   for (const std::string& line : periodicNotes(opt)) meta.push_back(line);
+  an::PeriodicWork work;
+  for (const an::PeriodicSolution& p : sols) work += p.work;
+  meta.push_back(periodicWorkLine(work, static_cast<int>(sols.size())));
   meta.push_back(
       "equilibrium: the row of the circular-orbit search it grows from (its orientation and "
       "chart; linear_verdict_e0 its gyroscopic verdict); eccentricity: reached");

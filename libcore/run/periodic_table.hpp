@@ -28,6 +28,9 @@ void writePeriodicTable(const EquilibriaRun& r, std::ostream& out,
 /// grid point, KEY1 outer.
 void writePeriodicChart(const EquilibriaRun& r, std::ostream& out);
 
+/// What `count` continuations cost in all (`work` summed over them): one '#' line.
+std::string periodicWorkLine(const analysis::PeriodicWork& work, int count);
+
 /// How the periodic solutions are found and judged: the '#' lines of both tables.
 std::vector<std::string> periodicNotes(const analysis::PeriodicOptions& o);
 
