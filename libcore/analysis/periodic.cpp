@@ -98,7 +98,7 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
   std::vector<Eigen::VectorXd> X(static_cast<size_t>(opt.segments), x_eq), X_prev = X;
   double e = 0.0, e_prev = 0.0, step = opt.e_step;
   int halvings = 0;
-  detail::ArcJacobians jac;  // Newton's, kept across the steps (chord)
+  detail::ArcJacobians jac;   // Newton's, kept across the steps (chord)
   Eigen::MatrixXd monodromy;  // at (e, X) when monodromy_current
   bool monodromy_current = false;
   auto solveAt = [&](double ecc, std::vector<Eigen::VectorXd>& Xs, bool need_monodromy) {

@@ -55,6 +55,13 @@ struct PeriodicOptions {
   double max_newton_step = 0.5;  ///< largest Newton correction (max norm) [rad, m, per rad]
   double max_angle_rad = 3.0;    ///< an arc whose libration angle leaves this fails
   long max_steps = 20000;        ///< integrator steps per arc before it fails
+  /// The variational equations on J interpolated (a Chebyshev series over each arc from
+  /// J at `jacobian_nodes` Lobatto points of the state integrated alone) rather than J
+  /// differenced at every stage: accepted when the series' last two coefficients are below
+  /// `jacobian_series_tol` times J's largest entry (analysis/periodic_variational.cpp).
+  bool interpolate_jacobian = true;
+  int jacobian_nodes = 33;
+  double jacobian_series_tol = 1e-10;
   /// Chord Newton (the arcs' Jacobians reused across iterations and continuation steps,
   /// refreshed when the closure falls by less than `chord_rate` per iteration); false: a
   /// fresh Jacobian every iteration (full Newton, every arc with the variational equations).

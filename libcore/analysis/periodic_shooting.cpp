@@ -71,6 +71,13 @@ struct Runaway {};
 OneOrbitMap flow(const model::Spacecraft& sc, const Eigen::VectorXd& x0, double a, double b,
                  const PeriodicOptions& opt, bool variational, PeriodicWork& work) {
   const int m = 2 * sc.dof();
+  if (variational && opt.interpolate_jacobian) {
+    OneOrbitMap r = flowInterpolated(sc, x0, a, b, opt, work);
+    if (!r.ok || r.monodromy.size() > 0) {
+      ++work.variational_arcs;
+      return r;
+    }
+  }
   Buffer y(static_cast<size_t>(variational ? m + m * m : m), 0.0);
   std::copy(x0.data(), x0.data() + m, y.begin());
   if (variational)
@@ -113,8 +120,8 @@ namespace {
 /// The residual R_k = x_k(theta_{k+1}) - X_{k+1} of every arc (and, when `variational`,
 /// the arcs' Jacobians into jac); false when an arc failed.
 bool residual(const model::Spacecraft& sc, const std::vector<Eigen::VectorXd>& X, double theta0,
-              const PeriodicOptions& opt, bool variational, ArcJacobians& jac,
-              PeriodicWork& work, Eigen::VectorXd& R) {
+              const PeriodicOptions& opt, bool variational, ArcJacobians& jac, PeriodicWork& work,
+              Eigen::VectorXd& R) {
   const int N = static_cast<int>(X.size()), m = static_cast<int>(X[0].size());
   R.resize(N * m);
   if (variational) jac.arcs.assign(static_cast<size_t>(N), Eigen::MatrixXd());

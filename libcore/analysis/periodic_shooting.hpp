@@ -15,6 +15,12 @@ namespace dsdsa::analysis::detail {
 OneOrbitMap flow(const model::Spacecraft& sc, const Eigen::VectorXd& x0, double a, double b,
                  const PeriodicOptions& opt, bool variational, PeriodicWork& work);
 
+/// The same with the variational equations on an interpolated Jacobian
+/// (periodic_variational.cpp): ok with an empty monodromy when the interpolation did not
+/// reach its tolerance.
+OneOrbitMap flowInterpolated(const model::Spacecraft& sc, const Eigen::VectorXd& x0, double a,
+                             double b, const PeriodicOptions& opt, PeriodicWork& work);
+
 /// The Jacobians of the shooting arcs Newton works with (chord: possibly from an earlier
 /// iterate or e).
 struct ArcJacobians {

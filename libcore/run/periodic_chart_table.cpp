@@ -92,7 +92,8 @@ an::PeriodicWork chartWork(const an::ChartAxis& a, const an::ChartAxis& b,
   const size_t na = a.values().size(), nb = b.values().size();
   for (size_t i = 0; i < na; ++i)
     for (size_t j = 0; j < nb; ++j) {
-      const bool last = a.key == kEccentricity ? i + 1 == na : b.key != kEccentricity || j + 1 == nb;
+      const bool last =
+          a.key == kEccentricity ? i + 1 == na : b.key != kEccentricity || j + 1 == nb;
       if (last) w += pts[i * nb + j].solution.work;
     }
   return w;

@@ -33,8 +33,7 @@ std::string periodicWorkLine(const an::PeriodicWork& w, int count) {
          std::to_string(w.state_arcs) + " arcs with the state alone and " +
          std::to_string(w.variational_arcs) + " with the variational equations, " +
          std::to_string(w.steps) + " integrator steps, " + std::to_string(w.rhs) +
-         " evaluations of q'', " + std::to_string(w.refused_steps) +
-         " continuation steps refused";
+         " evaluations of q'', " + std::to_string(w.refused_steps) + " continuation steps refused";
 }
 
 std::vector<std::string> periodicNotes(const an::PeriodicOptions& o) {
