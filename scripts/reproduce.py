@@ -71,9 +71,10 @@ CHARTS = [
 
 # Beyond the thesis (issue 17): Floquet charts of the periodic solutions in an elliptic orbit,
 # from dsdsa-equilibria --periodic --chart (one continuation in e per value of the first key).
-# (id, file, KEY1 sweep, KEY2 sweep, extra tool arguments, gnuplot variables, title). Grids kept
-# small for time (CPU measured: the rigid chart 108 s; one Shuttle continuation 85 s, but the
-# 3 x 3 Shuttle chart ran over 13 min of CPU unfinished, so 2 x 3 here; docs/dsdsa-equilibria.md).
+# (id, file, KEY1 sweep, KEY2 sweep, extra tool arguments, gnuplot variables, title). CPU
+# measured on a loaded 2-core machine: the rigid chart 17 s, the 2 x 3 Shuttle chart 16 s
+# (docs/dsdsa-equilibria.md, "Numerics"; before the chord Newton and the interpolated Jacobian
+# 114 s and over 9 min).
 PERIODIC_CHARTS = [
     ("floquet-rigid", "beyond/rigid-pitch", "central_body.j1_kgm2=100:880:14", "orbit.eccentricity=0:0.3:16",
      [], {"kj2": 900, "kj3": 1000},

@@ -59,6 +59,27 @@ void centreChart(const Equilibrium& e, Eigen::Matrix3d& chart, Eigen::VectorXd& 
   }
 }
 
+/// Nothing prescribed, eccentricities ascending in [0, 1), at least one arc.
+void checkContinuation(const model::SpacecraftDescription& d, const std::vector<double>& es,
+                       const PeriodicOptions& opt) {
+  requireEquilibriumProblem(model::Spacecraft(circularDescription(d)));  // nothing prescribed
+  for (size_t i = 0; i < es.size(); ++i)
+    if (!(es[i] >= 0.0 && es[i] < 1.0) || (i > 0 && es[i] < es[i - 1]))
+      throw InputError("periodic: eccentricities must be ascending in [0, 1)");
+  if (opt.segments < 1) throw InputError("periodic: segments must be at least 1");
+}
+
+/// The secant predictor at e_next: X linear in e through (e_prev, X_prev) and (e, X).
+std::vector<Eigen::VectorXd> secant(const std::vector<Eigen::VectorXd>& X,
+                                    const std::vector<Eigen::VectorXd>& X_prev, double e,
+                                    double e_prev, double e_next) {
+  std::vector<Eigen::VectorXd> Xs = X;
+  if (e > e_prev)
+    for (size_t k = 0; k < X.size(); ++k)
+      Xs[k] = X[k] + (X[k] - X_prev[k]) * ((e_next - e) / (e - e_prev));
+  return Xs;
+}
+
 }  // namespace
 
 OneOrbitMap oneOrbitMap(const model::Spacecraft& sc, const Eigen::VectorXd& x0, double theta0,
@@ -81,12 +102,7 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
                                                         const Equilibrium& origin,
                                                         const std::vector<double>& eccentricities,
                                                         const PeriodicOptions& opt) {
-  requireEquilibriumProblem(model::Spacecraft(circularDescription(d)));  // nothing prescribed
-  for (size_t i = 0; i < eccentricities.size(); ++i)
-    if (!(eccentricities[i] >= 0.0 && eccentricities[i] < 1.0) ||
-        (i > 0 && eccentricities[i] < eccentricities[i - 1]))
-      throw InputError("periodic: eccentricities must be ascending in [0, 1)");
-  if (opt.segments < 1) throw InputError("periodic: segments must be at least 1");
+  checkContinuation(d, eccentricities, opt);
   PeriodicSolution p;
   p.origin = origin;
   p.theta0 = d.orbit.initial_true_anomaly_rad;
@@ -131,10 +147,7 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
     while (alive && e < target) {
       const double e_next = std::min(target, e + step);
       // Secant predictor along the branch (X linear in e between the last two solutions).
-      std::vector<Eigen::VectorXd> Xs = X;
-      if (e > e_prev)
-        for (size_t k = 0; k < X.size(); ++k)
-          Xs[k] = X[k] + (X[k] - X_prev[k]) * ((e_next - e) / (e - e_prev));
+      std::vector<Eigen::VectorXd> Xs = secant(X, X_prev, e, e_prev, e_next);
       const std::vector<Eigen::VectorXd> predicted = Xs;
       const double c = solveAt(e_next, Xs, e_next == target);
       // A correction far beyond the predictor's error (O(step^2)) means Newton left for
@@ -143,8 +156,12 @@ std::vector<PeriodicSolution> continuePeriodicSolutions(const model::SpacecraftD
       for (size_t k = 0; k < Xs.size(); ++k)
         correction = std::max(correction, (Xs[k] - predicted[k]).cwiseAbs().maxCoeff());
       if (c < opt.closure_tol && correction <= opt.max_correction) {
-        X_prev = X;
-        e_prev = e;
+        // A step of a rounding error (e.g. onto a target 1e-17 ahead) would make the
+        // secant's base degenerate: it keeps the last one.
+        if (e_next - e > 1e-9) {
+          X_prev = X;
+          e_prev = e;
+        }
         X = Xs;
         e = e_next;
         p.closure = c;
