@@ -8,9 +8,11 @@
 // evaluated only at Chebyshev-Lobatto points of the arc, on the state integrated alone,
 // and Phi' = [0 I; J(theta)] Phi is integrated with J's Chebyshev series (Clenshaw): no
 // evaluation of q'' per step. The series is accepted when its last two coefficients are
-// below PeriodicOptions::jacobian_series_tol times J's largest entry (else the points are
+// below PeriodicOptions::jacobian_series_tol times J's largest entry, or at the central
+// differences' rounding error of J (J is no more accurate than that; else the points are
 // doubled, up to 257; beyond that the caller integrates the variational equations directly).
 #include <algorithm>
+#include <limits>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 
@@ -37,9 +39,10 @@ Eigen::VectorXd accel(const model::Spacecraft& sc, double theta, const Eigen::Ve
   return dynamics::accelerations(sc, s);
 }
 
-/// d q''/d x (n x 2n) by central differences (second order), as the direct route.
+/// d q''/d x (n x 2n) by central differences (second order), as the direct route; `noise`
+/// becomes at least the largest rounding error of an entry, eps |q''| / h.
 Eigen::MatrixXd accelJacobian(const model::Spacecraft& sc, double theta, const Eigen::VectorXd& x,
-                              double step, long& rhs) {
+                              double step, long& rhs, double& noise) {
   const int m = static_cast<int>(x.size());
   Eigen::MatrixXd A(m / 2, m);
   Eigen::VectorXd xp = x;
@@ -51,6 +54,8 @@ Eigen::MatrixXd accelJacobian(const model::Spacecraft& sc, double theta, const E
     const Eigen::VectorXd am = accel(sc, theta, xp, rhs);
     xp[j] = x[j];
     A.col(j) = (ap - am) / (2.0 * h);
+    const double size = std::max(ap.cwiseAbs().maxCoeff(), am.cwiseAbs().maxCoeff());
+    noise = std::max(noise, std::numeric_limits<double>::epsilon() * size / h);
   }
   return A;
 }
@@ -140,6 +145,11 @@ bool statesAtNodes(const model::Spacecraft& sc, const Eigen::VectorXd& x0, doubl
 
 }  // namespace
 
+/// A series' tail within this many times eps |q''| / h is converged: the equations' own
+/// rounding error is about cond(M) eps |q''|, not eps |q''| (measured on Test Config 1 after
+/// the tape route of dynamics/: tails of 12.6 times eps |q''| / h at every K from 33 to 257).
+constexpr double kNoiseFactor = 100.0;
+
 OneOrbitMap flowInterpolated(const model::Spacecraft& sc, const Eigen::VectorXd& x0, double a,
                              double b, const PeriodicOptions& opt, PeriodicWork& work) {
   const int m = static_cast<int>(x0.size()), n = m / 2;
@@ -149,17 +159,21 @@ OneOrbitMap flowInterpolated(const model::Spacecraft& sc, const Eigen::VectorXd&
   for (int K = opt.jacobian_nodes; K <= 257; K = 2 * K - 1) {
     if (!statesAtNodes(sc, x0, a, b, K, opt, work, xs, thetas)) return out;
     std::vector<Eigen::MatrixXd> f(static_cast<size_t>(K));
-    double scale = 0.0;
+    double scale = 0.0, noise = 0.0;
     try {
       for (int j = 0; j < K; ++j) {
-        f[j] = accelJacobian(sc, thetas[j], xs[j], opt.jacobian_step, work.rhs);
+        f[j] = accelJacobian(sc, thetas[j], xs[j], opt.jacobian_step, work.rhs, noise);
         scale = std::max(scale, f[j].cwiseAbs().maxCoeff());
       }
     } catch (const EvaluationError&) {
       return out;
     }
     const JacobianSeries J(a, b, f);
-    if (!(J.tail() <= opt.jacobian_series_tol * scale)) continue;
+    // Converged below the tolerance, or to the differences' rounding noise (kNoiseFactor
+    // times eps |q''| / h; measured on Test Config 1: a tail of ~3e-10 of J's largest entry
+    // at every K from 33 to 257, the noise, where the tolerance is 1e-10).
+    const double tail = J.tail();
+    if (!(tail <= std::max(opt.jacobian_series_tol * scale, kNoiseFactor * noise))) continue;
     Buffer y(static_cast<size_t>(m * m), 0.0);
     for (int i = 0; i < m; ++i) y[static_cast<size_t>(i * m + i)] = 1.0;
     auto sys = [&](const Buffer& u, Buffer& du, double theta) {
