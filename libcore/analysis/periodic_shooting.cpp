@@ -167,16 +167,21 @@ double shoot(const model::Spacecraft& sc, std::vector<Eigen::VectorXd>& X, doubl
   int updates = 0;  // variational passes (full Newton iterations)
   double previous = INFINITY;
   std::vector<Eigen::VectorXd> X_last = X;  // the last iterate with a finite closure
+  // X_last -> X was a Newton step with a Jacobian fresh at X_last (full Newton's own step):
+  // when it fails or makes the closure worse, going back would only repeat it, so the
+  // iteration goes on from X with a fresh Jacobian, as full Newton does.
+  bool newton_step = false;
   Eigen::VectorXd R;
   for (int pass = 0; pass <= 3 * opt.newton_iterations; ++pass) {
     if (!residual(sc, X, theta0, opt, fresh, jac, work, R)) {
-      if (fresh || !chord) return INFINITY;
+      if (fresh || !chord || newton_step) return INFINITY;
       X = X_last;  // the chord step failed: back, and a fresh Jacobian there
       fresh = true;
       continue;
     }
     const double closure = R.cwiseAbs().maxCoeff();
-    if (!fresh && closure > previous) {  // the stale Jacobian made it worse: back
+    // A chord step that made the closure worse (and not within the tolerance): back.
+    if (closure > previous && closure >= opt.closure_tol && !newton_step) {
       X = X_last;
       fresh = true;
       continue;
@@ -187,6 +192,7 @@ double shoot(const model::Spacecraft& sc, std::vector<Eigen::VectorXd>& X, doubl
       return closure;
     }
     if (fresh && updates > opt.newton_iterations) return closure;
+    newton_step = fresh;
     // The next pass: fresh when the chord converges slowly, and for the monodromy at the
     // solution once the closure is reached.
     fresh = !chord || closure < opt.closure_tol || (!fresh && closure > opt.chord_rate * previous);
