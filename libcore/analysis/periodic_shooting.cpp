@@ -167,9 +167,9 @@ double shoot(const model::Spacecraft& sc, std::vector<Eigen::VectorXd>& X, doubl
   int updates = 0;  // variational passes (full Newton iterations)
   double previous = INFINITY;
   std::vector<Eigen::VectorXd> X_last = X;  // the last iterate with a finite closure
-  // X_last -> X was a Newton step with a Jacobian fresh at X_last (full Newton's own step):
-  // when it fails or makes the closure worse, going back would only repeat it, so the
-  // iteration goes on from X with a fresh Jacobian, as full Newton does.
+  // X_last -> X was a Newton step with a Jacobian fresh at X_last: when it fails or makes the
+  // closure worse, going back would only repeat it (it looped to the pass limit, 33 passes at
+  // one e on Test Config 1), so shoot() gives up and the caller halves its step in e.
   bool newton_step = false;
   Eigen::VectorXd R;
   for (int pass = 0; pass <= 3 * opt.newton_iterations; ++pass) {
@@ -180,9 +180,9 @@ double shoot(const model::Spacecraft& sc, std::vector<Eigen::VectorXd>& X, doubl
       continue;
     }
     const double closure = R.cwiseAbs().maxCoeff();
-    // A chord step that made the closure worse (and not within the tolerance): back.
-    if (closure > previous && closure >= opt.closure_tol && !newton_step) {
-      X = X_last;
+    if (!fresh && closure > previous && closure >= opt.closure_tol) {
+      if (newton_step) return previous;  // outside Newton's basin
+      X = X_last;  // a chord step made it worse: back, and a fresh Jacobian there
       fresh = true;
       continue;
     }
