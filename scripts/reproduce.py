@@ -72,9 +72,9 @@ CHARTS = [
 # Beyond the thesis (issue 17): Floquet charts of the periodic solutions in an elliptic orbit,
 # from dsdsa-equilibria --periodic --chart (one continuation in e per value of the first key).
 # (id, file, KEY1 sweep, KEY2 sweep, extra tool arguments, gnuplot variables, title). CPU
-# measured on a loaded 2-core machine: the rigid chart 17 s, the 2 x 3 Shuttle chart 16 s
-# (docs/dsdsa-equilibria.md, "Numerics"; before the chord Newton and the interpolated Jacobian
-# 114 s and 86 + 741 s).
+# measured on a 2-core machine shared with builds: the rigid chart 4.9 s, the 2 x 3 Shuttle
+# chart 3.1 s (docs/dsdsa-equilibria.md, "Numerics"; before the chord Newton and the
+# interpolated Jacobian 114 s and 86 + 741 s).
 PERIODIC_CHARTS = [
     ("floquet-rigid", "beyond/rigid-pitch", "central_body.j1_kgm2=100:880:14", "orbit.eccentricity=0:0.3:16",
      [], {"kj2": 900, "kj3": 1000},
