@@ -15,6 +15,7 @@
 #include "io/table.hpp"
 #include "run/equilibria_metadata.hpp"
 #include "run/equilibria_table.hpp"
+#include "run/sweep.hpp"
 
 namespace dsdsa::run {
 namespace an = analysis;
@@ -30,17 +31,6 @@ std::string readText(const std::string& path) {
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw InputError(path + ": cannot read the file");
   return text;
-}
-
-/// A swept value as a TOML float that reads back as the same double (17 digits; ".0" when
-/// the digits have no point): the override syntax of io::SpacecraftDocument, not a cell.
-std::string tomlFloat(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  std::string t = s.str();
-  if (t.find_first_of(".eE") == std::string::npos && t.find("inf") == std::string::npos) t += ".0";
-  return t;
 }
 
 std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::SpacecraftFile& f,
@@ -66,7 +56,7 @@ std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::Spacecr
 }  // namespace
 
 std::string tomlOverride(const std::string& key, double value) {
-  return key + "=" + tomlFloat(value);
+  return key + "=" + tomlNumber(value);  // run/sweep.hpp
 }
 
 std::string readSpacecraftText(const std::string& path) { return readText(path); }
