@@ -50,7 +50,7 @@ QuasiStaticModes::QuasiStaticModes(const model::Spacecraft& sc, double theta_beg
       slowest_rate_.push_back(rates[i]);
     }
   const auto nf = static_cast<Eigen::Index>(coords_.size());
-  max_deflection_ = max_inertia_ = dropped_ = Eigen::VectorXd::Zero(nf);
+  max_deflection_ = max_inertia_ = max_step_ = dropped_ = Eigen::VectorXd::Zero(nf);
 }
 
 void QuasiStaticModes::refreshJacobian(const model::Spacecraft& sc, model::Regime regime,
@@ -148,7 +148,25 @@ Eigen::VectorXd QuasiStaticModes::ratesAfterJump(const model::Spacecraft& sc, co
   const Eigen::VectorXd dqd = mss.llt().solve(dp);
   Eigen::VectorXd qd = b.qd;
   for (Eigen::Index r = 0; r < ns; ++r) qd[slow[static_cast<size_t>(r)]] += dqd[r];
+  // What a resolved mode would do here: a load that steps (a deployment or slew that stops)
+  // steps the static deflection by d, and the momenta's continuity (the resolved rates after
+  // the break, from the same state with q_f' = 0) gives the mode a rate v; it then vibrates
+  // about the new deflection with amplitude sqrt(d^2 + (v / omega)^2), omega its slowest
+  // rate (the larger estimate). Within a segment the samples' second differences estimate
+  // the inertia; across the break they would see d over the spacing squared: they restart.
+  const Eigen::VectorXd qd_resolved = dynamics::ratesAfterJump(sc, b, before, after);
+  State a = b;
+  a.qd = qd;
   jacobian_.resize(0, 0);  // the loads changed
+  accelerations(sc, after, a, qdd, evaluations);
+  evaluations += 2;
+  for (size_t k = 0; k < coords_.size(); ++k) {
+    const auto kk = static_cast<Eigen::Index>(k);
+    const int c = coords_[k];
+    max_step_[kk] =
+        std::max(max_step_[kk], std::hypot(a.q[c] - b.q[c], qd_resolved[c] / slowest_rate_[k]));
+  }
+  last_samples_.clear();
   return qd;
 }
 
@@ -193,8 +211,8 @@ std::string QuasiStaticModes::report(const model::Spacecraft& sc) const {
     const auto kk = static_cast<Eigen::Index>(k);
     os << (k == 0 ? " " : "; ") << sc.layout().names[static_cast<size_t>(coords_[k])]
        << " (slowest " << slowest_rate_[k] << " per rad; max deflection " << max_deflection_[kk]
-       << " m; neglected inertia ~" << max_inertia_[kk] << " m; initial vibration dropped "
-       << dropped_[kk] << " m)";
+       << " m; neglected inertia ~" << max_inertia_[kk] << " m; vibration started at break points ~"
+       << max_step_[kk] << " m; initial vibration dropped " << dropped_[kk] << " m)";
   }
   return os.str();
 }

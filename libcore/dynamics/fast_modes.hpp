@@ -45,7 +45,8 @@ class QuasiStaticModes {
                      Eigen::VectorXd& qdd, long& evaluations);
 
   /// Rates of the other coordinates just after a break point: their generalized momenta
-  /// continuous with q_f' = 0 on both sides (docs/model.md section 1).
+  /// continuous with q_f' = 0 on both sides (docs/model.md section 1). Records the step of
+  /// the static deflection across it (the vibration a resolved mode would start there).
   Eigen::VectorXd ratesAfterJump(const model::Spacecraft& sc, const State& at_break,
                                  model::Regime before, model::Regime after, long& evaluations);
 
@@ -60,9 +61,11 @@ class QuasiStaticModes {
   /// largest deflection, the estimated neglected inertia and the dropped vibration [m].
   std::string report(const model::Spacecraft& sc) const;
 
-  /// The largest neglected inertia (as a deflection [m]) over the samples so far.
-  double maxNeglectedInertia_m() const {
-    return max_inertia_.size() > 0 ? max_inertia_.maxCoeff() : 0.0;
+  /// What the quasi-static treatment neglects so far, as a deflection [m]: the largest of the
+  /// neglected inertia within the segments and the deflection's steps at the break points.
+  double maxNeglected_m() const {
+    return max_inertia_.size() > 0 ? std::max(max_inertia_.maxCoeff(), max_step_.maxCoeff())
+                                   : 0.0;
   }
   /// The slowest rate of the quasi-static modes [per rad of true anomaly].
   double slowestRatePerRad() const {
@@ -85,8 +88,8 @@ class QuasiStaticModes {
   State probe_;  ///< storage for the Jacobian's shifted states
   Eigen::VectorXd probe_qdd_;
   // For the report.
-  std::vector<State> last_samples_;  ///< the last three samples
-  Eigen::VectorXd max_deflection_, max_inertia_, dropped_;
+  std::vector<State> last_samples_;  ///< the last three samples since the last break point
+  Eigen::VectorXd max_deflection_, max_inertia_, max_step_, dropped_;
 
   void refreshJacobian(const model::Spacecraft& sc, model::Regime regime, const State& s,
                        const Eigen::VectorXd& qdd, long& evaluations);

@@ -356,12 +356,12 @@ IntegrationResult integrateWith(const model::Spacecraft& sc, const State& initia
 
 /// FastModes::Auto's check of its quasi-static modes before the run: a probe run without
 /// output, sampled three times per period of the slowest quasi-static mode or at the run's
-/// shortest sample spacing if finer (so that the run's own report stays within), estimates the
-/// neglected inertia (QuasiStaticModes::recordSample); above the modal tolerance (or when the
-/// probe stops) the modes are resolved after all and `rejected` says why. Measured at rtol
-/// 1e-7 with a 0.04 deg step: Figure 6-11's estimate is 3.8e-9 m (quasi-static pitch within
-/// 4e-5 deg of the resolved run), Figure 6-43(b)'s 5.2e-4 m (the slew's end excites a
-/// vibration of that size, which moves the yaw by 0.16 deg).
+/// shortest sample spacing if finer (so that the run's own report stays within), estimates what
+/// the modes neglect (QuasiStaticModes::maxNeglected_m: the inertia within the segments, the
+/// vibration started at the break points); above the modal tolerance (or when the probe stops)
+/// the modes are resolved after all and `rejected` says why. Figure 6-11 at its defaults:
+/// 1.8e-9 m (quasi-static pitch within 4e-5 deg of the resolved run); Figure 6-25: 1.2e-3 m
+/// (the deployment's stop starts a vibration of 1.0e-3 m in the resolved run).
 long probeQuasiStatic(const model::Spacecraft& sc, const State& initial,
                       const SampleTimes& samples, const IntegratorOptions& opt,
                       std::optional<QuasiStaticModes>& quasi, std::string& rejected) {
@@ -383,14 +383,14 @@ long probeQuasiStatic(const model::Spacecraft& sc, const State& initial,
   const IntegrationResult r = integrateWith(sc, initial, probe, o, {}, quasi);
   const double atol_modal = opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol;
   if (r.interrupted) return r.rhs_evaluations;
-  if (r.stopped || quasi->maxNeglectedInertia_m() > atol_modal) {
+  if (r.stopped || quasi->maxNeglected_m() > atol_modal) {
     std::ostringstream os;
     os.precision(3);
     os << "auto: resolved (quasi-static modes ";
     if (r.stopped)
       os << "stopped: " << r.stop_reason;
     else
-      os << "would neglect an inertia of ~" << quasi->maxNeglectedInertia_m()
+      os << "would neglect ~" << quasi->maxNeglected_m()
          << " m > the modal tolerance " << atol_modal << " m";
     os << ")";
     rejected = os.str();
