@@ -153,6 +153,11 @@ struct MassMatrixFromMoments {
   /// the modal ones), I_p l mean(phi_t) B_z between a twist and them, I_p l gram on the twists.
   void addSections(const SectionRotationMass& s) {
     if (s.ip_l == 0.0) return;
+    if (s.tilt_tables != nullptr) {  // sections tilted with the slope (section_tilt.hpp)
+      addTiltedSectionMass(*s.tilt_tables, s.ip_l, s.length_m, s.modal_offset, s.offset, cols_,
+                           frame_cols_, B_.data(), q, M);
+      return;
+    }
     for (int j = 0; j < frame_cols_; ++j)
       for (int l = 0; l < frame_cols_; ++l)
         M(cols_[static_cast<size_t>(l)], cols_[static_cast<size_t>(j)]) +=

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dynamics/scalar.hpp"
+#include "dynamics/section_tilt.hpp"
 #include "dynamics/vec3.hpp"
 #include "model/appendage_tables.hpp"
 #include "model/spacecraft.hpp"
@@ -63,18 +64,38 @@ void visitSectionRotation(const model::Spacecraft& sc, size_t i, const std::vect
   if (a.polar_inertia_kgm == 0.0) return;
   using std::cos;
   using std::sin;
-  const modes::TorsionTables& tt = sc.tables(i).torsion;
-  const int off = sc.layout().appendages[i].torsion_offset;
+  const model::AppendageTables& tab = sc.tables(i);
+  const modes::TorsionTables& tt = tab.torsion;
+  const model::AppendageCoordinates& coords = sc.layout().appendages[i];
+  const int off = coords.torsion_offset;
   const S quarter = (0.25 * a.polar_inertia_kgm) * length;
   const S stretch = length_rate / length;
-  const V3<S> t = C.col(2);
+  using Th = ThetaScalarOf<S>;
+  const ThetaScalar<S> inv_l = 1.0 / Th::part(length);
+  const ThetaScalar<S> stretch_th = Th::part(length_rate) * inv_l;
+  const bool deploying = !a.length.isConstant();
+  const bool tilts = coords.modal_count > 0;  // without bending modes t = z_i exactly
   for (size_t p = 0; p < tt.weight.size(); ++p) {
     S tau, tau_rate;
     twistAt(tt, p, q, qd, off, stretch, tau, tau_rate);
     const S ct = cos(tau), st = sin(tau);
-    const V3<S> w = omega_frame + tau_rate * t;
     const S m = quarter * tt.weight[p];
-    for (const V3<S>& b : {ct * C.col(0) + st * C.col(1), ct * C.col(1) - st * C.col(0)}) {
+    if (!tilts) {
+      const V3<S> w = omega_frame + tau_rate * C.col(2);
+      for (const V3<S>& b : {ct * C.col(0) + st * C.col(1), ct * C.col(1) - st * C.col(0)}) {
+        const V3<S> v = cross(w, b);
+        visit.point(m, b, v);
+        visit.point(m, scale(-1.0, b), scale(-1.0, v));
+      }
+      continue;
+    }
+    // The section tilted with the slope, then twisted about its normal t (section_tilt.hpp).
+    const SectionTilt<S> tilt =
+        sectionTiltAt(tab, p, q, qd, coords.modal_offset, inv_l, stretch_th, deploying);
+    const V3<S> w = omega_frame + C * (tilt.w_tilt + tau_rate * tilt.t);
+    const S u[2][2] = {{ct, st}, {-st, ct}};
+    for (const auto& uk : u) {
+      const V3<S> b = C * tiltVector(tilt.t, uk[0], uk[1]);
       const V3<S> v = cross(w, b);
       visit.point(m, b, v);
       visit.point(m, scale(-1.0, b), scale(-1.0, v));
@@ -88,7 +109,55 @@ struct SectionRotationMass {
   const modes::TorsionTables* tables = nullptr;
   double ip_l = 0.0;  ///< I_p l [kg m^2]; 0: no section inertia
   int offset = 0;     ///< the first twist coordinate
+  /// With bending modes the sections tilt with the slope (section_tilt.hpp): the appendage's
+  /// tables, its first bending coordinate and its deployed length [m].
+  const model::AppendageTables* tilt_tables = nullptr;
+  int modal_offset = 0;
+  double length_m = 0.0;
 };
+
+/// The twist rate tau' at deployed point p (twistAt's, with the stretch l'/l a function of
+/// theta alone).
+template <class S>
+S twistRateAt(const modes::TorsionTables& tt, size_t p, const std::vector<S>& q,
+              const std::vector<S>& qd, int off, const ThetaScalar<S>& stretch) {
+  S rate(0.0);
+  const int row = static_cast<int>(p);
+  for (int j = 0; j < tt.count; ++j) {
+    const size_t k = static_cast<size_t>(off + j);
+    rate += tt.shape(row, j) * qd[k] + tt.stretch(row, j) * thetaTimes<S>(stretch, q[k]);
+  }
+  return rate;
+}
+
+/// The tilted sections of appendage i by quadrature (the tilt is not a polynomial in the
+/// coordinates, so it has no Gram moments): per deployed point the disc's
+/// (|W|^2 + (W . t)^2) / 2, W = Omega + w_tilt + tau' t, and 3/2 (e . t)^2 - 1/2 (e in
+/// appendage components), weighted sums returned through `kinetic` and `gravity`.
+template <class S>
+void tiltedSectionSums(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                       const std::vector<S>& qd, const V3<S>& Omega, const V3<S>& ea,
+                       const ThetaScalar<S>& length, const ThetaScalar<S>& stretch, S& kinetic,
+                       S& gravity) {
+  const model::AppendageTables& tab = sc.tables(i);
+  const modes::TorsionTables& tt = tab.torsion;
+  const model::AppendageCoordinates& coords = sc.layout().appendages[i];
+  const ThetaScalar<S> inv_l = 1.0 / length;
+  const bool deploying = !sc.appendages()[i].length.isConstant();
+  kinetic = S(0.0);
+  gravity = S(0.0);
+  for (size_t p = 0; p < tt.weight.size(); ++p) {
+    const SectionTilt<S> tilt =
+        sectionTiltAt(tab, p, q, qd, coords.modal_offset, inv_l, stretch, deploying);
+    const S tau_rate = twistRateAt(tt, p, q, qd, coords.torsion_offset, stretch);
+    const V3<S> W = Omega + tilt.w_tilt + tau_rate * tilt.t;
+    const S Wt = dot(Omega, tilt.t) + tilt.w_axial + tau_rate;
+    const S et = dot(ea, tilt.t);
+    const double w = tt.weight[p];
+    kinetic += (0.5 * w) * (dot(W, W) + Wt * Wt);
+    gravity += w * (1.5 * (et * et) - 0.5);
+  }
+}
 
 /// Assembled route: adds the sections of appendage i to the energy sums (`kinetic`, `gravity`,
 /// with `e_R`) from the moments; C: appendage -> body, Omega in appendage components. Returns
@@ -102,14 +171,29 @@ SectionRotationMass addSectionRotation(const model::Spacecraft& sc, size_t i,
   SectionRotationMass out;
   if (a.polar_inertia_kgm == 0.0) return out;
   const modes::TorsionTables& tt = sc.tables(i).torsion;
-  const int off = sc.layout().appendages[i].torsion_offset;
+  const model::AppendageCoordinates& coords = sc.layout().appendages[i];
+  const int off = coords.torsion_offset;
   const int n = tt.count;
   using Th = ThetaScalarOf<S>;
   const ThetaScalar<S> length = Th::part(length_s);
   const ThetaScalar<S> ip_l = a.polar_inertia_kgm * length;
   const ThetaScalar<S> stretch = Th::part(length_rate_s) / length;
   const V3<S> ea = transpose(C) * sums.e_R;
-  // The twist rate's coefficients on the basis [phi_j, phi_j,xi (1 - xi)].
+  out.tables = &tt;
+  out.ip_l = scalarValue(ip_l);
+  out.offset = off;
+  if (coords.modal_count > 0) {  // the sections tilt with the slope (section_tilt.hpp)
+    S kin, grav;
+    tiltedSectionSums(sc, i, q, qd, Omega, ea, length, stretch, kin, grav);
+    sums.kinetic += thetaTimes<S>(ip_l, kin);
+    sums.gravity += thetaTimes<S>(ip_l, grav);
+    out.tilt_tables = &sc.tables(i);
+    out.modal_offset = coords.modal_offset;
+    out.length_m = scalarValue(length);
+    return out;
+  }
+  // Without bending modes t = z_i: the Gram moments of the twist rate's coefficients on the
+  // basis [phi_j, phi_j,xi (1 - xi)].
   thread_local std::vector<S> c;
   c.resize(static_cast<size_t>(2 * n));
   for (int j = 0; j < n; ++j) {
@@ -127,9 +211,6 @@ SectionRotationMass addSectionRotation(const model::Spacecraft& sc, size_t i,
                 2.0 * (Omega.z * mean_rate) + mean_sq;
   sums.kinetic += thetaTimes<S>(ip_l, kin);
   sums.gravity += thetaTimes<S>(ip_l, 1.0 - 1.5 * (ea.x * ea.x + ea.y * ea.y));
-  out.tables = &tt;
-  out.ip_l = scalarValue(ip_l);
-  out.offset = off;
   return out;
 }
 

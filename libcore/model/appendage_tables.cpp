@@ -64,6 +64,9 @@ void fillDeployed(const AppendageKindModel& kind, const Appendage& a,
   t.K_l3.setZero(n_modes, n_modes);
   t.K_l1.setZero(n_modes, n_modes);
   t.K_lm1.setZero(n_modes, n_modes);
+  // The sections of a beam tilt with its slope (docs/model.md section 2.5).
+  const bool tilts = a.kind == AppendageKind::Beam && a.polar_inertia_kgm > 0.0;
+  if (tilts) t.slope_stretch.setZero(n_points, n_modes);
   std::vector<modes::PlateShapeValue> sv(static_cast<size_t>(n_modes));
   for (int p = 0; p < n_points; ++p) {
     const MaterialPoint& point = material.points[static_cast<size_t>(p)];
@@ -74,6 +77,7 @@ void fillDeployed(const AppendageKindModel& kind, const Appendage& a,
       sv[m] = kind.shape(specs[m], point.xi, point.eta);
       t.shape(p, m) = sv[m].w;
       t.shape_xi(p, m) = sv[m].w_xi;
+      if (tilts) t.slope_stretch(p, m) = sv[m].w_xixi * (1.0 - point.xi) - sv[m].w_xi;
     }
     kind.addStrainEnergy(a, specs, point, sv, t);
   }

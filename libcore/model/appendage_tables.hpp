@@ -58,6 +58,11 @@ struct AppendageTables {
   /// A beam's torsion modes at its deployed points (docs/model.md section 2.5; count 0
   /// without them).
   modes::TorsionTables torsion;
+  /// A beam with section inertia (polar_inertia_kgm > 0; empty otherwise): points x modes,
+  /// phi_m,xixi (1 - xi) - phi_m,xi, the stretch part of the material rate of the bending
+  /// slope while the beam deploys (the section tilts with the slope, docs/model.md
+  /// section 2.5).
+  Eigen::MatrixXd slope_stretch;
 };
 
 /// Basis indices of gram (see AppendageTables::gram).
