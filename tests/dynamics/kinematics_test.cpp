@@ -161,18 +161,14 @@ TEST(DynamicsKinematics, BodyAngularVelocityIsTheDerivativeOfItsAttitude) {
   EXPECT_NEAR(dynamics::runTime(sc, 0.3 + 2 * M_PI), sc.orbit().period_s, 1e-8);
 }
 
-TEST(DynamicsKinematics, MaterialPointVelocityIsTheDerivativeOfItsPosition) {
-  // Each point's inertial position R_BI^T pos, differenced in theta and expressed in body
-  // components, is its velocity / theta_dot: slew (prescribed through the orbit's time
-  // scale, free), libration, vibration and the plate's width pair, all at once. The length
-  // is constant, so the quadrature points are material points. h = 1e-5: truncation
-  // h^2 |r'''| / 6 ~ 1e-8 m/rad for |r'''| ~ 1e3 m/rad^3, round-off 1e-16 * 35 m / h.
-  const model::Spacecraft sc(everyTerm());
-  const double theta = 0.35, h = 1e-5;
+/// Each point's inertial position R_BI^T pos, differenced in theta and expressed in body
+/// components, against its velocity / theta_dot; returns the largest speed checked.
+double expectVelocitiesAreDerivatives(const model::Spacecraft& sc, double h) {
+  const double theta = 0.35;
   const Frame f = sampleAt(sc, theta, theta);
   const Frame plus = sampleAt(sc, theta + h, theta), minus = sampleAt(sc, theta - h, theta);
-  ASSERT_EQ(f.points.points.size(), plus.points.points.size());
-  ASSERT_GT(f.points.points.size(), 10u);
+  EXPECT_EQ(f.points.points.size(), plus.points.points.size());
+  EXPECT_GT(f.points.points.size(), 10u);
   double largest = 0;
   for (size_t p = 0; p < f.points.points.size(); ++p) {
     const auto& pt = f.points.points[p];
@@ -182,7 +178,30 @@ TEST(DynamicsKinematics, MaterialPointVelocityIsTheDerivativeOfItsPosition) {
     EXPECT_LT((v_fd - toEigen(pt.vel)).norm(), 1e-6) << "point " << p << " of mass " << pt.mass;
     largest = std::max(largest, toEigen(pt.vel).norm());
   }
-  EXPECT_GT(largest, 10.0);  // the check is not on points at rest
+  return largest;
+}
+
+TEST(DynamicsKinematics, MaterialPointVelocityIsTheDerivativeOfItsPosition) {
+  // Slew (prescribed through the orbit's time scale, free), libration, vibration and the
+  // plate's width pair, all at once. The length is constant, so the quadrature points are
+  // material points. h = 1e-5: truncation h^2 |r'''| / 6 ~ 1e-8 m/rad for |r'''| ~ 1e3
+  // m/rad^3, round-off 1e-16 * 35 m / h.
+  const model::Spacecraft sc(everyTerm());
+  EXPECT_GT(expectVelocitiesAreDerivatives(sc, 1e-5), 10.0);  // not on points at rest
+}
+
+TEST(DynamicsKinematics, SectionPointsMoveWithTheTiltedTwistedSection) {
+  // The beam with torsion modes and section inertia (docs/model.md section 2.5): its sections'
+  // points, tilted with the bending slope and twisted, move with the section's angular
+  // velocity Omega + w_tilt + tau' t, the derivative of their positions.
+  model::SpacecraftDescription d = everyTerm();
+  model::Appendage& beam = d.appendages[0];
+  beam.modes_x = 2;
+  beam.torsion_modes = 2;
+  beam.gj_nm2 = 500.0;
+  beam.polar_inertia_kgm = 0.8;
+  const model::Spacecraft sc(d);
+  EXPECT_GT(expectVelocitiesAreDerivatives(sc, 1e-5), 10.0);
 }
 
 TEST(DynamicsKinematics, DeployedMaterialSlidesOutAtTheDeploymentRate) {
