@@ -268,5 +268,130 @@ TEST(DynamicsSectionTilt, ForwardWhirlFromIntegration) {
   RecordProperty("worst_relative_deviation", sci(worst));
 }
 
+double maxAbs(const Eigen::MatrixXd& x) { return x.cwiseAbs().maxCoeff(); }
+
+/// The assembled route against the point route at random states (torsion_test.cpp's check),
+/// with the bending coordinates up to u_scale [m] and their rates up to 50 u_scale per rad.
+void expectSameEquations(const model::SpacecraftDescription& d, double u_scale) {
+  const model::Spacecraft sc(d);
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 6; ++trial) {
+    State s;
+    s.theta = 0.1 + 0.4 * (u(rng) + 1.0);
+    s.q.resize(sc.dof());
+    s.qd.resize(sc.dof());
+    for (int i = 0; i < sc.dof(); ++i) {
+      const bool modal = sc.layout().names[i][0] == 'u';
+      s.q[i] = (modal ? u_scale : 0.6) * u(rng);
+      s.qd[i] = (modal ? 50 * u_scale : 0.6) * u(rng);
+    }
+    const dynamics::Equations a = dynamics::equationsOfMotion(sc, s);
+    const dynamics::Equations p = dynamics::equationsOfMotionPointwise(sc, s);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_NEAR(a.lagrangian, p.lagrangian, 1e-12 * std::abs(p.lagrangian));
+    EXPECT_NEAR(a.lagrangian, dynamics::lagrangianValue(sc, s), 1e-12 * std::abs(p.lagrangian));
+    EXPECT_LE(maxAbs(a.M - p.M), 1e-12 * maxAbs(p.M)) << "assembled\n"
+                                                      << a.M << "\npointwise\n"
+                                                      << p.M;
+    EXPECT_LE(maxAbs(a.f - p.f), 1e-11 * maxAbs(p.f))
+        << "assembled " << a.f.transpose() << "\npointwise " << p.f.transpose();
+    EXPECT_LE(maxAbs(a.momentum - p.momentum), 1e-12 * maxAbs(p.momentum));
+  }
+}
+
+/// The whirling shaft with a small hub, gravity gradient, an elliptic orbit, a free slew and a
+/// spin, and a second beam bending in one plane only, deploying: every term of the tilt (the
+/// slopes' stretch while deploying, Omega . t, the gyroscopic terms, the tilted inertia in the
+/// gravity gradient), with slopes up to ~0.5.
+model::SpacecraftDescription everyTilt(bool stiffening) {
+  model::SpacecraftDescription d = whirlingShaft(kIp);
+  d.body.J_body_kgm2 = {300, 400, 500};
+  d.gravity_gradient = true;
+  d.orbit.eccentricity = 0.1;
+  model::Appendage& a = d.appendages[0];
+  a.geometric_stiffening = stiffening;
+  a.modes_x = 2;
+  a.torsion_modes = 2;
+  a.hinge_body_m = {0.3, -0.2, 0.5};
+  a.slew[0].mode = model::AxisMode::Free;
+  a.slew[1].mode = model::AxisMode::Prescribed;
+  a.slew[1].profile = model::Profile::sinusoidal(0, 40 * kDeg, 0, 3000);
+  model::Appendage b = a;
+  b.name = "deploying";
+  b.modes_y = 0;
+  b.torsion_modes = 0;
+  b.polar_inertia_kgm = 0.5;
+  b.hinge_body_m = {-0.5, 0.0, 0.0};
+  b.nominal_orientation =
+      testing::frameFromAxes(Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitX());
+  b.length = model::Profile::constantRate(0.5, kL, 0, 3000);
+  b.slew = {};
+  d.appendages.push_back(b);
+  return d;
+}
+
+TEST(DynamicsSectionTilt, AssembledEqualsPointwise) {
+  expectSameEquations(everyTilt(false), 0.3);
+  SCOPED_TRACE("geometric stiffening on");
+  expectSameEquations(everyTilt(true), 0.3);
+}
+
+/// A beam bending in both planes and twisting, with section inertia, on a free hinge (two free
+/// slews, no spring) of a tumbling hub, gravity gradient on, circular orbit: the Jacobi
+/// integral is constant (the sections' tilt is in the one Lagrangian, docs/model.md
+/// section 3.5).
+TEST(DynamicsSectionTilt, JacobiIntegralConservedUnderAFreeSlew) {
+  model::SpacecraftDescription d = testing::rigidBody(2000, 2600, 3000);
+  model::Appendage a;
+  a.name = "beam";
+  a.mass_kg = 5.0;
+  a.length_m = 4.0;
+  a.modes_x = a.modes_y = 1;
+  a.ei_x_nm2 = 2000.0;
+  a.ei_y_nm2 = 2600.0;
+  a.torsion_modes = 1;
+  a.gj_nm2 = 200.0;
+  a.polar_inertia_kgm = 0.3;
+  a.hinge_body_m = {0.5, 0.2, 0.1};
+  a.nominal_orientation =
+      testing::frameFromAxes(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX());
+  a.length = model::Profile::constant(4.0);
+  a.slew[0].mode = model::AxisMode::Free;
+  a.slew[2].mode = model::AxisMode::Free;
+  d.appendages.push_back(a);
+  const model::Spacecraft sc(d);
+  const model::AppendageCoordinates& c = sc.layout().appendages[0];
+  State s;
+  s.theta = 0.0;
+  s.q = Eigen::VectorXd::Zero(sc.dof());
+  s.qd = Eigen::VectorXd::Zero(sc.dof());
+  s.q[0] = 0.1;
+  s.q[1] = -0.2;
+  s.qd << 300.0, -200.0, 400.0, 600.0, -500.0, 0.0, 0.0, 0.0;  // rates per rad: ~0.5 rad/s
+  s.q[c.modal_offset] = 0.2;                                   // slopes ~0.15
+  s.q[c.modal_offset + 1] = -0.1;
+  s.q[c.torsion_offset] = 0.05;
+  std::vector<double> thetas;
+  for (int k = 0; k <= 10; ++k) thetas.push_back(0.001 * k);  // 8.6 s: ~12 bending periods
+  dynamics::IntegratorOptions opt;
+  opt.rtol = 1e-11;
+  opt.atol = 1e-13;
+  opt.method = dynamics::Method::Dopri5;
+  opt.fast_modes = dynamics::FastModes::Resolved;
+  const dynamics::IntegrationResult r = dynamics::integrate(sc, s, thetas, opt);
+  ASSERT_FALSE(r.stopped) << r.stop_reason;
+  const double H0 = dynamics::jacobiIntegral(sc, r.samples.front());
+  double worst = 0.0;
+  for (const State& x : r.samples) {
+    EXPECT_NEAR(dynamics::jacobiIntegral(sc, x), H0, 1e-9 * std::abs(H0));
+    worst = std::max(worst, std::abs(dynamics::jacobiIntegral(sc, x) / H0 - 1.0));
+  }
+  RecordProperty("jacobi_relative_drift", sci(worst));
+  // The slews did move and the beam did twist.
+  EXPECT_GT(std::abs(r.samples.back().q[3] - s.q[3]), 0.1);
+  EXPECT_GT(std::abs(r.samples.back().q[c.torsion_offset] - s.q[c.torsion_offset]), 1e-4);
+}
+
 }  // namespace
 }  // namespace dsdsa
