@@ -130,33 +130,62 @@ S twistRateAt(const modes::TorsionTables& tt, size_t p, const std::vector<S>& q,
   return rate;
 }
 
+/// twistRateAt for the tape scalar: one recorded operation.
+inline TapeScalar twistRateAt(const modes::TorsionTables& tt, size_t p,
+                              const std::vector<TapeScalar>& q, const std::vector<TapeScalar>& qd,
+                              int off, const Dual<double>& stretch) {
+  TapeSum rate;
+  const int row = static_cast<int>(p);
+  for (int j = 0; j < tt.count; ++j) {
+    const size_t k = static_cast<size_t>(off + j);
+    rate.add(tt.shape(row, j), qd[k]);
+    rate.addScaled(q[k], tt.stretch(row, j) * stretch);
+  }
+  return rate.result();
+}
+
 /// The tilted sections of appendage i by quadrature (the tilt is not a polynomial in the
-/// coordinates, so it has no Gram moments): per deployed point the disc's
-/// (|W|^2 + (W . t)^2) / 2, W = Omega + w_tilt + tau' t, and 3/2 (e . t)^2 - 1/2 (e in
-/// appendage components), weighted sums returned through `kinetic` and `gravity`.
+/// coordinates, so it has no Gram moments), from the quantities of section_tilt.hpp at each
+/// deployed point: with W = Omega + w_tilt + tau' t, |t| = 1, w_tilt . t = w_a and
+/// |w_tilt|^2 = |t'|^2 + w_a^2 (t' normal to t),
+///   (|W|^2 + (W . t)^2) / 2 = |Omega|^2 / 2 + [|t'|^2 + w_a^2 + tau'^2 + 2 Omega . w_tilt
+///                             + 2 tau' (Omega . t + w_a) + (Omega . t + w_a + tau')^2] / 2,
+///   |t'|^2 = (|s'|^2 - (t . s')^2) / n^2,  Omega . w_tilt = Omega . g / n^2 + w_a Omega . t,
+/// and 3/2 (e . t)^2 - 1/2 (e in appendage components): their weighted sums over the points.
 template <class S>
 void tiltedSectionSums(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
                        const std::vector<S>& qd, const V3<S>& Omega, const V3<S>& ea,
                        const ThetaScalar<S>& length, const ThetaScalar<S>& stretch, S& kinetic,
                        S& gravity) {
+  using std::sqrt;
   const model::AppendageTables& tab = sc.tables(i);
   const modes::TorsionTables& tt = tab.torsion;
   const model::AppendageCoordinates& coords = sc.layout().appendages[i];
   const ThetaScalar<S> inv_l = 1.0 / length;
   const bool deploying = !sc.appendages()[i].length.isConstant();
-  kinetic = S(0.0);
-  gravity = S(0.0);
+  S kin(0.0), grav(0.0);
   for (size_t p = 0; p < tt.weight.size(); ++p) {
-    const SectionTilt<S> tilt =
-        sectionTiltAt(tab, p, q, qd, coords.modal_offset, inv_l, stretch, deploying);
+    S s[2], sd[2];
+    slopesAt(tab, p, q, qd, coords.modal_offset, inv_l, stretch, deploying, s, sd);
     const S tau_rate = twistRateAt(tt, p, q, qd, coords.torsion_offset, stretch);
-    const V3<S> W = Omega + tilt.w_tilt + tau_rate * tilt.t;
-    const S Wt = dot(Omega, tilt.t) + tilt.w_axial + tau_rate;
-    const S et = dot(ea, tilt.t);
+    const S inv_n = 1.0 / sqrt(1.0 + s[0] * s[0] + s[1] * s[1]);
+    const S inv_n2 = inv_n * inv_n;
+    const S gz = s[0] * sd[1] - s[1] * sd[0];
+    const S w_a = -(inv_n2 / (1.0 + inv_n)) * gz;
+    const S Ot = inv_n * (Omega.x * s[0] + Omega.y * s[1] + Omega.z);
+    const S ts = s[0] * sd[0] + s[1] * sd[1];  // n (t . s')
+    const S t_rate2 = inv_n2 * (sd[0] * sd[0] + sd[1] * sd[1] - inv_n2 * (ts * ts));
+    const S Og = Omega.y * sd[0] - Omega.x * sd[1] + Omega.z * gz;
+    const S Ow = inv_n2 * Og + w_a * Ot;
+    const S axial = Ot + w_a + tau_rate;
+    const S et = inv_n * (ea.x * s[0] + ea.y * s[1] + ea.z);
     const double w = tt.weight[p];
-    kinetic += (0.5 * w) * (dot(W, W) + Wt * Wt);
-    gravity += w * (1.5 * (et * et) - 0.5);
+    kin += (0.5 * w) * (t_rate2 + w_a * w_a + tau_rate * tau_rate + 2.0 * Ow +
+                        2.0 * (tau_rate * (Ot + w_a)) + axial * axial);
+    grav += w * (1.5 * (et * et) - 0.5);
   }
+  kinetic = 0.5 * dot(Omega, Omega) + kin;
+  gravity = grav;
 }
 
 /// Assembled route: adds the sections of appendage i to the energy sums (`kinetic`, `gravity`,

@@ -4,22 +4,28 @@
 
 namespace dsdsa::dynamics {
 
+/// The section's angular velocity W = Omega + w_tilt + tau' t has the Jacobian
+/// G_p = [B | (phi_m,xi / l) d_a(m) | phi_j t] (frame columns, bending modes along axis a(m),
+/// twists), d_a = d w_tilt / d s_a'. With P_p = c_p (I + t t^T), c_p = I_p l w_p / 2, the block
+/// sum_p G_p^T P_p G_p is assembled from per-point sums of 3-vectors and numbers:
+///   frame-frame B^T (sum P) B, frame-mode B^T sum (phi_m,xi / l) P d_a, frame-twist
+///   B^T sum 2 c phi_j t, mode-mode sum (phi_m,xi phi_n,xi / l^2) d_a . P d_b, mode-twist
+///   sum 2 c (phi_m,xi / l) phi_j d_a . t, twist-twist sum 2 c phi_i phi_j ((I + t t^T) t = 2 t).
 void addTiltedSectionMass(const model::AppendageTables& tab, double ip_l, double length,
                           int modal_offset, int torsion_offset, const std::vector<int>& cols,
                           int frame_cols, const double* B_omega, const double* q,
                           Eigen::MatrixXd& M) {
   const modes::TorsionTables& tt = tab.torsion;
   const int nm = static_cast<int>(tab.mode_axis.size());
-  const int k = frame_cols + nm + tt.count;
+  const int nt = tt.count;
   // Scratch that keeps its capacity: the right-hand side allocates nothing after its first call.
-  thread_local Eigen::MatrixXd G, block;
-  thread_local Eigen::VectorXd Gt;
-  G.resize(3, k);
-  block.setZero(k, k);
-  Gt.resize(k);
-  G.setZero();
-  for (int j = 0; j < frame_cols; ++j)
-    for (int c = 0; c < 3; ++c) G(c, j) = B_omega[c + 3 * j];
+  thread_local Eigen::MatrixXd V, U, MM, MT, TT;
+  V.setZero(3, nm);
+  U.setZero(3, nt);
+  MM.setZero(nm, nm);
+  MT.setZero(nm, nt);
+  TT.setZero(nt, nt);
+  Eigen::Matrix3d P_sum = Eigen::Matrix3d::Zero();
   const double inv_l = 1.0 / length;
   for (size_t p = 0; p < tab.xi.size(); ++p) {
     const int row = static_cast<int>(p);
@@ -31,23 +37,54 @@ void addTiltedSectionMass(const model::AppendageTables& tab, double ip_l, double
     const double inv_n2 = inv_n * inv_n, an = inv_n2 / (1.0 + inv_n) * inv_n;
     const Eigen::Vector3d t(s[0] * inv_n, s[1] * inv_n, inv_n);
     // d w_tilt / d s_x' and d s_y' (section_tilt.hpp: w_tilt = inv_n2 g - an g_z (s_x, s_y, 1)).
-    const Eigen::Vector3d d_sx(an * s[1] * s[0], inv_n2 + an * s[1] * s[1], (an - inv_n2) * s[1]);
-    const Eigen::Vector3d d_sy(-inv_n2 - an * s[0] * s[0], -an * s[0] * s[1], (inv_n2 - an) * s[0]);
-    for (int m = 0; m < nm; ++m)
-      G.col(frame_cols + m) =
-          (tab.shape_xi(row, m) * inv_l) * (tab.mode_axis[m] == 0 ? d_sx : d_sy);
-    for (int j = 0; j < tt.count; ++j) G.col(frame_cols + nm + j) = tt.shape(row, j) * t;
-    Gt.noalias() = G.transpose() * t;
+    const Eigen::Vector3d d[2] = {
+        {an * s[1] * s[0], inv_n2 + an * s[1] * s[1], (an - inv_n2) * s[1]},
+        {-inv_n2 - an * s[0] * s[0], -an * s[0] * s[1], (inv_n2 - an) * s[0]}};
     const double c = 0.5 * ip_l * tt.weight[p];
-    block.noalias() += c * (G.transpose() * G);
-    block.noalias() += c * (Gt * Gt.transpose());
+    const Eigen::Matrix3d P = c * (Eigen::Matrix3d::Identity() + t * t.transpose());
+    P_sum += P;
+    const Eigen::Vector3d Pd[2] = {P * d[0], P * d[1]};
+    const double dPd[2][2] = {{d[0].dot(Pd[0]), d[0].dot(Pd[1])},
+                              {d[1].dot(Pd[0]), d[1].dot(Pd[1])}};
+    const double dt[2] = {d[0].dot(t), d[1].dot(t)};
+    for (int m = 0; m < nm; ++m) {
+      const int a = tab.mode_axis[m];
+      const double gm = tab.shape_xi(row, m) * inv_l;
+      V.col(m) += gm * Pd[a];
+      for (int n = 0; n < nm; ++n)
+        MM(m, n) += gm * tab.shape_xi(row, n) * inv_l * dPd[a][tab.mode_axis[n]];
+      for (int j = 0; j < nt; ++j) MT(m, j) += 2.0 * c * gm * tt.shape(row, j) * dt[a];
+    }
+    for (int j = 0; j < nt; ++j) {
+      U.col(j) += (2.0 * c * tt.shape(row, j)) * t;
+      for (int k = 0; k < nt; ++k) TT(j, k) += 2.0 * c * tt.shape(row, j) * tt.shape(row, k);
+    }
   }
-  const auto global = [&](int l) {
-    return l < frame_cols + nm ? cols[static_cast<size_t>(l)]
-                               : torsion_offset + (l - frame_cols - nm);
-  };
-  for (int j = 0; j < k; ++j)
-    for (int l = 0; l < k; ++l) M(global(l), global(j)) += block(l, j);
+  const Eigen::Map<const Eigen::MatrixXd> B(B_omega, 3, frame_cols);
+  const auto col = [&](int l) { return cols[static_cast<size_t>(l)]; };
+  for (int j = 0; j < frame_cols; ++j) {
+    const Eigen::Vector3d PBj = P_sum * B.col(j);
+    for (int l = 0; l < frame_cols; ++l) M(col(l), col(j)) += B.col(l).dot(PBj);
+    for (int m = 0; m < nm; ++m) {
+      const double v = B.col(j).dot(V.col(m));
+      M(col(j), modal_offset + m) += v;
+      M(modal_offset + m, col(j)) += v;
+    }
+    for (int k = 0; k < nt; ++k) {
+      const double v = B.col(j).dot(U.col(k));
+      M(col(j), torsion_offset + k) += v;
+      M(torsion_offset + k, col(j)) += v;
+    }
+  }
+  for (int m = 0; m < nm; ++m) {
+    for (int n = 0; n < nm; ++n) M(modal_offset + m, modal_offset + n) += MM(m, n);
+    for (int k = 0; k < nt; ++k) {
+      M(modal_offset + m, torsion_offset + k) += MT(m, k);
+      M(torsion_offset + k, modal_offset + m) += MT(m, k);
+    }
+  }
+  for (int j = 0; j < nt; ++j)
+    for (int k = 0; k < nt; ++k) M(torsion_offset + j, torsion_offset + k) += TT(j, k);
 }
 
 }  // namespace dsdsa::dynamics

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dynamics/scalar.hpp"
+#include "dynamics/tape.hpp"
 #include "dynamics/vec3.hpp"
 #include "model/appendage_tables.hpp"
 
@@ -53,6 +54,32 @@ void slopesAt(const model::AppendageTables& tab, size_t p, const std::vector<S>&
   for (int ax = 0; ax < 2; ++ax) {
     slope[ax] = thetaTimes<S>(inv_l, sum[ax]);
     slope_rate[ax] = thetaTimes<S>(inv_l, rate[ax]);
+  }
+}
+
+/// slopesAt for the tape scalar (tape.hpp): each slope and rate one recorded operation.
+inline void slopesAt(const model::AppendageTables& tab, size_t p, const std::vector<TapeScalar>& q,
+                     const std::vector<TapeScalar>& qd, int off, const Dual<double>& inv_l,
+                     const Dual<double>& stretch, bool deploying, TapeScalar slope[2],
+                     TapeScalar slope_rate[2]) {
+  const int row = static_cast<int>(p);
+  const int nm = static_cast<int>(tab.mode_axis.size());
+  const Dual<double> stretch_l = stretch * inv_l;
+  // One sum at a time: a TapeSum's edges are the tape's last ones until its result().
+  for (int ax = 0; ax < 2; ++ax) {
+    TapeSum sum;
+    for (int m = 0; m < nm; ++m)
+      if (tab.mode_axis[static_cast<size_t>(m)] == ax)
+        sum.addScaled(q[static_cast<size_t>(off + m)], tab.shape_xi(row, m) * inv_l);
+    slope[ax] = sum.result();
+    TapeSum rate;
+    for (int m = 0; m < nm; ++m) {
+      if (tab.mode_axis[static_cast<size_t>(m)] != ax) continue;
+      rate.addScaled(qd[static_cast<size_t>(off + m)], tab.shape_xi(row, m) * inv_l);
+      if (deploying)
+        rate.addScaled(q[static_cast<size_t>(off + m)], tab.slope_stretch(row, m) * stretch_l);
+    }
+    slope_rate[ax] = rate.result();
   }
 }
 
