@@ -51,6 +51,10 @@ Eigen::VectorXd modalRatesPerRad(const model::Spacecraft& sc, double theta_begin
     const Eigen::VectorXd w = clampedModalFrequencies(sc, i, l);  // [rad/s]
     for (int m = 0; m < c.modal_count && m < w.size(); ++m)
       rates[c.modal_offset + m] = w[m] / (sc.meanMotion() * nu_min);
+    // The torsion modes (docs/model.md section 2.5) vibrate too.
+    const Eigen::VectorXd wt = clampedTwistFrequencies(sc, i, l);
+    for (int j = 0; j < c.torsion_count && j < wt.size(); ++j)
+      rates[c.torsion_offset + j] = wt[j] / (sc.meanMotion() * nu_min);
   }
   return rates;
 }

@@ -87,6 +87,14 @@ Eigen::VectorXd clampedModalFrequencies(const model::Spacecraft& sc, size_t i, d
   return w;
 }
 
+Eigen::VectorXd clampedTwistFrequencies(const model::Spacecraft& sc, size_t i, double length_m) {
+  const model::Appendage& a = sc.appendages().at(i);
+  Eigen::VectorXd w(a.torsion_modes);
+  for (int j = 0; j < a.torsion_modes; ++j)
+    w[j] = (2.0 * j + 1.0) * M_PI / (2.0 * length_m) * std::sqrt(a.gj_nm2 / a.polar_inertia_kgm);
+  return w;
+}
+
 Eigen::Matrix3d orbitalToBody(const model::Spacecraft& sc, const Eigen::VectorXd& q) {
   const M3<double> Ab = bryantMatrix(q[0], q[1], q[2]);
   Eigen::Matrix3d A;

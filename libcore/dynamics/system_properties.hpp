@@ -20,6 +20,10 @@ Eigen::Vector3d tipDeflection_appendage(const model::Spacecraft& sc, const State
 /// strain-energy matrix at l [rad/s]. No coupling, no gravity gradient: an estimate of the
 /// vibration time scale (for the output sampling), exact for a uniform cantilever beam.
 Eigen::VectorXd clampedModalFrequencies(const model::Spacecraft& sc, size_t i, double length_m);
+/// The clamped-free shaft frequencies of appendage i's torsion modes at deployed length l,
+/// ((2j - 1) pi / (2 l)) sqrt(GJ / I_p) (docs/model.md section 2.5) [rad/s]; empty without
+/// torsion modes.
+Eigen::VectorXd clampedTwistFrequencies(const model::Spacecraft& sc, size_t i, double length_m);
 
 /// Orbital -> body rotation matrix A = A_s A_B (eq. 2.1).
 Eigen::Matrix3d orbitalToBody(const model::Spacecraft& sc, const Eigen::VectorXd& q);

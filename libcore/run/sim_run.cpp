@@ -189,18 +189,23 @@ std::vector<AliasedMode> aliasedModes(const model::Spacecraft& sc, const io::Run
   const double rate = sc.meanMotion() * dynamics::orbitalRateRatio(sc.orbit().eccentricity, theta);
   for (size_t i = 0; i < sc.appendages().size(); ++i) {
     const model::AppendageCoordinates& c = sc.layout().appendages[i];
-    if (c.modal_count == 0) continue;
+    if (c.modal_count == 0 && c.torsion_count == 0) continue;
     const std::string lname = "l" + std::to_string(i + 1) + "_m";
     double length = sc.appendages()[i].length_m;
     for (size_t k = 0; k < res.columns.size(); ++k)
       if (res.columns[k] == lname) length = last[k];
     const Eigen::VectorXd w = dynamics::clampedModalFrequencies(sc, i, length);
-    for (int m = 0; m < c.modal_count; ++m) {
-      const std::string& name = sc.layout().names[c.modal_offset + m];
+    const Eigen::VectorXd wt = dynamics::clampedTwistFrequencies(sc, i, length);
+    // The bending modes, then the torsion modes (docs/model.md section 2.5).
+    for (int m = 0; m < c.modal_count + c.torsion_count; ++m) {
+      const bool twist = m >= c.modal_count;
+      const int index = twist ? c.torsion_offset + (m - c.modal_count) : c.modal_offset + m;
+      const double wm = twist ? wt[m - c.modal_count] : w[m];
+      const std::string& name = sc.layout().names[static_cast<size_t>(index)];
       if (std::find(res.quasi_static_modes.begin(), res.quasi_static_modes.end(), name) !=
           res.quasi_static_modes.end())
         continue;  // no vibration to alias: the column is the static deflection
-      const double period = spanInTime(run) ? 2.0 * M_PI / w[m] / 60.0 : 360.0 * rate / w[m];
+      const double period = spanInTime(run) ? 2.0 * M_PI / wm / 60.0 : 360.0 * rate / wm;
       if (step.step <= 0.5 * period) continue;
       out.push_back({name, i, period, length});
     }

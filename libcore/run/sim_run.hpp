@@ -65,7 +65,8 @@ SimResult simulate(const io::SpacecraftFile& f, const io::RunSettings& run,
                    const std::function<void(double fraction)>& progress = {});
 
 /// Warnings on the output sampling of a finished run: for each mode whose period in true
-/// anomaly at the appendage's final deployed length (dynamics::clampedModalFrequencies) is
+/// anomaly at the appendage's final deployed length (dynamics::clampedModalFrequencies, and
+/// clampedTwistFrequencies for the torsion modes) is
 /// shorter than twice the output step, the modal column is aliased; the note names the mode,
 /// its period and a step of an eighth of it. Quasi-static modes (SimResult::quasi_static_modes)
 /// are not aliased: they have no vibration, their column follows the static deflection.

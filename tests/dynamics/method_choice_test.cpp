@@ -138,5 +138,38 @@ TEST(DynamicsSundials, AutoReportsItsChoice) {
   EXPECT_EQ(r.method_report.rfind("auto -> adams", 0), 0u) << r.method_report;
 }
 
+// A beam rigid in bending with one fast torsion mode (docs/model.md section 2.5): its shaft
+// frequency (pi / 2l) sqrt(GJ / I_p) is in the stiffness test, so the run gets the stiff route.
+TEST(DynamicsSundials, AFastTorsionModeAloneMakesARunStiff) {
+  model::SpacecraftDescription d = testing::rigidBody(300, 500, 700, 0.1);
+  model::Appendage a;
+  a.name = "shaft";
+  a.mass_kg = 2.0;
+  a.length_m = 2.0;
+  a.hinge_body_m = {0.5, 0, 0};
+  a.length = model::Profile::constant(2.0);
+  a.torsion_modes = 1;
+  a.gj_nm2 = 500.0;
+  a.polar_inertia_kgm = 0.01;
+  d.appendages.push_back(a);
+  const model::Spacecraft sc(d);
+  ASSERT_EQ(sc.layout().appendages[0].modal_count, 0);
+  const int t1 = sc.layout().appendages[0].torsion_offset;
+  const double w1 = M_PI / (2 * 2.0) * std::sqrt(500.0 / 0.01);  // 176 rad/s
+  // The slowest orbital rate over a whole orbit: at apoapsis, nu = (1 - e)^2 / (1 - e^2)^1.5.
+  const double nu_min = std::pow(1 - 0.1, 2) / std::pow(1 - 0.1 * 0.1, 1.5);
+  const Eigen::VectorXd rates = dynamics::modalRatesPerRad(sc, 0.0, 2 * M_PI);
+  EXPECT_NEAR(rates[t1], w1 / (sc.meanMotion() * nu_min), 1e-9 * rates[t1]);
+  dynamics::IntegratorOptions opt;
+  opt.rtol = 1e-7;
+  const dynamics::MethodChoice c = dynamics::chooseMethod(sc, opt, rest(sc), 2 * M_PI);
+  EXPECT_EQ(c.method, dynamics::Method::Bdf) << c.reason;
+  EXPECT_DOUBLE_EQ(c.max_modal_rate_per_rad, rates[t1]);
+  // Without the torsion mode the beam is rigid: no modes.
+  d.appendages[0].torsion_modes = 0;
+  const model::Spacecraft rigid(d);
+  EXPECT_EQ(dynamics::chooseMethod(rigid, opt, rest(rigid), 2 * M_PI).max_modal_rate_per_rad, 0.0);
+}
+
 }  // namespace
 }  // namespace dsdsa

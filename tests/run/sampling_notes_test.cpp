@@ -83,5 +83,33 @@ TEST(SamplingNotes, NoModesNoNotes) {
   for (const std::string& n : run::samplingNotes(sc, settings, r)) ADD_FAILURE() << n;
 }
 
+// A torsion mode's column is aliased as a bending mode's is (docs/model.md section 2.5): a
+// 10 m shaft, GJ 500 N m^2, I_p 0.05 kg m, first shaft mode (pi / 20) sqrt(1e4) = 15.7 rad/s,
+// a period of 0.4 s; at 1 deg of true anomaly (15 s of a 90 min orbit) its column is aliased.
+TEST(SamplingNotes, TorsionModesAreNamedToo) {
+  model::SpacecraftDescription d;
+  d.body.mass_kg = 1000.0;
+  d.body.J_body_kgm2 = {300, 400, 500};
+  d.orbit.period_s = 5400.0;
+  model::Appendage a;
+  a.name = "shaft";
+  a.mass_kg = 12.0;
+  a.length_m = 10.0;
+  a.length = model::Profile::constant(10.0);
+  a.torsion_modes = 2;
+  a.gj_nm2 = 500.0;
+  a.polar_inertia_kgm = 0.05;
+  d.appendages.push_back(a);
+  const model::Spacecraft sc(d);
+  io::RunSettings settings;
+  settings.step_deg = 1.0;
+  const std::vector<std::string> notes = run::samplingNotes(sc, settings, finished(sc, 0.0, 10.0));
+  ASSERT_EQ(notes.size(), 2u) << "one per torsion mode";
+  EXPECT_NE(notes[0].find("mode u1_t1"), std::string::npos) << notes[0];
+  // The period in true anomaly: 360 deg x (2 pi / 15.708 s) / 5400 s = 0.0267 deg.
+  EXPECT_NE(notes[0].find("0.0267 deg"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[1].find("mode u1_t2"), std::string::npos) << notes[1];
+}
+
 }  // namespace
 }  // namespace dsdsa
