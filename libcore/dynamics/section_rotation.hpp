@@ -188,6 +188,13 @@ void tiltedSectionSums(const model::Spacecraft& sc, size_t i, const std::vector<
   gravity = grav;
 }
 
+/// tiltedSectionSums for the tape scalar of the equations of motion (section_tilt_tape.cpp):
+/// the same sums, each one recorded operation with the partials written out.
+void tiltedSectionSums(const model::Spacecraft& sc, size_t i, const std::vector<TapeScalar>& q,
+                       const std::vector<TapeScalar>& qd, const V3<TapeScalar>& Omega,
+                       const V3<TapeScalar>& ea, const Dual<double>& length,
+                       const Dual<double>& stretch, TapeScalar& kinetic, TapeScalar& gravity);
+
 /// Assembled route: adds the sections of appendage i to the energy sums (`kinetic`, `gravity`,
 /// with `e_R`) from the moments; C: appendage -> body, Omega in appendage components. Returns
 /// what the mass matrix needs.

@@ -18,6 +18,7 @@ void addTiltedSectionMass(const model::AppendageTables& tab, double ip_l, double
   const modes::TorsionTables& tt = tab.torsion;
   const int nm = static_cast<int>(tab.mode_axis.size());
   const int nt = tt.count;
+  const int np = static_cast<int>(tab.xi.size());
   // Scratch that keeps its capacity: the right-hand side allocates nothing after its first call.
   thread_local Eigen::MatrixXd V, U, MM, MT, TT;
   V.setZero(3, nm);
@@ -25,41 +26,49 @@ void addTiltedSectionMass(const model::AppendageTables& tab, double ip_l, double
   MM.setZero(nm, nm);
   MT.setZero(nm, nt);
   TT.setZero(nt, nt);
-  Eigen::Matrix3d P_sum = Eigen::Matrix3d::Zero();
+  double c_sum = 0.0, ctt[3][3] = {};  // sum P = c_sum I + sum c t t^T
   const double inv_l = 1.0 / length;
-  for (size_t p = 0; p < tab.xi.size(); ++p) {
-    const int row = static_cast<int>(p);
+  const double* f = tab.shape_xi.data();  // points x modes, column-major
+  const double* phi = tt.shape.data();    // points x twists
+  const int* axis = tab.mode_axis.data();
+  for (int p = 0; p < np; ++p) {
     double s[2] = {0.0, 0.0};
-    for (int m = 0; m < nm; ++m) s[tab.mode_axis[m]] += tab.shape_xi(row, m) * q[modal_offset + m];
+    for (int m = 0; m < nm; ++m) s[axis[m]] += f[p + np * m] * q[modal_offset + m];
     s[0] *= inv_l;
     s[1] *= inv_l;
     const double inv_n = 1.0 / std::sqrt(1.0 + s[0] * s[0] + s[1] * s[1]);
     const double inv_n2 = inv_n * inv_n, an = inv_n2 / (1.0 + inv_n) * inv_n;
-    const Eigen::Vector3d t(s[0] * inv_n, s[1] * inv_n, inv_n);
+    const double t[3] = {s[0] * inv_n, s[1] * inv_n, inv_n};
     // d w_tilt / d s_x' and d s_y' (section_tilt.hpp: w_tilt = inv_n2 g - an g_z (s_x, s_y, 1)).
-    const Eigen::Vector3d d[2] = {
-        {an * s[1] * s[0], inv_n2 + an * s[1] * s[1], (an - inv_n2) * s[1]},
-        {-inv_n2 - an * s[0] * s[0], -an * s[0] * s[1], (inv_n2 - an) * s[0]}};
-    const double c = 0.5 * ip_l * tt.weight[p];
-    const Eigen::Matrix3d P = c * (Eigen::Matrix3d::Identity() + t * t.transpose());
-    P_sum += P;
-    const Eigen::Vector3d Pd[2] = {P * d[0], P * d[1]};
-    const double dPd[2][2] = {{d[0].dot(Pd[0]), d[0].dot(Pd[1])},
-                              {d[1].dot(Pd[0]), d[1].dot(Pd[1])}};
-    const double dt[2] = {d[0].dot(t), d[1].dot(t)};
+    const double d[2][3] = {{an * s[1] * s[0], inv_n2 + an * s[1] * s[1], (an - inv_n2) * s[1]},
+                            {-inv_n2 - an * s[0] * s[0], -an * s[0] * s[1], (inv_n2 - an) * s[0]}};
+    const double c = 0.5 * ip_l * tt.weight[static_cast<size_t>(p)];
+    c_sum += c;
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) ctt[r][k] += c * t[r] * t[k];
+    double dt[2], Pd[2][3], dPd[2][2];
+    for (int a = 0; a < 2; ++a) dt[a] = d[a][0] * t[0] + d[a][1] * t[1] + d[a][2] * t[2];
+    for (int a = 0; a < 2; ++a)
+      for (int r = 0; r < 3; ++r) Pd[a][r] = c * (d[a][r] + t[r] * dt[a]);  // P d_a
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        dPd[a][b] = d[a][0] * Pd[b][0] + d[a][1] * Pd[b][1] + d[a][2] * Pd[b][2];
     for (int m = 0; m < nm; ++m) {
-      const int a = tab.mode_axis[m];
-      const double gm = tab.shape_xi(row, m) * inv_l;
-      V.col(m) += gm * Pd[a];
-      for (int n = 0; n < nm; ++n)
-        MM(m, n) += gm * tab.shape_xi(row, n) * inv_l * dPd[a][tab.mode_axis[n]];
-      for (int j = 0; j < nt; ++j) MT(m, j) += 2.0 * c * gm * tt.shape(row, j) * dt[a];
+      const int a = axis[m];
+      const double gm = f[p + np * m] * inv_l;
+      for (int r = 0; r < 3; ++r) V(r, m) += gm * Pd[a][r];
+      for (int n = 0; n < nm; ++n) MM(m, n) += gm * f[p + np * n] * inv_l * dPd[a][axis[n]];
+      for (int j = 0; j < nt; ++j) MT(m, j) += 2.0 * c * gm * phi[p + np * j] * dt[a];
     }
     for (int j = 0; j < nt; ++j) {
-      U.col(j) += (2.0 * c * tt.shape(row, j)) * t;
-      for (int k = 0; k < nt; ++k) TT(j, k) += 2.0 * c * tt.shape(row, j) * tt.shape(row, k);
+      const double cj = 2.0 * c * phi[p + np * j];
+      for (int r = 0; r < 3; ++r) U(r, j) += cj * t[r];
+      for (int k = 0; k < nt; ++k) TT(j, k) += cj * phi[p + np * k];
     }
   }
+  Eigen::Matrix3d P_sum;
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) P_sum(r, k) = ctt[r][k] + (r == k ? c_sum : 0.0);
   const Eigen::Map<const Eigen::MatrixXd> B(B_omega, 3, frame_cols);
   const auto col = [&](int l) { return cols[static_cast<size_t>(l)]; };
   for (int j = 0; j < frame_cols; ++j) {
