@@ -14,6 +14,8 @@
 #include "dynamics/equations.hpp"
 #include "dynamics/integrate.hpp"
 #include "dynamics/kinematics.hpp"
+#include "dynamics/section_rotation.hpp"
+#include "dynamics/tape.hpp"
 #include "modes/mode_shapes.hpp"
 #include "support/fixtures.hpp"
 
@@ -391,6 +393,64 @@ TEST(DynamicsSectionTilt, JacobiIntegralConservedUnderAFreeSlew) {
   // The slews did move and the beam did twist.
   EXPECT_GT(std::abs(r.samples.back().q[3] - s.q[3]), 0.1);
   EXPECT_GT(std::abs(r.samples.back().q[c.torsion_offset] - s.q[c.torsion_offset]), 1e-4);
+}
+
+/// The tape's tiltedSectionSums (partials written out, section_tilt_tape.cpp) against the
+/// template over double (the formula of section_rotation.hpp): the same values, and its
+/// partials the central differences of the template's.
+TEST(DynamicsSectionTilt, TapeSumsArePartialsOfTheFormula) {
+  const model::Spacecraft sc(everyTilt(true));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int n = sc.dof();
+  std::vector<double> q(n), qd(n);
+  for (int k = 0; k < n; ++k) {
+    q[k] = 0.3 * u(rng);
+    qd[k] = 5.0 * u(rng);
+  }
+  const double O[3] = {0.7, -1.2, 2.5}, e[3] = {0.6, 0.0, 0.8};
+  const double length = 1.3, stretch = 0.4;
+  const auto sums = [&](const std::vector<double>& x, const std::vector<double>& xd, size_t i,
+                        double& kin, double& grav) {
+    dynamics::tiltedSectionSums<double>(sc, i, x, xd, {O[0], O[1], O[2]}, {e[0], e[1], e[2]},
+                                        length, stretch, kin, grav);
+  };
+  for (size_t i = 0; i < 2; ++i) {
+    SCOPED_TRACE("appendage " + std::to_string(i + 1));
+    dynamics::Tape tape;
+    std::vector<dynamics::TapeScalar> tq(n), tqd(n);
+    for (int k = 0; k < n; ++k) tq[k] = dynamics::TapeScalar(q[k], tape.input(), &tape);
+    for (int k = 0; k < n; ++k) tqd[k] = dynamics::TapeScalar(qd[k], tape.input(), &tape);
+    dynamics::V3<dynamics::TapeScalar> tO, te;
+    for (int c = 0; c < 3; ++c) tO[c] = dynamics::TapeScalar(O[c], tape.input(), &tape);
+    for (int c = 0; c < 3; ++c) te[c] = dynamics::TapeScalar(e[c], tape.input(), &tape);
+    dynamics::TapeScalar tk, tg;
+    dynamics::tiltedSectionSums(sc, i, tq, tqd, tO, te, length, stretch, tk, tg);
+    double kin, grav;
+    sums(q, qd, i, kin, grav);
+    EXPECT_NEAR(tk.v.a, kin, 1e-14 * std::abs(kin));
+    EXPECT_NEAR(tg.v.a, grav, 1e-14);
+    tape.reverse(tk.i);
+    const double h = 1e-6;
+    for (int k = 0; k < n; ++k) {
+      std::vector<double> p = q, m = q;
+      p[k] += h;
+      m[k] -= h;
+      double kp, km, g;
+      sums(p, qd, i, kp, g);
+      sums(m, qd, i, km, g);
+      EXPECT_NEAR(tape.adjoint(tq[k].i).a, (kp - km) / (2 * h), 1e-7 * (1 + std::abs(kin)))
+          << "d/dq " << k;
+      p = qd;
+      m = qd;
+      p[k] += h;
+      m[k] -= h;
+      sums(q, p, i, kp, g);
+      sums(q, m, i, km, g);
+      EXPECT_NEAR(tape.adjoint(tqd[k].i).a, (kp - km) / (2 * h), 1e-7 * (1 + std::abs(kin)))
+          << "d/dq' " << k;
+    }
+  }
 }
 
 }  // namespace
