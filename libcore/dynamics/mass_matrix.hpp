@@ -147,8 +147,9 @@ struct MassMatrixFromMoments {
   template <class S>
   void addBlock(const AppendageMoments<S>& am);
 
-  /// The sections' rotary inertia and twist (section_rotation.hpp, docs/model.md section 2.5),
-  /// the Hessian in q' of 1/2 I_p l int [(Omega_z + tau')^2 + (Omega_x^2 + Omega_y^2) / 2]:
+  /// The sections' rotary inertia and twist (section_rotation.hpp, docs/model.md section 2.5).
+  /// Tilted with the bending slope: section_tilt.cpp's addTiltedSectionMass. Without bending
+  /// modes, the Hessian in q' of 1/2 I_p l int [(Omega_z + tau')^2 + (Omega_x^2 + Omega_y^2) / 2]:
   /// I_p l (B_x^T B_x + B_y^T B_y) / 2 + I_p l B_z^T B_z on the frame columns (B vanishes on
   /// the modal ones), I_p l mean(phi_t) B_z between a twist and them, I_p l gram on the twists.
   void addSections(const SectionRotationMass& s) {

@@ -1,18 +1,23 @@
 #pragma once
 // The rotary inertia of a beam's cross-sections and its torsion (docs/model.md section 2.5).
-// Each deployed section is a thin disc of polar moment I_p dx about the beam axis t = z_i and
-// I_p/2 dx about the two transverse axes (t is the undeformed axis: the bending slope does not
-// tilt the section). Its angular velocity is the appendage frame's Omega plus the twist rate
-// tau' t, tau(xi) = sum_j phi_j(xi) t_j, so that (rates per radian of theta)
-//   2 T_rot / theta_dot^2 = I_p l int_0^1 [(Omega_z + tau')^2 + (Omega_x^2 + Omega_y^2) / 2] dxi,
+// Each deployed section is a rigid thin disc of polar moment I_p dx about its normal t and
+// I_p/2 dx about the two axes in its plane. t is the unit tangent of the deformed beam: the
+// section is tilted with the bending slope by the smallest rotation taking z_i to t, then
+// twisted by tau(xi) = sum_j phi_j(xi) t_j about t (section_tilt.hpp). Its angular velocity is
+// W = Omega + w_tilt + tau' t (appendage components, rates per radian of theta), so that
+//   2 T_rot / theta_dot^2 = I_p l int_0^1 (|W|^2 + (W . t)^2) / 2 dxi,
 // with tau' = sum_j (phi_j t_j' + phi_j,xi (1 - xi) (l'/l) t_j) for the extruded material,
 // and the section's inertia enters the gravity-gradient potential as
-//   3 e^T J_s e - tr J_s = I_p l (1 - 3 (e_x^2 + e_y^2) / 2)   (e = C^T e_R).
-// The point route (kinematics.hpp) represents each section's disc exactly as two pairs of
-// points at +-b1, +-b2 (unit vectors across the section, turned by the twist) of mass
-// I_p dx / 4, moving with (omega + C (w_rel + tau' e_z)) x b: they carry no first moment, so
-// every sum over the material is exact. The assembled route (assembled.hpp) takes the same
-// sums from the moments of modes::TorsionTables.
+//   3 e^T J_s e - tr J_s = I_p l int_0^1 (3 (e . t)^2 - 1) / 2 dxi   (e = C^T e_R).
+// Without bending modes t = z_i: (|W|^2 + (W . t)^2) / 2 = (Omega_z + tau')^2
+// + (Omega_x^2 + Omega_y^2) / 2, and the assembled route takes its sums from the Gram moments of
+// modes::TorsionTables. With them the tilt is not a polynomial in the coordinates: both routes
+// sum over the deployed points. The point route (kinematics.hpp) represents each section's
+// disc exactly as two pairs of points at +-b1, +-b2 (unit vectors across the section, tilted
+// and twisted) of mass I_p dx / 4, moving with (omega + C W_rel) x b: they carry no first
+// moment, so every sum over the material is exact. The assembled route (assembled.hpp) sums
+// the disc's energy from its scalar invariants (tiltedSectionSums; on the tape one operation
+// per appendage, section_tilt_tape.cpp).
 #include <vector>
 
 #include "dynamics/scalar.hpp"
