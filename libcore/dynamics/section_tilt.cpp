@@ -19,13 +19,20 @@ void addTiltedSectionMass(const model::AppendageTables& tab, double ip_l, double
   const int nm = static_cast<int>(tab.mode_axis.size());
   const int nt = tt.count;
   const int np = static_cast<int>(tab.xi.size());
-  // Scratch that keeps its capacity: the right-hand side allocates nothing after its first call.
-  thread_local Eigen::MatrixXd V, U, MM, MT, TT;
-  V.setZero(3, nm);
-  U.setZero(3, nt);
-  MM.setZero(nm, nm);
-  MT.setZero(nm, nt);
-  TT.setZero(nt, nt);
+  // Scratch that keeps its capacity whatever the appendage (assign does not shrink it): the
+  // right-hand side allocates nothing after its first call.
+  thread_local std::vector<double> scratch;
+  scratch.assign(static_cast<size_t>(3 * nm + 3 * nt + nm * nm + nm * nt + nt * nt), 0.0);
+  double* const v = scratch.data();  // V 3 x nm, U 3 x nt, MM nm x nm, MT nm x nt, TT nt x nt
+  double* const u = v + 3 * nm;
+  double* const mm = u + 3 * nt;
+  double* const mt = mm + nm * nm;
+  double* const tw = mt + nm * nt;
+  const auto V = [v](int r, int m) -> double& { return v[r + 3 * m]; };
+  const auto U = [u](int r, int j) -> double& { return u[r + 3 * j]; };
+  const auto MM = [mm, nm](int m, int n) -> double& { return mm[m + nm * n]; };
+  const auto MT = [mt, nm](int m, int j) -> double& { return mt[m + nm * j]; };
+  const auto TT = [tw, nt](int j, int k) -> double& { return tw[j + nt * k]; };
   double c_sum = 0.0, ctt[3][3] = {};  // sum P = c_sum I + sum c t t^T
   const double inv_l = 1.0 / length;
   const double* f = tab.shape_xi.data();  // points x modes, column-major
@@ -75,14 +82,14 @@ void addTiltedSectionMass(const model::AppendageTables& tab, double ip_l, double
     const Eigen::Vector3d PBj = P_sum * B.col(j);
     for (int l = 0; l < frame_cols; ++l) M(col(l), col(j)) += B.col(l).dot(PBj);
     for (int m = 0; m < nm; ++m) {
-      const double v = B.col(j).dot(V.col(m));
-      M(col(j), modal_offset + m) += v;
-      M(modal_offset + m, col(j)) += v;
+      const double bv = B(0, j) * V(0, m) + B(1, j) * V(1, m) + B(2, j) * V(2, m);
+      M(col(j), modal_offset + m) += bv;
+      M(modal_offset + m, col(j)) += bv;
     }
     for (int k = 0; k < nt; ++k) {
-      const double v = B.col(j).dot(U.col(k));
-      M(col(j), torsion_offset + k) += v;
-      M(torsion_offset + k, col(j)) += v;
+      const double bu = B(0, j) * U(0, k) + B(1, j) * U(1, k) + B(2, j) * U(2, k);
+      M(col(j), torsion_offset + k) += bu;
+      M(torsion_offset + k, col(j)) += bu;
     }
   }
   for (int m = 0; m < nm; ++m) {

@@ -121,6 +121,26 @@ TEST(Allocations, NoneAfterTheFirstRhsSfuDeployment) {
   EXPECT_EQ(allocationsPerRhs(sc, 20), 0);
 }
 
+TEST(Allocations, NoneAfterTheFirstRhsTiltedSections) {
+  if (!DSDSA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under the sanitizers";
+  // Two beams with section inertia and different numbers of modes (docs/model.md section 2.5):
+  // the tilted sections' scratch is shared and must not reallocate from one to the other.
+  model::SpacecraftDescription d = testing::shuttle(30 * testing::kDeg);
+  model::Appendage& a = d.appendages[0];
+  a.torsion_modes = 2;
+  a.gj_nm2 = 2000.0;
+  a.polar_inertia_kgm = 3.0;
+  model::Appendage b = a;
+  b.name = "second";
+  b.modes_x = 1;
+  b.modes_y = 0;
+  b.torsion_modes = 0;
+  b.hinge_body_m = {-1.0, 0.0, 0.0};
+  d.appendages.push_back(b);
+  const model::Spacecraft sc(d);
+  EXPECT_EQ(allocationsPerRhs(sc, 20), 0);
+}
+
 TEST(Allocations, NoneAfterTheFirstRhsShuttleReferenceFile) {
   if (!DSDSA_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under the sanitizers";
   const auto f =
