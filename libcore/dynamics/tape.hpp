@@ -17,15 +17,10 @@
 
 namespace dsdsa::dynamics {
 
-/// One operand of a recorded operation: its tape index and the partial derivative of the
-/// result with respect to it.
-struct TapeEdge {
-  int parent;
-  Dual<double> partial;
-};
-
 /// The recorded operations: node i has the edges ends_[i - 1] .. ends_[i] - 1 (an input
-/// none). An operation of many operands (a dot product, a Gram form) is one node.
+/// none), edge e the operand parent_[e] and the partial derivative partial_[e] of the node
+/// with respect to it (two arrays: the reverse sweep streams through both). An operation of
+/// many operands (a dot product, a Gram form) is one node.
 class Tape {
  public:
   /// Forgets the recorded operations (keeps the storage).
@@ -37,43 +32,64 @@ class Tape {
   int input() { return close(); }
   /// Adds an operand to the operation being recorded.
   [[gnu::always_inline]] void edge(int parent, const Dual<double>& partial) {
-    if (n_edges_ == edges_.size()) edges_.resize(2 * edges_.size() + 256);
-    edges_[n_edges_++] = {parent, partial};
+    if (n_edges_ == edge_capacity_) growEdges();
+    parent_[n_edges_] = parent;
+    partial_[n_edges_] = partial;
+    ++n_edges_;
   }
   /// Ends the operation being recorded (its edges since the last close): its index.
   [[gnu::always_inline]] int close() {
-    if (n_nodes_ == ends_.size()) ends_.resize(2 * ends_.size() + 256);
-    ends_[n_nodes_] = static_cast<int>(n_edges_);
-    return static_cast<int>(n_nodes_++);
+    if (n_nodes_ == node_capacity_) growNodes();
+    ends_[n_nodes_] = n_edges_;
+    return n_nodes_++;
   }
   /// Reverse sweep: the adjoints d output / d node of every node (adjoint(i)).
   void reverse(int output) {
-    adjoint_.assign(n_nodes_, Dual<double>(0.0));
+    adjoint_.assign(static_cast<size_t>(n_nodes_), Dual<double>(0.0));
     if (output < 0) return;
     adjoint_[static_cast<size_t>(output)] = Dual<double>(1.0);
-    Dual<double>* adj = adjoint_.data();
-    const TapeEdge* edges = edges_.data();
-    int end = ends_[static_cast<size_t>(output)];
-    for (int i = output; i >= 0; --i) {
-      const int begin = i > 0 ? ends_[static_cast<size_t>(i) - 1] : 0;
-      const Dual<double> a = adj[i];
-      if (a.a != 0.0 || a.b != 0.0)
+    // The adjoints as pairs (a, b) in one SSE register (GCC vector extension):
+    //   adj(parent) += d.a (a, b) + d.b (0, a),
+    // the same operations in the same order as the scalar p.a += d.a a, p.b += d.a b + d.b a.
+    using Pair = double __attribute__((vector_size(16), may_alias, aligned(8)));
+    static_assert(sizeof(Pair) == sizeof(Dual<double>));
+    auto* adj = reinterpret_cast<Pair*>(adjoint_.data());
+    const int* parent = parent_.data();
+    const Dual<double>* partial = partial_.data();
+    const int* ends = ends_.data();
+    int end = ends[output];
+    for (int i = output; i > 0; --i) {
+      const int begin = ends[i - 1];
+      const Pair a = adj[i];
+      if (a[0] != 0.0 || a[1] != 0.0) {
+        const Pair a0 = {0.0, a[0]};
         for (int e = begin; e < end; ++e) {
-          Dual<double>& p = adj[edges[e].parent];
-          const Dual<double>& d = edges[e].partial;
-          p.a += d.a * a.a;
-          p.b += d.a * a.b + d.b * a.a;
+          const Dual<double>& d = partial[e];
+          adj[parent[e]] += (d.a * a + d.b * a0);
         }
+      }
       end = begin;
     }
   }
   const Dual<double>& adjoint(int i) const { return adjoint_[static_cast<size_t>(i)]; }
-  size_t size() const { return n_nodes_; }
+  size_t size() const { return static_cast<size_t>(n_nodes_); }
+  size_t edgeCount() const { return static_cast<size_t>(n_edges_); }
 
  private:
-  std::vector<TapeEdge> edges_;
+  [[gnu::noinline]] void growEdges() {
+    edge_capacity_ = 2 * edge_capacity_ + 256;
+    parent_.resize(static_cast<size_t>(edge_capacity_));
+    partial_.resize(static_cast<size_t>(edge_capacity_));
+  }
+  [[gnu::noinline]] void growNodes() {
+    node_capacity_ = 2 * node_capacity_ + 256;
+    ends_.resize(static_cast<size_t>(node_capacity_));
+  }
+  std::vector<int> parent_;
+  std::vector<Dual<double>> partial_;
   std::vector<int> ends_;
-  size_t n_edges_ = 0, n_nodes_ = 0;
+  int n_edges_ = 0, n_nodes_ = 0;
+  int edge_capacity_ = 0, node_capacity_ = 0;
   std::vector<Dual<double>> adjoint_;
 };
 
