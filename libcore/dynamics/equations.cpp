@@ -1,6 +1,5 @@
 #include "dynamics/equations.hpp"
 
-#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -9,7 +8,6 @@
 #include "dynamics/equations_ad.hpp"
 #include "dynamics/mass_matrix.hpp"
 #include "dynamics/tape.hpp"
-#include "dynamics/tape_lagrangian.hpp"
 #include "dynamics/tape_ops.hpp"
 
 namespace dsdsa::dynamics {
@@ -97,43 +95,6 @@ const Eigen::LLT<Eigen::MatrixXd>& factorize(const model::Spacecraft& sc, const 
   return llt;
 }
 
-/// qdd = M^-1 qdd in place by the Cholesky factorisation M = L L^T (left-looking, as
-/// Eigen's unblocked LLT, without its dynamic-size block expressions: the right-hand side's
-/// systems are small), checked as factorize(): EvaluationError naming the state when M is
-/// not positive definite. L lives in this thread's buffer (no allocation at a repeated size).
-void solvePositiveDefinite(const model::Spacecraft& sc, const State& s, const Eigen::MatrixXd& M,
-                           Eigen::VectorXd& qdd) {
-  thread_local Eigen::MatrixXd factor;
-  factor = M;
-  const int n = static_cast<int>(M.rows());
-  double* L = factor.data();  // column-major: L(i, j) = L[i + n j]
-  for (int k = 0; k < n; ++k) {
-    double d = L[k + n * k];
-    for (int j = 0; j < k; ++j) d -= L[k + n * j] * L[k + n * j];
-    if (d <= 0.0)
-      throw EvaluationError("mass matrix not positive definite (Cholesky failed) at " +
-                            describeState(sc, s));
-    const double lkk = std::sqrt(d);
-    L[k + n * k] = lkk;
-    for (int i = k + 1; i < n; ++i) {
-      double x = L[i + n * k];
-      for (int j = 0; j < k; ++j) x -= L[i + n * j] * L[k + n * j];
-      L[i + n * k] = x / lkk;
-    }
-  }
-  double* y = qdd.data();
-  for (int i = 0; i < n; ++i) {  // L y = f
-    double x = y[i];
-    for (int j = 0; j < i; ++j) x -= L[i + n * j] * y[j];
-    y[i] = x / L[i + n * i];
-  }
-  for (int i = n - 1; i >= 0; --i) {  // L^T qdd = y
-    double x = y[i];
-    for (int j = i + 1; j < n; ++j) x -= L[j + n * i] * y[j];
-    y[i] = x / L[i + n * i];
-  }
-}
-
 }  // namespace
 
 Equations equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime) {
@@ -154,7 +115,7 @@ void accelerations(const model::Spacecraft& sc, const State& s, model::Regime re
                    Eigen::VectorXd& qdd) {
   const Equations& eq = computeEquations(sc, s, regime);
   qdd = eq.f;
-  solvePositiveDefinite(sc, s, eq.M, qdd);
+  factorize(sc, s, eq.M).solveInPlace(qdd);
   if (!qdd.allFinite())
     throw EvaluationError("non-finite acceleration (mass matrix singular?) at " +
                           describeState(sc, s));

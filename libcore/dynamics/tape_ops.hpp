@@ -90,7 +90,7 @@ inline V3<TapeScalar> operator*(const M3<TapeScalar>& A, const V3<TapeScalar>& v
   return r;
 }
 
-/// One entry of a matrix or vector function of (up to) six tape scalars: its value and
+/// One entry of a matrix or vector function of (up to) five tape scalars: its value and
 /// its partial derivatives with respect to them.
 inline TapeScalar tapeFunction(const Dual<double>& value,
                                std::initializer_list<const TapeScalar*> x,
@@ -121,53 +121,6 @@ inline M3<TapeScalar> bryantMatrix(const TapeScalar& a, const TapeScalar& b, con
   for (int k = 0; k < 9; ++k)
     R.m[k] = tapeFunction(A.m[k], {&a, &b, &c}, {dA[k][0], dA[k][1], dA[k][2]});
   return R;
-}
-
-/// kinematics.hpp's bodyAttitude as twelve operations: A = A_s A_B(a, b, c) entry by entry
-/// of the three angles, with d A / d(a, b, c) = A_s d A_B / d(a, b, c) (thesis eq. 2.1), and
-/// omega = A_s w(b, c, a', b', c') + A e_Z, w the Bryant rate (vec3.hpp), as functions of the
-/// angles and the rates.
-inline void bodyAttitude(const Eigen::Matrix3d& As, const std::vector<TapeScalar>& q,
-                         const std::vector<TapeScalar>& qd, M3<TapeScalar>& A,
-                         V3<TapeScalar>& omega) {
-  using D1 = Dual<double>;
-  const TapeScalar &a = q[0], &b = q[1], &c = q[2], &ad = qd[0], &bd = qd[1], &cd = qd[2];
-  M3<D1> B;
-  model::fillBryantMatrix(a.v, b.v, c.v, B);
-  const D1 ca = cos(a.v), sa = sin(a.v), cb = cos(b.v), sb = sin(b.v), cc = cos(c.v), sc = sin(c.v);
-  // d A_B / d(a, b, c), row-major entry by entry, from A_B = R3(c) R2(b) R1(a).
-  const D1 dB[3][9] = {
-      {D1(0.0), -sa * sc + ca * sb * cc, ca * sc + sa * sb * cc, D1(0.0), -sa * cc - ca * sb * sc,
-       ca * cc - sa * sb * sc, D1(0.0), -ca * cb, -sa * cb},
-      {-sb * cc, sa * cb * cc, -ca * cb * cc, sb * sc, -sa * cb * sc, ca * cb * sc, cb, sa * sb,
-       -ca * sb},
-      {-cb * sc, ca * cc - sa * sb * sc, sa * cc + ca * sb * sc, -cb * cc, -ca * sc - sa * sb * cc,
-       -sa * sc + ca * sb * cc, D1(0.0), D1(0.0), D1(0.0)}};
-  // The Bryant rate w and its partials in (b, c, a', b', c').
-  const V3<D1> w(ad.v * cb * cc + bd.v * sc, -ad.v * cb * sc + bd.v * cc, ad.v * sb + cd.v);
-  const D1 dw[3][5] = {{-ad.v * sb * cc, -ad.v * cb * sc + bd.v * cc, cb * cc, sc, D1(0.0)},
-                       {ad.v * sb * sc, -ad.v * cb * cc - bd.v * sc, -cb * sc, cc, D1(0.0)},
-                       {ad.v * cb, D1(0.0), sb, D1(0.0), D1(1.0)}};
-  M3<D1> Av, dA[3];
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) {
-      Av(r, k) = As(r, 0) * B(0, k) + As(r, 1) * B(1, k) + As(r, 2) * B(2, k);
-      for (int x = 0; x < 3; ++x)
-        dA[x](r, k) = As(r, 0) * dB[x][k] + As(r, 1) * dB[x][3 + k] + As(r, 2) * dB[x][6 + k];
-    }
-  for (int k = 0; k < 9; ++k)
-    A.m[k] = tapeFunction(Av.m[k], {&a, &b, &c}, {dA[0].m[k], dA[1].m[k], dA[2].m[k]});
-  for (int r = 0; r < 3; ++r) {
-    const D1 value = (As(r, 0) * w.x + As(r, 1) * w.y + As(r, 2) * w.z) + Av(r, 2);
-    D1 d[6];  // d omega_r / d(a, b, c, a', b', c')
-    d[0] = dA[0](r, 2);
-    for (int x = 0; x < 5; ++x)
-      d[1 + x] = As(r, 0) * dw[0][x] + As(r, 1) * dw[1][x] + As(r, 2) * dw[2][x];
-    d[1] += dA[1](r, 2);
-    d[2] += dA[2](r, 2);
-    omega[r] =
-        tapeFunction(value, {&a, &b, &c, &ad, &bd, &cd}, {d[0], d[1], d[2], d[3], d[4], d[5]});
-  }
 }
 
 /// The Bryant rate (vec3.hpp) as three operations of the two angles and the three rates.
