@@ -33,9 +33,8 @@ Workspace& workspace() {
 /// dL/dq' and their derivatives d/dtheta (dL/dq') along (q', 0, 1), so that
 /// f = dL/dq - d/dtheta (dL/dq') (Lagrange's equations, docs/model.md section 3). M comes
 /// from the moments in double precision (mass_matrix.hpp). The result lives in this
-/// thread's workspace until the next call.
-const Equations& computeEquations(const model::Spacecraft& sc, const State& st,
-                                  model::Regime regime) {
+/// thread's workspace until the next call (accelerations overwrites its M with the factor).
+Equations& computeEquations(const model::Spacecraft& sc, const State& st, model::Regime regime) {
   using D1 = Dual<double>;
   Workspace& ws = workspace();
   detail::checkState(sc, st);
@@ -95,6 +94,18 @@ const Eigen::LLT<Eigen::MatrixXd>& factorize(const model::Spacecraft& sc, const 
   return llt;
 }
 
+/// qdd = M^-1 qdd, M factorised in place (Eigen's LLT steps without its copy of M and its
+/// L1 norm, which only the condition estimate uses: the same factor, the same solves),
+/// checked as factorize().
+void solveInPlace(const model::Spacecraft& sc, const State& s, Eigen::MatrixXd& M,
+                  Eigen::VectorXd& qdd) {
+  if (Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(M) != -1)
+    throw EvaluationError("mass matrix not positive definite (Cholesky failed) at " +
+                          describeState(sc, s));
+  M.triangularView<Eigen::Lower>().solveInPlace(qdd);
+  M.adjoint().triangularView<Eigen::Upper>().solveInPlace(qdd);
+}
+
 }  // namespace
 
 Equations equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regime regime) {
@@ -113,9 +124,9 @@ void equationsOfMotion(const model::Spacecraft& sc, const State& s, model::Regim
 
 void accelerations(const model::Spacecraft& sc, const State& s, model::Regime regime,
                    Eigen::VectorXd& qdd) {
-  const Equations& eq = computeEquations(sc, s, regime);
+  Equations& eq = computeEquations(sc, s, regime);
   qdd = eq.f;
-  factorize(sc, s, eq.M).solveInPlace(qdd);
+  solveInPlace(sc, s, eq.M, qdd);  // eq.M is overwritten: nothing reads it after this call
   if (!qdd.allFinite())
     throw EvaluationError("non-finite acceleration (mass matrix singular?) at " +
                           describeState(sc, s));

@@ -106,6 +106,16 @@ AppendageMotion<S> appendageMotion(const model::Spacecraft& sc, size_t i, const 
 /// non-finite coordinate, so that no NaN leaves the equations.
 void checkRegular(double roll_rad, const double* q, const double* qd, int n);
 
+/// The central body's attitude: A = A_s A_B(yaw, roll, pitch) and omega = omega_rel + the
+/// orbital rate along Z, A_s the reference orientation (overloaded for the tape scalar in
+/// tape_ops.hpp, which takes the sines and cosines once).
+template <class S>
+void bodyAttitude(const Eigen::Matrix3d& As, const std::vector<S>& q, const std::vector<S>& qd,
+                  M3<S>& A, V3<S>& omega) {
+  A = constTimes(As, bryantMatrix(q[0], q[1], q[2]));
+  omega = constTimes(As, bryantRate(q[1], q[2], qd[0], qd[1], qd[2])) + A.col(2);
+}
+
 /// The central body at (q, q', theta): A, omega, nu and the time (strain energy 0).
 template <class S>
 SystemSample<S> sampleFrame(const model::Spacecraft& sc, const std::vector<S>& q,
@@ -117,9 +127,7 @@ SystemSample<S> sampleFrame(const model::Spacecraft& sc, const std::vector<S>& q
   out.nu = Th::lift(orbitalRateRatio(o.eccentricity, th));
   out.time_s = Th::lift(runTime(sc, th));
   // Central body: A = A_s A_B(yaw, roll, pitch); omega = omega_rel + orbital rate along Z.
-  const Eigen::Matrix3d& As = sc.body().reference_orientation;
-  out.A = constTimes(As, bryantMatrix(q[0], q[1], q[2]));
-  out.omega = constTimes(As, bryantRate(q[1], q[2], qd[0], qd[1], qd[2])) + out.A.col(2);
+  bodyAttitude(sc.body().reference_orientation, q, qd, out.A, out.omega);
   return out;
 }
 

@@ -3,6 +3,7 @@
 // scalar (tape.hpp), each recorded as one operation with an edge per operand instead of one
 // node per product and sum: the same values (the same sums in the same order), a shorter
 // tape. Found by argument-dependent lookup from the templates, which they overload.
+#include <cmath>
 #include <initializer_list>
 
 #include "dynamics/assembled.hpp"
@@ -101,12 +102,40 @@ inline TapeScalar tapeFunction(const Dual<double>& value,
   return s.resultWithValue(value);
 }
 
-/// The Bryant matrix (vec3.hpp, model/bryant.hpp) as nine operations of the three angles.
-inline M3<TapeScalar> bryantMatrix(const TapeScalar& a, const TapeScalar& b, const TapeScalar& c) {
+/// sin x and cos x of a dual number with one call each of std::sin and std::cos: the values
+/// of dual.hpp's sin and cos, bit for bit.
+inline void sinCos(const Dual<double>& x, Dual<double>& s, Dual<double>& c) {
+  const double sv = std::sin(x.a), cv = std::cos(x.a);
+  s = Dual<double>(sv, cv * x.b);
+  c = Dual<double>(cv, -sv * x.b);
+}
+
+/// The sines and cosines of three angles.
+struct BryantTrig {
+  Dual<double> ca, sa, cb, sb, cc, sc;
+  BryantTrig(const TapeScalar& a, const TapeScalar& b, const TapeScalar& c) {
+    sinCos(a.v, sa, ca);
+    sinCos(b.v, sb, cb);
+    sinCos(c.v, sc, cc);
+  }
+};
+
+/// The Bryant matrix (vec3.hpp, model/bryant.hpp) as nine operations of the three angles,
+/// from their sines and cosines (the entries as model::fillBryantMatrix writes them).
+inline M3<TapeScalar> bryantMatrix(const TapeScalar& a, const TapeScalar& b, const TapeScalar& c,
+                                   const BryantTrig& t) {
   using D1 = Dual<double>;
+  const D1 &ca = t.ca, &sa = t.sa, &cb = t.cb, &sb = t.sb, &cc = t.cc, &sc = t.sc;
   M3<D1> A;
-  model::fillBryantMatrix(a.v, b.v, c.v, A);
-  const D1 ca = cos(a.v), sa = sin(a.v), cb = cos(b.v), sb = sin(b.v), cc = cos(c.v), sc = sin(c.v);
+  A(0, 0) = cb * cc;
+  A(0, 1) = ca * sc + sa * sb * cc;
+  A(0, 2) = sa * sc - ca * sb * cc;
+  A(1, 0) = -cb * sc;
+  A(1, 1) = ca * cc - sa * sb * sc;
+  A(1, 2) = sa * cc + ca * sb * sc;
+  A(2, 0) = sb;
+  A(2, 1) = -sa * cb;
+  A(2, 2) = ca * cb;
   // d A / d(a, b, c), entry by entry, from A = R3(c) R2(b) R1(a) (thesis eq. 2.1).
   const D1 dA[9][3] = {{D1(0.0), -sb * cc, -cb * sc},
                        {-sa * sc + ca * sb * cc, sa * cb * cc, ca * cc - sa * sb * sc},
@@ -123,11 +152,16 @@ inline M3<TapeScalar> bryantMatrix(const TapeScalar& a, const TapeScalar& b, con
   return R;
 }
 
-/// The Bryant rate (vec3.hpp) as three operations of the two angles and the three rates.
+inline M3<TapeScalar> bryantMatrix(const TapeScalar& a, const TapeScalar& b, const TapeScalar& c) {
+  return bryantMatrix(a, b, c, BryantTrig(a, b, c));
+}
+
+/// The Bryant rate (vec3.hpp) as three operations of the two angles and the three rates,
+/// from the angles' sines and cosines.
 inline V3<TapeScalar> bryantRate(const TapeScalar& b, const TapeScalar& c, const TapeScalar& ad,
-                                 const TapeScalar& bd, const TapeScalar& cd) {
+                                 const TapeScalar& bd, const TapeScalar& cd, const BryantTrig& t) {
   using D1 = Dual<double>;
-  const D1 cb = cos(b.v), sb = sin(b.v), cc = cos(c.v), sc = sin(c.v);
+  const D1 &cb = t.cb, &sb = t.sb, &cc = t.cc, &sc = t.sc;
   const D1 x = ad.v * cb * cc + bd.v * sc, y = -ad.v * cb * sc + bd.v * cc, z = ad.v * sb + cd.v;
   V3<TapeScalar> w;
   w.x = tapeFunction(x, {&b, &c, &ad, &bd},
@@ -136,6 +170,21 @@ inline V3<TapeScalar> bryantRate(const TapeScalar& b, const TapeScalar& c, const
                      {ad.v * sb * sc, -ad.v * cb * cc - bd.v * sc, -cb * sc, cc});
   w.z = tapeFunction(z, {&b, &ad, &cd}, {ad.v * cb, sb, D1(1.0)});
   return w;
+}
+
+inline V3<TapeScalar> bryantRate(const TapeScalar& b, const TapeScalar& c, const TapeScalar& ad,
+                                 const TapeScalar& bd, const TapeScalar& cd) {
+  return bryantRate(b, c, ad, bd, cd, BryantTrig(TapeScalar(0.0), b, c));
+}
+
+/// kinematics.hpp's bodyAttitude with the sines and cosines of roll and pitch taken once for
+/// the Bryant matrix and the rate: the same operations on the tape, the same values.
+inline void bodyAttitude(const Eigen::Matrix3d& As, const std::vector<TapeScalar>& q,
+                         const std::vector<TapeScalar>& qd, M3<TapeScalar>& A,
+                         V3<TapeScalar>& omega) {
+  const BryantTrig t(q[0], q[1], q[2]);
+  A = constTimes(As, bryantMatrix(q[0], q[1], q[2], t));
+  omega = constTimes(As, bryantRate(q[1], q[2], qd[0], qd[1], qd[2], t)) + A.col(2);
 }
 
 /// The strain energy (kinematics.hpp) as one operation of the modal coordinates:
