@@ -17,8 +17,9 @@ option(DSDSA_PYTHON "Build the Python module dsdsa (pybind11) into build/python"
 option(DSDSA_NATIVE "Optimise for the building machine's CPU (-march=native)" OFF)
 if(DSDSA_NATIVE)
   # GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 reductions (minCoeff in
-  # analysis/chart.cpp); it is kept in the portable build.
-  add_compile_options(-march=native -Wno-maybe-uninitialized)
+  # analysis/chart.cpp), and -Warray-bounds on Eigen's AVX-512 stores into a Vector3d
+  # (analysis/equilibria.cpp); both are kept in the portable build.
+  add_compile_options(-march=native -Wno-maybe-uninitialized -Wno-array-bounds)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsdsa_error.hpp"
+#include "dynamics/held_frame.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/section_rotation.hpp"
 #include "dynamics/vec3.hpp"
@@ -179,9 +180,7 @@ AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const st
   bool held = true;
   for (const model::SlewAxis& ax : a.slew) held = held && ax.mode == model::AxisMode::Held;
   if (held) {  // a constant frame: the same products in double precision
-    const M3<double> S_alpha =
-        bryantMatrix(a.slew[0].profile.value0, a.slew[1].profile.value0, a.slew[2].profile.value0);
-    const M3<double> C = constTimes(a.nominal_orientation, transpose(S_alpha));
+    const M3<double> C = heldFrameRotation(a);  // C_i0 S(alpha_0)^T (held_frame.hpp)
     f.C = toScalar<S>(C);
     f.constant_C = true;
     for (int r = 0; r < 3; ++r)

@@ -202,7 +202,15 @@ void MassMatrixFromMoments::addBlock(const AppendageMoments<S>& am) {
     at(mA_, 1, j) = at(P1_, 1, j) - (S1_[2] * b0 - S1_[0] * b2);
     at(mA_, 2, j) = at(P1_, 2, j) - (S1_[0] * b1 - S1_[1] * b0);
   }
-  // A and B vanish on the modal columns (l, j >= frame_cols_): there only K is left.
+  // (tr S2 - S2) B on the frame columns, once per column.
+  double rotB[3 * 6];
+  for (int j = 0; j < frame_cols_; ++j)
+    for (int c = 0; c < 3; ++c)
+      rotB[c + 3 * j] =
+          rot(c, 0) * at(B_, 0, j) + rot(c, 1) * at(B_, 1, j) + rot(c, 2) * at(B_, 2, j);
+  // A and B vanish on the modal columns (l, j >= frame_cols_): there only K is left, and
+  // between a frame column l and a modal one j only A_l^T W_j + B_l^T X_j (the terms with
+  // the modal column's A and B are exact zeros, left out).
   for (int j = 0; j < k; ++j) {
     const int gj = cols_[static_cast<size_t>(j)];
     for (int l = 0; l <= j; ++l) {
@@ -212,12 +220,16 @@ void MassMatrixFromMoments::addBlock(const AppendageMoments<S>& am) {
         if (l != j) M(gj, cols_[static_cast<size_t>(l)]) += sum;
         continue;
       }
-      for (int c = 0; c < 3; ++c) {
-        const double al = at(A_, c, l), aj = at(A_, c, j), bl = at(B_, c, l), bj = at(B_, c, j);
-        sum += m * al * aj + al * at(mA_, c, j) + at(mA_, c, l) * aj + bl * at(X_, c, j) +
-               at(X_, c, l) * bj;
-        sum +=
-            bl * (rot(c, 0) * at(B_, 0, j) + rot(c, 1) * at(B_, 1, j) + rot(c, 2) * at(B_, 2, j));
+      if (j >= frame_cols_) {
+        for (int c = 0; c < 3; ++c)
+          sum += at(A_, c, l) * at(mA_, c, j) + at(B_, c, l) * at(X_, c, j);
+      } else {
+        for (int c = 0; c < 3; ++c) {
+          const double al = at(A_, c, l), aj = at(A_, c, j), bl = at(B_, c, l), bj = at(B_, c, j);
+          sum += m * al * aj + al * at(mA_, c, j) + at(mA_, c, l) * aj + bl * at(X_, c, j) +
+                 at(X_, c, l) * bj;
+          sum += bl * rotB[c + 3 * j];
+        }
       }
       const int gl = cols_[static_cast<size_t>(l)];
       M(gl, gj) += sum;
