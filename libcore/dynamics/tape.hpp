@@ -40,12 +40,12 @@ class Tape {
   /// Ends the operation being recorded (its edges since the last close): its index.
   [[gnu::always_inline]] int close() {
     if (n_nodes_ == node_capacity_) growNodes();
-    ends_[n_nodes_] = n_edges_;
-    return n_nodes_++;
+    ends_[n_nodes_] = static_cast<int>(n_edges_);
+    return static_cast<int>(n_nodes_++);
   }
   /// Reverse sweep: the adjoints d output / d node of every node (adjoint(i)).
   void reverse(int output) {
-    adjoint_.assign(static_cast<size_t>(n_nodes_), Dual<double>(0.0));
+    adjoint_.assign(n_nodes_, Dual<double>(0.0));
     if (output < 0) return;
     adjoint_[static_cast<size_t>(output)] = Dual<double>(1.0);
     // The adjoints as pairs (a, b) in one SSE register (GCC vector extension):
@@ -63,33 +63,34 @@ class Tape {
       const Pair a = adj[i];
       if (a[0] != 0.0 || a[1] != 0.0) {
         const Pair a0 = {0.0, a[0]};
-        for (int e = begin; e < end; ++e) {
-          const Dual<double>& d = partial[e];
-          adj[parent[e]] += (d.a * a + d.b * a0);
-        }
+        const Dual<double>* d = partial + begin;
+        for (const int *p = parent + begin, *p_end = parent + end; p != p_end; ++p, ++d)
+          adj[*p] += (d->a * a + d->b * a0);
       }
       end = begin;
     }
   }
   const Dual<double>& adjoint(int i) const { return adjoint_[static_cast<size_t>(i)]; }
-  size_t size() const { return static_cast<size_t>(n_nodes_); }
-  size_t edgeCount() const { return static_cast<size_t>(n_edges_); }
+  size_t size() const { return n_nodes_; }
+  size_t edgeCount() const { return n_edges_; }
 
  private:
   [[gnu::noinline]] void growEdges() {
     edge_capacity_ = 2 * edge_capacity_ + 256;
-    parent_.resize(static_cast<size_t>(edge_capacity_));
-    partial_.resize(static_cast<size_t>(edge_capacity_));
+    parent_.resize(edge_capacity_);
+    partial_.resize(edge_capacity_);
   }
   [[gnu::noinline]] void growNodes() {
     node_capacity_ = 2 * node_capacity_ + 256;
-    ends_.resize(static_cast<size_t>(node_capacity_));
+    ends_.resize(node_capacity_);
   }
   std::vector<int> parent_;
   std::vector<Dual<double>> partial_;
   std::vector<int> ends_;
-  int n_edges_ = 0, n_nodes_ = 0;
-  int edge_capacity_ = 0, node_capacity_ = 0;
+  // size_t, not int: the stores of the int parents and ends cannot alias them, so that the
+  // counters stay in registers through an operation's edges.
+  size_t n_edges_ = 0, n_nodes_ = 0;
+  size_t edge_capacity_ = 0, node_capacity_ = 0;
   std::vector<Dual<double>> adjoint_;
 };
 
