@@ -132,16 +132,16 @@ struct TapeScalar {
   TapeScalar operator-() const { return unary(-v, *this, D1(-1.0)); }
 
   // A sum with a constant operand has the adjoint of the other (its node, a new value).
-  friend TapeScalar operator+(const TapeScalar& x, const TapeScalar& y) {
+  [[gnu::always_inline]] friend TapeScalar operator+(const TapeScalar& x, const TapeScalar& y) {
     if (x.i < 0) return TapeScalar(x.v + y.v, y.i, y.tape);
     if (y.i < 0) return TapeScalar(x.v + y.v, x.i, x.tape);
     return binary(x.v + y.v, x, D1(1.0), y, D1(1.0));
   }
-  friend TapeScalar operator-(const TapeScalar& x, const TapeScalar& y) {
+  [[gnu::always_inline]] friend TapeScalar operator-(const TapeScalar& x, const TapeScalar& y) {
     if (y.i < 0) return TapeScalar(x.v - y.v, x.i, x.tape);
     return binary(x.v - y.v, x, D1(1.0), y, D1(-1.0));
   }
-  friend TapeScalar operator*(const TapeScalar& x, const TapeScalar& y) {
+  [[gnu::always_inline]] friend TapeScalar operator*(const TapeScalar& x, const TapeScalar& y) {
     return binary(x.v * y.v, x, y.v, y, x.v);
   }
   friend TapeScalar operator/(const TapeScalar& x, const TapeScalar& y) {
@@ -160,8 +160,12 @@ struct TapeScalar {
     return TapeScalar(x.v - c, x.i, x.tape);
   }
   friend TapeScalar operator-(double c, const TapeScalar& x) { return unary(c - x.v, x, D1(-1.0)); }
-  friend TapeScalar operator*(const TapeScalar& x, double c) { return unary(x.v * c, x, D1(c)); }
-  friend TapeScalar operator*(double c, const TapeScalar& x) { return unary(x.v * c, x, D1(c)); }
+  [[gnu::always_inline]] friend TapeScalar operator*(const TapeScalar& x, double c) {
+    return unary(x.v * c, x, D1(c));
+  }
+  [[gnu::always_inline]] friend TapeScalar operator*(double c, const TapeScalar& x) {
+    return unary(x.v * c, x, D1(c));
+  }
   friend TapeScalar operator/(const TapeScalar& x, double c) {
     return unary(x.v / c, x, D1(1.0 / c));
   }

@@ -11,7 +11,7 @@
 
 namespace dsdsa::dynamics {
 
-inline TapeScalar dot(const V3<TapeScalar>& a, const V3<TapeScalar>& b) {
+[[gnu::always_inline]] inline TapeScalar dot(const V3<TapeScalar>& a, const V3<TapeScalar>& b) {
   TapeSum s;
   s.addProduct(a.x, b.x);
   s.addProduct(a.y, b.y);
