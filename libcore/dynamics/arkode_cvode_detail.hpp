@@ -6,6 +6,7 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
+#include <cstdlib>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -53,6 +54,16 @@ class SerialVector {
 struct Callback {
   const SegmentProblem* problem;
   std::exception_ptr error;
+  std::string solver_message;  ///< SUNDIALS' last error message (not printed: see errors)
+
+  /// SUNDIALS' error handler (CVodeSetErrHandlerFn, ERKStepSetErrHandlerFn): keeps the
+  /// message for the exception instead of printing "[CVODE ERROR] ..." on stderr, so that a
+  /// tool's failure stays one line.
+  static void errors(int, const char* module, const char* function, char* msg, void* user) {
+    static_cast<Callback*>(user)->solver_message = std::string(module ? module : "") + " " +
+                                                   (function ? function : "") + ": " +
+                                                   (msg ? msg : "");
+  }
 
   /// SUNDIALS' right-hand-side signature: 0 on success; 1 (recoverable: the solver retries
   /// with a shorter step) when the equations cannot be evaluated at a trial state (a stage
@@ -73,16 +84,26 @@ struct Callback {
       return -1;
     }
   }
-  /// After a failed solver call: rethrows the callback's exception, else reports `what`.
+  /// After a failed solver call: rethrows the callback's exception, else reports `what`
+  /// (with SUNDIALS' message).
   [[noreturn]] void fail(const std::string& what) const {
     if (error) std::rethrow_exception(error);
-    throw std::runtime_error(what);
+    throw std::runtime_error(solver_message.empty() ? what : what + " (" + solver_message + ")");
   }
 };
 
+/// A SUNDIALS return flag's name (`name` returns a malloc'd string the caller frees).
+inline std::string flagName(char* (*name)(long), int flag) {
+  char* n = name(flag);
+  std::string s = n ? n : "unknown flag";
+  std::free(n);
+  return s;
+}
+
 /// Throws (the callback's exception, else CVODE's message) when a CVODE call failed.
 inline void checkCvode(int flag, const char* call, const Callback& cb) {
-  if (flag < 0) cb.fail(std::string("CVODE ") + call + ": " + CVodeGetReturnFlagName(flag));
+  if (flag < 0)
+    cb.fail(std::string("CVODE ") + call + ": " + flagName(CVodeGetReturnFlagName, flag));
 }
 
 /// CVODE's memory, matrix, linear and nonlinear solvers, freed on every path.

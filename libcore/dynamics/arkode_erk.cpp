@@ -15,23 +15,26 @@ struct ErkOwned {
 };
 
 void check(int flag, const char* call, const detail::Callback& cb) {
-  if (flag < 0) cb.fail(std::string("ARKODE ") + call + ": " + ERKStepGetReturnFlagName(flag));
+  if (flag < 0)
+    cb.fail(std::string("ARKODE ") + call + ": " +
+            detail::flagName(ERKStepGetReturnFlagName, flag));
 }
 
 }  // namespace
 
-void integrateErk8Arkode(const SegmentProblem& p, std::vector<double>& x,
-                         const SampleTimes& times,
+void integrateErk8Arkode(const SegmentProblem& p, std::vector<double>& x, const SampleTimes& times,
                          const std::function<void(const std::vector<double>&, double)>& observe) {
   observe(x, times.front());
   if (times.size() < 2) return;
   detail::SundialsContext ctx;
   detail::SerialVector y(x, ctx.get()), atol(p.atol, ctx.get());
-  detail::Callback cb{&p, nullptr};
+  detail::Callback cb{&p, nullptr, {}};
   ErkOwned o;
   o.mem = ERKStepCreate(&detail::Callback::rhs, times.front(), y.get(), ctx.get());
   if (!o.mem) throw std::runtime_error("ERKStepCreate failed");
   check(ERKStepSetUserData(o.mem, &cb), "ERKStepSetUserData", cb);
+  check(ERKStepSetErrHandlerFn(o.mem, &detail::Callback::errors, &cb), "ERKStepSetErrHandlerFn",
+        cb);
   check(ERKStepSetTableNum(o.mem, ARKODE_FEHLBERG_13_7_8), "ERKStepSetTableNum", cb);
   check(ERKStepSVtolerances(o.mem, p.rtol, atol.get()), "ERKStepSVtolerances", cb);
   check(ERKStepSetMaxNumSteps(o.mem, -1), "ERKStepSetMaxNumSteps", cb);  // no limit

@@ -15,19 +15,20 @@ namespace dsdsa::dynamics {
 
 using detail::checkCvode;
 
-void integrateAdamsCvode(const SegmentProblem& p, std::vector<double>& x,
-                         const SampleTimes& times,
+void integrateAdamsCvode(const SegmentProblem& p, std::vector<double>& x, const SampleTimes& times,
                          const std::function<void(const std::vector<double>&, double)>& observe) {
   observe(x, times.front());
   if (times.size() < 2) return;
   detail::SundialsContext ctx;
   detail::SerialVector y(x, ctx.get()), atol(p.atol, ctx.get());
-  detail::Callback cb{&p, nullptr};
+  detail::Callback cb{&p, nullptr, {}};
   detail::CvodeOwned o;
   o.mem = CVodeCreate(CV_ADAMS, ctx.get());
   if (!o.mem) throw std::runtime_error("CVodeCreate failed");
   checkCvode(CVodeInit(o.mem, &detail::Callback::rhs, times.front(), y.get()), "CVodeInit", cb);
   checkCvode(CVodeSetUserData(o.mem, &cb), "CVodeSetUserData", cb);
+  checkCvode(CVodeSetErrHandlerFn(o.mem, &detail::Callback::errors, &cb), "CVodeSetErrHandlerFn",
+             cb);
   checkCvode(CVodeSVtolerances(o.mem, p.rtol, atol.get()), "CVodeSVtolerances", cb);
   checkCvode(CVodeSetMaxNumSteps(o.mem, -1), "CVodeSetMaxNumSteps", cb);  // no limit
   checkCvode(CVodeSetStopTime(o.mem, times.back()), "CVodeSetStopTime", cb);

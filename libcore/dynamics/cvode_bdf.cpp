@@ -14,20 +14,21 @@ namespace dsdsa::dynamics {
 
 using detail::checkCvode;
 
-void integrateBdfCvode(const SegmentProblem& p, std::vector<double>& x,
-                       const SampleTimes& times,
+void integrateBdfCvode(const SegmentProblem& p, std::vector<double>& x, const SampleTimes& times,
                        const std::function<void(const std::vector<double>&, double)>& observe) {
   observe(x, times.front());
   if (times.size() < 2) return;
   detail::SundialsContext ctx;
   detail::SerialVector y(x, ctx.get()), atol(p.atol, ctx.get());
-  detail::Callback cb{&p, nullptr};
+  detail::Callback cb{&p, nullptr, {}};
   detail::CvodeOwned o;
   const sunindextype n = static_cast<sunindextype>(x.size());
   o.mem = CVodeCreate(CV_BDF, ctx.get());
   if (!o.mem) throw std::runtime_error("CVodeCreate failed");
   checkCvode(CVodeInit(o.mem, &detail::Callback::rhs, times.front(), y.get()), "CVodeInit", cb);
   checkCvode(CVodeSetUserData(o.mem, &cb), "CVodeSetUserData", cb);
+  checkCvode(CVodeSetErrHandlerFn(o.mem, &detail::Callback::errors, &cb), "CVodeSetErrHandlerFn",
+             cb);
   checkCvode(CVodeSVtolerances(o.mem, p.rtol, atol.get()), "CVodeSVtolerances", cb);
   checkCvode(CVodeSetMaxNumSteps(o.mem, -1), "CVodeSetMaxNumSteps", cb);  // no limit
   checkCvode(CVodeSetStopTime(o.mem, times.back()), "CVodeSetStopTime", cb);
