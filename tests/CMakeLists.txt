@@ -27,6 +27,10 @@ add_test(NAME Install.ConsumerProjects
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(Install.ConsumerProjects PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT})
+if(DSDSA_SANITIZE)  # the installed library is sanitized: its consumers link the runtime
+  set_property(TEST Install.ConsumerProjects PROPERTY
+               ENVIRONMENT DSDSA_CONSUMER_FLAGS=-fsanitize=address,undefined)
+endif()
 
 # The Python module against the tools (Debian's python3 with numpy).
 if(DSDSA_PYTHON)
@@ -35,6 +39,14 @@ if(DSDSA_PYTHON)
                    ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
   set_tests_properties(Python.Module PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT}
                        ENVIRONMENT PYTHONPATH=${CMAKE_BINARY_DIR}/python)
+  if(DSDSA_SANITIZE)
+    # The interpreter is not instrumented: the ASan runtime must come first (LD_PRELOAD), and
+    # CPython's own allocations alive at exit are not the module's leaks.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE DSDSA_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set_property(TEST Python.Module APPEND PROPERTY ENVIRONMENT
+                 LD_PRELOAD=${DSDSA_LIBASAN} ASAN_OPTIONS=detect_leaks=0)
+  endif()
 endif()
 
 # The fidelity statements (scripts/fidelity-statements.tsv) and the verdict rules.

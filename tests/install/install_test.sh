@@ -3,8 +3,11 @@
 # then a small consumer project built with find_package(dsdsa) (shared and static) and one
 # built with pkg-config; each must load a data file and agree with dsdsa-sim on its columns.
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR
+# DSDSA_CONSUMER_FLAGS: extra compile and link flags for the consumers (make sanitize sets
+# -fsanitize=address,undefined: a sanitized library needs its runtime in the program).
 set -euo pipefail
 build=$1 src=$2
+flags=${DSDSA_CONSUMER_FLAGS:-}
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/dsdsa-install.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 prefix=$scratch/prefix
@@ -32,11 +35,13 @@ expected=$("$prefix/bin/dsdsa-sim" "$data" --theta-end 1 -q | grep -v '^#' | hea
            tr '\t' '\n' | sed -n '4,$p' | grep -v '^l[0-9]*_m$\|^jacobi_rel$' | paste -sd '\t')
 
 cmake -S "$src/tests/install/consumer" -B "$scratch/consumer" -DCMAKE_PREFIX_PATH="$prefix" \
-      -DCMAKE_BUILD_TYPE=Release >/dev/null
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
+      >/dev/null
 cmake --build "$scratch/consumer" >/dev/null
 pkgbin=$scratch/consumer_pkgconfig
 # shellcheck disable=SC2046
-g++ -O1 "$src/tests/install/consumer/main.cpp" -o "$pkgbin" \
+# shellcheck disable=SC2086
+g++ -O1 $flags "$src/tests/install/consumer/main.cpp" -o "$pkgbin" \
     $(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs dsdsa) \
     -Wl,-rpath,"$prefix/lib"
 
