@@ -40,12 +40,16 @@ if(DSDSA_PYTHON)
   set_tests_properties(Python.Module PROPERTIES TIMEOUT ${DSDSA_TEST_TIMEOUT}
                        ENVIRONMENT PYTHONPATH=${CMAKE_BINARY_DIR}/python)
   if(DSDSA_SANITIZE)
-    # The interpreter is not instrumented: the ASan runtime must come first (LD_PRELOAD), and
-    # CPython's own allocations alive at exit are not the module's leaks.
+    # The interpreter is not instrumented: the ASan runtime must come first (LD_PRELOAD),
+    # with libstdc++ (else ASan's __cxa_throw interceptor finds no real one: "CHECK failed:
+    # asan_interceptors.cpp:320" at the first C++ throw), and CPython's own allocations
+    # alive at exit are not the module's leaks.
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                     OUTPUT_VARIABLE DSDSA_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE DSDSA_LIBSTDCXX OUTPUT_STRIP_TRAILING_WHITESPACE)
     set_property(TEST Python.Module APPEND PROPERTY ENVIRONMENT
-                 LD_PRELOAD=${DSDSA_LIBASAN} ASAN_OPTIONS=detect_leaks=0)
+                 "LD_PRELOAD=${DSDSA_LIBASAN}:${DSDSA_LIBSTDCXX}" ASAN_OPTIONS=detect_leaks=0)
   endif()
 endif()
 
