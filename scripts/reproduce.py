@@ -72,15 +72,15 @@ CHARTS = [
 # Beyond the thesis (issue 17): Floquet charts of the periodic solutions in an elliptic orbit,
 # from dsdsa-equilibria --periodic --chart (one continuation in e per value of the first key).
 # (id, file, KEY1 sweep, KEY2 sweep, extra tool arguments, gnuplot variables, title). CPU
-# measured on a 2-core machine shared with builds: the rigid chart 4.9 s, the 2 x 3 Shuttle
-# chart 3.1 s (docs/dsdsa-equilibria.md, "Numerics"; before the chord Newton and the
-# interpolated Jacobian 114 s and 86 + 741 s).
+# measured on a 2-core machine shared with builds: the rigid chart 4.9 s, the 9 x 11 Shuttle
+# chart 8.2 s (docs/dsdsa-equilibria.md, "Numerics"; before the chord Newton and the
+# interpolated Jacobian the rigid chart took 114 s and a 2 x 3 Shuttle chart 86 + 741 s).
 PERIODIC_CHARTS = [
     ("floquet-rigid", "beyond/rigid-pitch", "central_body.j1_kgm2=100:880:14", "orbit.eccentricity=0:0.3:16",
      [], {"kj2": 900, "kj3": 1000},
      "Beyond the thesis: Floquet stability of the periodic pitch libration of a rigid body (J2 = 900, J3 = 1000 kg m^2), "
      "eccentricity against K = (J2 - J1)/J3, full three-axis verdict (the classic chart: Zlatoustov et al. 1964, Modi and Brereton)"),
-    ("floquet-shuttle", "ch6/shuttle/reference", "central_body.j1_kgm2=1077195:4000000:2", "orbit.eccentricity=0:0.1:3",
+    ("floquet-shuttle", "ch6/shuttle/reference", "central_body.j1_kgm2=1077195:4000000:9", "orbit.eccentricity=0:0.1:11",
      ["--set", "appendage[1].modes_x=1", "--set", "appendage[1].modes_y=1"], {},
      "Beyond the thesis: Floquet stability of the Shuttle's periodic libration with its 33 m beam along the orbit normal "
      "(first beam mode each way), eccentricity against the Orbiter's J1"),
