@@ -154,12 +154,13 @@ Eigen::VectorXd QuasiStaticModes::ratesAfterJump(const model::Spacecraft& sc, co
   // about the new deflection with amplitude sqrt(d^2 + (v / omega)^2), omega its slowest
   // rate (the larger estimate). Within a segment the samples' second differences estimate
   // the inertia; across the break they would see d over the spacing squared: they restart.
-  const Eigen::VectorXd qd_resolved = dynamics::ratesAfterJump(sc, b, before, after);
+  // (p = M q' + N on both sides: the resolved rates are b.qd + M_after^-1 (p_before - p_after),
+  // p_after at the same q', as dynamics::ratesAfterJump but from eb and ea.)
+  const Eigen::VectorXd qd_resolved = b.qd + ea.M.llt().solve(eb.momentum - ea.momentum);
   State a = b;
   a.qd = qd;
   jacobian_.resize(0, 0);  // the loads changed
   accelerations(sc, after, a, qdd, evaluations);
-  evaluations += 2;
   for (size_t k = 0; k < coords_.size(); ++k) {
     const auto kk = static_cast<Eigen::Index>(k);
     const int c = coords_[k];
