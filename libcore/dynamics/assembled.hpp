@@ -47,6 +47,31 @@ S gramMean(const Eigen::MatrixXd& gram, const Combination<S>& x) {
   return sum;
 }
 
+/// The moments' forms times the deployed mass m_d (it depends on theta alone):
+/// m_d gram(0, .) x, m_d x^T gram y, m_d (x1^T gram y2 - x2^T gram y1) and
+/// m_d sum_c x_c^T gram x_c. The tape scalar records each as one operation (tape_ops.hpp).
+template <class S>
+S scaledGramMean(const ThetaScalar<S>& md, const Eigen::MatrixXd& gram, const Combination<S>& x) {
+  return thetaTimes<S>(md, gramMean(gram, x));
+}
+template <class S>
+S scaledGramForm(const ThetaScalar<S>& md, const Eigen::MatrixXd& gram, const Combination<S>& x,
+                 const Combination<S>& y) {
+  return thetaTimes<S>(md, gramForm(gram, x, y));
+}
+template <class S>
+S scaledGramCross(const ThetaScalar<S>& md, const Eigen::MatrixXd& gram, const Combination<S>& x1,
+                  const Combination<S>& y2, const Combination<S>& x2, const Combination<S>& y1) {
+  return thetaTimes<S>(md, gramForm(gram, x1, y2) - gramForm(gram, x2, y1));
+}
+template <class S>
+S scaledGramSquares(const ThetaScalar<S>& md, const Eigen::MatrixXd& gram,
+                    const Combination<S> (&x)[3]) {
+  S sum(0.0);
+  for (int c = 0; c < 3; ++c) sum += thetaTimes<S>(md, gramForm(gram, x[c], x[c]));
+  return sum;
+}
+
 /// One appendage at (q, q', theta), in appendage components: its frame, the coefficients
 /// of the deployed points' position and rate, and the moments of all its material
 /// (deployed, stowed and the second moment across a rigid plate's width).
@@ -118,7 +143,6 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
     am.r[c].clear();
     am.rate[c].clear();
   }
-  am.K = S(0.0);
   am.frame = appendageFrame(sc, i, q, qd, body, regime);
   const AppendageFrame<S>& f = am.frame;
   if (f.moving_hinge)  // mass_matrix.hpp's v0 Jacobian needs the hinge where it is now
@@ -164,15 +188,14 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
   am.mass = S(a.mass_kg);
   am.mass_kg = a.mass_kg;
   for (int c = 0; c < 3; ++c) {
-    am.S1[c] = thetaTimes<S>(dep, gramMean(G, am.r[c]));
-    am.P1[c] = thetaTimes<S>(dep, gramMean(G, am.rate[c]));
-    for (int d = c; d < 3; ++d) am.S2(c, d) = thetaTimes<S>(dep, gramForm(G, am.r[c], am.r[d]));
-    am.K += thetaTimes<S>(dep, gramForm(G, am.rate[c], am.rate[c]));
+    am.S1[c] = scaledGramMean(dep, G, am.r[c]);
+    am.P1[c] = scaledGramMean(dep, G, am.rate[c]);
+    for (int d = c; d < 3; ++d) am.S2(c, d) = scaledGramForm(dep, G, am.r[c], am.r[d]);
   }
+  am.K = scaledGramSquares(dep, G, am.rate);
   for (int c = 0; c < 3; ++c) {
     const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-    am.X[c] =
-        thetaTimes<S>(dep, gramForm(G, am.r[c1], am.rate[c2]) - gramForm(G, am.r[c2], am.rate[c1]));
+    am.X[c] = scaledGramCross(dep, G, am.r[c1], am.rate[c2], am.r[c2], am.rate[c1]);
   }
   // Stowed material at (0, y_s, 0), at rest in the appendage frame; a rigid plate's spread
   // across the width as the second moment I_y along y (no first moment, no mass).

@@ -1,5 +1,6 @@
 #include "dynamics/equations.hpp"
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -8,6 +9,7 @@
 #include "dynamics/equations_ad.hpp"
 #include "dynamics/mass_matrix.hpp"
 #include "dynamics/tape.hpp"
+#include "dynamics/tape_lagrangian.hpp"
 #include "dynamics/tape_ops.hpp"
 
 namespace dsdsa::dynamics {
@@ -94,16 +96,51 @@ const Eigen::LLT<Eigen::MatrixXd>& factorize(const model::Spacecraft& sc, const 
   return llt;
 }
 
-/// qdd = M^-1 qdd, M factorised in place (Eigen's LLT steps without its copy of M and its
-/// L1 norm, which only the condition estimate uses: the same factor, the same solves),
-/// checked as factorize().
+/// Up to this size the loops below beat Eigen's blocked LLT (measured: 7 DOF 2.7k against 1.0k
+/// instructions for the factorisation and solves; at 47 DOF Eigen's is the cheaper).
+constexpr int kSmallSystem = 16;
+
+/// qdd = M^-1 qdd by the Cholesky factorisation M = L L^T in place (left-looking, as Eigen's
+/// unblocked LLT, without its dynamic-size block expressions: the right-hand side's systems
+/// are small), checked as factorize(): EvaluationError naming the state when M is not
+/// positive definite. Only the lower triangle of M is read; M holds L afterwards.
 void solveInPlace(const model::Spacecraft& sc, const State& s, Eigen::MatrixXd& M,
                   Eigen::VectorXd& qdd) {
-  if (Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(M) != -1)
-    throw EvaluationError("mass matrix not positive definite (Cholesky failed) at " +
-                          describeState(sc, s));
-  M.triangularView<Eigen::Lower>().solveInPlace(qdd);
-  M.adjoint().triangularView<Eigen::Upper>().solveInPlace(qdd);
+  const int n = static_cast<int>(M.rows());
+  if (n > kSmallSystem) {  // Eigen's blocked, vectorised factorisation and solves
+    if (Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(M) != -1)
+      throw EvaluationError("mass matrix not positive definite (Cholesky failed) at " +
+                            describeState(sc, s));
+    M.triangularView<Eigen::Lower>().solveInPlace(qdd);
+    M.adjoint().triangularView<Eigen::Upper>().solveInPlace(qdd);
+    return;
+  }
+  double* L = M.data();  // column-major: L(i, j) = L[i + n j]
+  for (int k = 0; k < n; ++k) {
+    double d = L[k + n * k];
+    for (int j = 0; j < k; ++j) d -= L[k + n * j] * L[k + n * j];
+    if (!(d > 0.0))
+      throw EvaluationError("mass matrix not positive definite (Cholesky failed) at " +
+                            describeState(sc, s));
+    const double lkk = std::sqrt(d);
+    L[k + n * k] = lkk;
+    for (int i = k + 1; i < n; ++i) {
+      double x = L[i + n * k];
+      for (int j = 0; j < k; ++j) x -= L[i + n * j] * L[k + n * j];
+      L[i + n * k] = x / lkk;
+    }
+  }
+  double* y = qdd.data();
+  for (int i = 0; i < n; ++i) {  // L y = f
+    double x = y[i];
+    for (int j = 0; j < i; ++j) x -= L[i + n * j] * y[j];
+    y[i] = x / L[i + n * i];
+  }
+  for (int i = n - 1; i >= 0; --i) {  // L^T qdd = y
+    double x = y[i];
+    for (int j = i + 1; j < n; ++j) x -= L[j + n * i] * y[j];
+    y[i] = x / L[i + n * i];
+  }
 }
 
 }  // namespace

@@ -194,8 +194,9 @@ inline double scalarValue(const TapeScalar& x) { return x.v.a; }
 class TapeSum {
  public:
   using D1 = Dual<double>;
-  /// + c x
+  /// + c x (nothing for c = 0: products by constant matrices skip their zeros)
   void add(double c, const TapeScalar& x) {
+    if (c == 0.0) return;
     value_ += c * x.v;
     edge(x, D1(c));
   }

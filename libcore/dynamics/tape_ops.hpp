@@ -5,6 +5,7 @@
 // tape. Found by argument-dependent lookup from the templates, which they overload.
 #include <cmath>
 #include <initializer_list>
+#include <vector>
 
 #include "dynamics/assembled.hpp"
 #include "dynamics/tape.hpp"
@@ -177,14 +178,59 @@ inline V3<TapeScalar> bryantRate(const TapeScalar& b, const TapeScalar& c, const
   return bryantRate(b, c, ad, bd, cd, BryantTrig(TapeScalar(0.0), b, c));
 }
 
-/// kinematics.hpp's bodyAttitude with the sines and cosines of roll and pitch taken once for
-/// the Bryant matrix and the rate: the same operations on the tape, the same values.
+/// kinematics.hpp's bodyAttitude as twelve operations of the angles and rates: A = A_s A_B(a,
+/// b, c) entry by entry, with d A / d(a, b, c) = A_s d A_B / d(a, b, c) (thesis eq. 2.1), and
+/// omega = A_s w(b, c, a', b', c') + A e_Z, w the Bryant rate (vec3.hpp). The sines and
+/// cosines are taken once; a partial derivative that is exactly zero (A_s is often a
+/// permutation) records no edge.
 inline void bodyAttitude(const Eigen::Matrix3d& As, const std::vector<TapeScalar>& q,
                          const std::vector<TapeScalar>& qd, M3<TapeScalar>& A,
                          V3<TapeScalar>& omega) {
-  const BryantTrig t(q[0], q[1], q[2]);
-  A = constTimes(As, bryantMatrix(q[0], q[1], q[2], t));
-  omega = constTimes(As, bryantRate(q[1], q[2], qd[0], qd[1], qd[2], t)) + A.col(2);
+  using D1 = Dual<double>;
+  const TapeScalar &a = q[0], &b = q[1], &c = q[2], &ad = qd[0], &bd = qd[1], &cd = qd[2];
+  const BryantTrig t(a, b, c);
+  const D1 &ca = t.ca, &sa = t.sa, &cb = t.cb, &sb = t.sb, &cc = t.cc, &sc = t.sc;
+  // A_B and d A_B / d(a, b, c), row-major entry by entry, from A_B = R3(c) R2(b) R1(a).
+  const D1 sasb = sa * sb, casb = ca * sb;
+  const D1 B[9] = {cb * cc,  ca * sc + sasb * cc, sa * sc - casb * cc,
+                   -cb * sc, ca * cc - sasb * sc, sa * cc + casb * sc,
+                   sb,       -sa * cb,            ca * cb};
+  const D1 dB[3][9] = {
+      {D1(0.0), -sa * sc + casb * cc, ca * sc + sasb * cc, D1(0.0), -sa * cc - casb * sc,
+       ca * cc - sasb * sc, D1(0.0), -ca * cb, -sa * cb},
+      {-sb * cc, sa * cb * cc, -ca * cb * cc, sb * sc, -sa * cb * sc, ca * cb * sc, cb, sasb,
+       -casb},
+      {-cb * sc, ca * cc - sasb * sc, sa * cc + casb * sc, -cb * cc, -ca * sc - sasb * cc,
+       -sa * sc + casb * cc, D1(0.0), D1(0.0), D1(0.0)}};
+  // The Bryant rate w and its partials in (b, c, a', b', c').
+  const D1 w[3] = {ad.v * cb * cc + bd.v * sc, -ad.v * cb * sc + bd.v * cc, ad.v * sb + cd.v};
+  const D1 dw[3][5] = {{-ad.v * sb * cc, -ad.v * cb * sc + bd.v * cc, cb * cc, sc, D1(0.0)},
+                       {ad.v * sb * sc, -ad.v * cb * cc - bd.v * sc, -cb * sc, cc, D1(0.0)},
+                       {ad.v * cb, D1(0.0), sb, D1(0.0), D1(1.0)}};
+  const TapeScalar* angles[3] = {&a, &b, &c};
+  const TapeScalar* inputs[6] = {&a, &b, &c, &ad, &bd, &cd};
+  for (int r = 0; r < 3; ++r) {
+    const double s0 = As(r, 0), s1 = As(r, 1), s2 = As(r, 2);
+    D1 col2_partial[3];
+    for (int k = 0; k < 3; ++k) {
+      const D1 value = s0 * B[k] + s1 * B[3 + k] + s2 * B[6 + k];
+      TapeSum sum;
+      for (int x = 0; x < 3; ++x) {
+        const D1 d = s0 * dB[x][k] + s1 * dB[x][3 + k] + s2 * dB[x][6 + k];
+        if (k == 2) col2_partial[x] = d;
+        if (d.a != 0.0 || d.b != 0.0) sum.addPartial(*angles[x], d);
+      }
+      A(r, k) = sum.resultWithValue(value);
+    }
+    const D1 value = (s0 * w[0] + s1 * w[1] + s2 * w[2]) + A(r, 2).v;
+    TapeSum sum;
+    for (int x = 0; x < 6; ++x) {
+      D1 d = x == 0 ? D1(0.0) : s0 * dw[0][x - 1] + s1 * dw[1][x - 1] + s2 * dw[2][x - 1];
+      if (x < 3) d += col2_partial[x];
+      if (d.a != 0.0 || d.b != 0.0) sum.addPartial(*inputs[x], d);
+    }
+    omega[r] = sum.resultWithValue(value);
+  }
 }
 
 /// The strain energy (kinematics.hpp) as one operation of the modal coordinates:
@@ -199,24 +245,23 @@ inline TapeScalar strainEnergy(const model::Spacecraft& sc, size_t i,
   const D1 l = length.v;
   const D1 inv_l = 1.0 / l;
   const D1 c3 = inv_l * inv_l * inv_l;
+  // One pass over the pairs: the (m, k) term's partials go to both u_m and u_k (the buffer
+  // keeps its size from one call to the next).
+  thread_local std::vector<D1> dV;
+  dV.assign(static_cast<size_t>(nm), D1(0.0));
   D1 energy(0.0);
-  TapeSum s;
-  for (int m = 0; m < nm; ++m) {
-    D1 dV(0.0);
+  for (int m = 0; m < nm; ++m)
     for (int k = 0; k < nm; ++k) {
       const double k3 = tab.K_l3(m, k), k1 = tab.K_l1(m, k), km1 = tab.K_lm1(m, k);
       if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
       const D1 half_stiff = 0.5 * (k3 * c3 + k1 * inv_l + km1 * l);
-      energy += half_stiff * (q[off + m].v * q[off + k].v);
-      dV += half_stiff * q[off + k].v;  // d/du_m of the (m, k) term
+      const D1 &um = q[off + m].v, &uk = q[off + k].v;
+      energy += half_stiff * (um * uk);
+      dV[static_cast<size_t>(m)] += half_stiff * uk;
+      dV[static_cast<size_t>(k)] += half_stiff * um;
     }
-    for (int k = 0; k < nm; ++k) {  // d/du_m of the (k, m) terms
-      const double k3 = tab.K_l3(k, m), k1 = tab.K_l1(k, m), km1 = tab.K_lm1(k, m);
-      if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
-      dV += 0.5 * (k3 * c3 + k1 * inv_l + km1 * l) * q[off + k].v;
-    }
-    s.addPartial(q[off + m], dV);
-  }
+  TapeSum s;
+  for (int m = 0; m < nm; ++m) s.addPartial(q[off + m], dV[static_cast<size_t>(m)]);
   // The twists' strain energy (section_rotation.hpp, docs/model.md section 2.5), as in the
   // generic strainEnergy of kinematics.hpp.
   const TapeScalar bending = s.resultWithValue(energy);
@@ -272,6 +317,74 @@ inline TapeScalar gramForm(const Eigen::MatrixXd& gram, const Combination<TapeSc
     s.addPartial(yb.coeff, col);
   }
   return s.result();
+}
+
+/// The partials of m_d x^T gram y into s (sign +1 or -1), its value into value.
+inline void addScaledGramForm(const Dual<double>& md, double sign, const Eigen::MatrixXd& gram,
+                              const Combination<TapeScalar>& x, const Combination<TapeScalar>& y,
+                              TapeSum& s, Dual<double>& value) {
+  using D1 = Dual<double>;
+  const D1 smd = sign * md;
+  D1 sum(0.0);
+  for (const BasisTerm<TapeScalar>& xa : x) {
+    D1 row(0.0);
+    for (const BasisTerm<TapeScalar>& yb : y) row += gram(xa.basis, yb.basis) * yb.coeff.v;
+    sum += xa.coeff.v * row;
+    if (xa.coeff.i >= 0) s.addPartial(xa.coeff, smd * row);
+  }
+  for (const BasisTerm<TapeScalar>& yb : y) {
+    if (yb.coeff.i < 0) continue;
+    D1 col(0.0);
+    for (const BasisTerm<TapeScalar>& xa : x) col += gram(xa.basis, yb.basis) * xa.coeff.v;
+    s.addPartial(yb.coeff, smd * col);
+  }
+  value += smd * sum;
+}
+
+/// m_d x^T gram y as one operation: d/dx_a = m_d (gram y)_a, d/dy_b = m_d (x^T gram)_b.
+inline TapeScalar scaledGramForm(const Dual<double>& md, const Eigen::MatrixXd& gram,
+                                 const Combination<TapeScalar>& x,
+                                 const Combination<TapeScalar>& y) {
+  TapeSum s;
+  Dual<double> value(0.0);
+  addScaledGramForm(md, 1.0, gram, x, y, s, value);
+  return s.resultWithValue(value);
+}
+
+/// m_d (x1^T gram y2 - x2^T gram y1) as one operation (a component of X).
+inline TapeScalar scaledGramCross(const Dual<double>& md, const Eigen::MatrixXd& gram,
+                                  const Combination<TapeScalar>& x1,
+                                  const Combination<TapeScalar>& y2,
+                                  const Combination<TapeScalar>& x2,
+                                  const Combination<TapeScalar>& y1) {
+  TapeSum s;
+  Dual<double> value(0.0);
+  addScaledGramForm(md, 1.0, gram, x1, y2, s, value);
+  addScaledGramForm(md, -1.0, gram, x2, y1, s, value);
+  return s.resultWithValue(value);
+}
+
+/// m_d sum_c x_c^T gram x_c as one operation (K).
+inline TapeScalar scaledGramSquares(const Dual<double>& md, const Eigen::MatrixXd& gram,
+                                    const Combination<TapeScalar> (&x)[3]) {
+  TapeSum s;
+  Dual<double> value(0.0);
+  for (int c = 0; c < 3; ++c) addScaledGramForm(md, 1.0, gram, x[c], x[c], s, value);
+  return s.resultWithValue(value);
+}
+
+/// m_d gram(0, .) x as one operation.
+inline TapeScalar scaledGramMean(const Dual<double>& md, const Eigen::MatrixXd& gram,
+                                 const Combination<TapeScalar>& x) {
+  using D1 = Dual<double>;
+  TapeSum s;
+  D1 sum(0.0);
+  for (const BasisTerm<TapeScalar>& xa : x) {
+    const double g = gram(model::kBasisOne, xa.basis);
+    sum += g * xa.coeff.v;
+    if (xa.coeff.i >= 0 && g != 0.0) s.addPartial(xa.coeff, g * md);
+  }
+  return s.resultWithValue(md * sum);
 }
 
 /// sum_a gram(0, a) x_a.
