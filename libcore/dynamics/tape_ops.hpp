@@ -269,11 +269,11 @@ inline TapeScalar strainEnergy(const model::Spacecraft& sc, size_t i,
   return bending + torsionStrainEnergy(sc, i, q, ThetaScalarOf<TapeScalar>::part(length));
 }
 
-/// assembled.hpp's appendageKinetic as one operation of the moments, with
+/// assembled.hpp's appendageKinetic, its value and its partials into s:
 ///   d/dv0 = 2 m v0 + 2 (Omega x S1 + P1),  d/dS1 = 2 v0 x Omega,  d/dP1 = 2 v0,  d/dK = 1,
 ///   d/dOmega = 2 tr S2 Omega - (S2 + S2^T) Omega + 2 S1 x v0 + 2 X,  d/dX = 2 Omega,
 ///   d/dS2(c, d) = delta_cd |Omega|^2 - Omega_c Omega_d.
-inline TapeScalar appendageKinetic(const AppendageMoments<TapeScalar>& am) {
+inline Dual<double> addAppendageKinetic(const AppendageMoments<TapeScalar>& am, TapeSum& s) {
   using D1 = Dual<double>;
   const auto val = [](const V3<TapeScalar>& x) { return V3<D1>(x.x.v, x.y.v, x.z.v); };
   const V3<D1> v0 = val(am.v0), W = val(am.Omega), S1 = val(am.S1), P1 = val(am.P1), X = val(am.X);
@@ -287,7 +287,6 @@ inline TapeScalar appendageKinetic(const AppendageMoments<TapeScalar>& am) {
   const D1 value =
       m * dot(v0, v0) + (trS2 * WW - dot(W, S2W)) + am.K.v + 2.0 * (dot(v0, WxS1 + P1) + dot(W, X));
   const V3<D1> S1xv0 = cross(S1, v0), v0xW = cross(v0, W);
-  TapeSum s;
   for (int c = 0; c < 3; ++c) {
     s.addPartial(am.v0[c], 2.0 * m * v0[c] + 2.0 * (WxS1[c] + P1[c]));
     s.addPartial(am.Omega[c], 2.0 * trS2 * W[c] - (S2W[c] + S2tW[c]) + 2.0 * S1xv0[c] + 2.0 * X[c]);
@@ -297,26 +296,103 @@ inline TapeScalar appendageKinetic(const AppendageMoments<TapeScalar>& am) {
     for (int d = 0; d < 3; ++d) s.addPartial(am.S2(c, d), (c == d ? WW : D1(0.0)) - W[c] * W[d]);
   }
   s.addPartial(am.K, D1(1.0));
+  return value;
+}
+
+/// assembled.hpp's appendageKinetic as one operation of the moments.
+inline TapeScalar appendageKinetic(const AppendageMoments<TapeScalar>& am) {
+  TapeSum s;
+  const Dual<double> value = addAppendageKinetic(am, s);
   return s.resultWithValue(value);
 }
 
-/// sum_a sum_b x_a gram(a, b) y_b: d/dx_a = sum_b gram(a, b) y_b, d/dy_b = sum_a x_a gram(a, b).
-inline TapeScalar gramForm(const Eigen::MatrixXd& gram, const Combination<TapeScalar>& x,
-                           const Combination<TapeScalar>& y) {
+/// x + (a term whose value and partials are in s) as one operation.
+inline TapeScalar accumulate(const TapeScalar& x, TapeSum& s, const Dual<double>& value) {
+  s.addPartial(x, Dual<double>(1.0));
+  return s.resultWithValue(x.v + value);
+}
+
+/// Adds a partial unless it is exactly zero.
+inline void addNonzero(TapeSum& s, const TapeScalar& x, const Dual<double>& d) {
+  if (d.a != 0.0 || d.b != 0.0) s.addPartial(x, d);
+}
+
+/// assembled.hpp's addAppendage for an appendage whose frame C and hinge h are constant
+/// (every slew axis held, the hinge fixed): each of the eight sums gains its term in one
+/// operation, with (a_r the row r of C, e = e_R, e_a = C^T e, e_h = e.h)
+///   m_vel_r += a_r.(m v0 + Omega x S1 + P1): d/dOmega = S1 x a_r, d/dS1 = a_r x Omega;
+///   m_pos_r += m h_r + a_r.S1;
+///   gravity += m |h|^2 + 2 (C^T h).S1 + tr S2 - 3 (m e_h^2 + 2 e_h e_a.S1 + e_a^T S2 e_a):
+///     d/dS1 = 2 C^T h - 6 e_h e_a, d/dS2(c, d) = delta_cd - 3 e_a,c e_a,d,
+///     d/de = -6 ((m e_h + e_a.S1) h + e_h C S1 + C S2 e_a).
+/// Any other appendage goes through the generic template.
+inline void addAppendage(EnergySums<TapeScalar>& sums, const AppendageMoments<TapeScalar>& am) {
+  if (!am.frame.constant_C || am.frame.moving_hinge) {
+    addAppendage<TapeScalar>(sums, am);
+    return;
+  }
   using D1 = Dual<double>;
+  const auto val = [](const V3<TapeScalar>& x) { return V3<D1>(x.x.v, x.y.v, x.z.v); };
+  const Eigen::Matrix3d& C = am.frame.C_const;
+  const Eigen::Vector3d& h = am.hinge_body_m;
+  const double m = am.mass_kg;
+  const V3<D1> v0 = val(am.v0), W = val(am.Omega), S1 = val(am.S1), P1 = val(am.P1);
+  const V3<D1> e = val(sums.e_R);
+  M3<D1> S2;
+  for (int k = 0; k < 9; ++k) S2.m[k] = am.S2.m[k].v;
+  {
+    TapeSum s;
+    const D1 value = addAppendageKinetic(am, s);
+    sums.kinetic = accumulate(sums.kinetic, s, value);
+  }
+  const V3<D1> mv = scale(m, v0) + cross(W, S1) + P1;
+  for (int r = 0; r < 3; ++r) {
+    const V3<D1> a(D1(C(r, 0)), D1(C(r, 1)), D1(C(r, 2)));
+    const V3<D1> dW = cross(S1, a), dS1 = cross(a, W);
+    TapeSum s;
+    D1 value(0.0);
+    for (int c = 0; c < 3; ++c) {
+      value += C(r, c) * mv[c];
+      if (C(r, c) != 0.0) {
+        s.addPartial(am.v0[c], D1(C(r, c) * m));
+        s.addPartial(am.P1[c], D1(C(r, c)));
+      }
+      addNonzero(s, am.Omega[c], dW[c]);
+      addNonzero(s, am.S1[c], dS1[c]);
+    }
+    sums.m_vel[r] = accumulate(sums.m_vel[r], s, value);
+  }
+  for (int r = 0; r < 3; ++r) {
+    TapeSum s;
+    D1 value(m * h[r]);
+    for (int c = 0; c < 3; ++c) {
+      value += C(r, c) * S1[c];
+      if (C(r, c) != 0.0) s.addPartial(am.S1[c], D1(C(r, c)));
+    }
+    sums.m_pos[r] = accumulate(sums.m_pos[r], s, value);
+  }
+  V3<D1> ea;
+  Eigen::Vector3d Cth = C.transpose() * h;
+  for (int c = 0; c < 3; ++c) ea[c] = C(0, c) * e[0] + C(1, c) * e[1] + C(2, c) * e[2];
+  const D1 eh = h[0] * e[0] + h[1] * e[1] + h[2] * e[2];
+  const D1 eaS1 = dot(ea, S1);
+  const V3<D1> S2ea = S2 * ea;
+  const D1 trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
+  const D1 r2 = m * h.squaredNorm() + 2.0 * (Cth[0] * S1[0] + Cth[1] * S1[1] + Cth[2] * S1[2]) + trS2;
+  const D1 er2 = m * (eh * eh) + 2.0 * eh * eaS1 + dot(ea, S2ea);
   TapeSum s;
-  for (const BasisTerm<TapeScalar>& xa : x) {
-    D1 row(0.0);
-    for (const BasisTerm<TapeScalar>& yb : y) row += gram(xa.basis, yb.basis) * yb.coeff.v;
-    s.addScaled(xa.coeff, row);
+  for (int c = 0; c < 3; ++c) {
+    addNonzero(s, am.S1[c], 2.0 * Cth[c] - 6.0 * eh * ea[c]);
+    s.addPartial(am.S2(c, c), 1.0 - 3.0 * (ea[c] * ea[c]));
+    for (int d = c + 1; d < 3; ++d) s.addPartial(am.S2(c, d), -6.0 * (ea[c] * ea[d]));
   }
-  for (const BasisTerm<TapeScalar>& yb : y) {
-    if (yb.coeff.i < 0) continue;
-    D1 col(0.0);
-    for (const BasisTerm<TapeScalar>& xa : x) col += gram(xa.basis, yb.basis) * xa.coeff.v;
-    s.addPartial(yb.coeff, col);
+  const D1 k = m * eh + eaS1;
+  for (int r = 0; r < 3; ++r) {
+    const D1 CS1 = C(r, 0) * S1[0] + C(r, 1) * S1[1] + C(r, 2) * S1[2];
+    const D1 CS2ea = C(r, 0) * S2ea[0] + C(r, 1) * S2ea[1] + C(r, 2) * S2ea[2];
+    addNonzero(s, sums.e_R[r], -6.0 * (k * h[r] + eh * CS1 + CS2ea));
   }
-  return s.result();
+  sums.gravity = accumulate(sums.gravity, s, r2 - 3.0 * er2);
 }
 
 /// The partials of m_d x^T gram y into s (sign +1 or -1), its value into value.
