@@ -48,17 +48,28 @@ Eigen::VectorXd rateGradient(const Dual<Jet<N>>& x, int n) {
 inline void addBodyInertia(const model::Spacecraft& sc, const Eigen::Matrix3d& body_rate_jac,
                            Eigen::MatrixXd& M) {
   const Eigen::Vector3d& J0 = sc.body().J_body_kgm2;
-  for (int a = 0; a < 3; ++a)
-    M.topLeftCorner<3, 3>().noalias() +=
-        J0[a] * body_rate_jac.row(a).transpose() * body_rate_jac.row(a);
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      double sum = 0.0;
+      for (int a = 0; a < 3; ++a) sum += J0[a] * body_rate_jac(a, i) * body_rate_jac(a, j);
+      M(i, j) += sum;
+    }
 }
 
 /// The Koenig term and the scale of M (-M_tot^-1 Gsum^T Gsum, times nu), then the
 /// generalized forces (the hook's and the hinge dampers') into f.
 inline void finishMassMatrix(const model::Spacecraft& sc, const State& st, double nu,
                              const Eigen::MatrixXd& Gsum, Equations& eq) {
-  eq.M.noalias() -= (1.0 / sc.totalMass_kg()) * Gsum.transpose() * Gsum;
-  eq.M *= nu;
+  // M = nu (M - Gsum^T Gsum / M_tot), entry by entry (the symmetric pair from one sum).
+  const double inv_mass = 1.0 / sc.totalMass_kg();
+  const int n = static_cast<int>(eq.M.rows());
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i <= j; ++i) {
+      const double koenig = inv_mass * (Gsum(0, i) * Gsum(0, j) + Gsum(1, i) * Gsum(1, j) +
+                                        Gsum(2, i) * Gsum(2, j));
+      eq.M(i, j) = nu * (eq.M(i, j) - koenig);
+      if (i != j) eq.M(j, i) = nu * (eq.M(j, i) - koenig);
+    }
   // Generalized forces (the hook, modal and hinge damping, control): Q_theta / n = Q / (n^2 nu).
   eq.control_torque_nm = addGeneralizedForces(sc, st, eq.M, nu, eq.f);
 }

@@ -71,8 +71,15 @@ template <class S>
 S runTime(const model::Spacecraft& sc, const S& theta) {
   const model::Orbit& o = sc.orbit();
   const double n = sc.meanMotion();
-  return timeSincePerigee(o.eccentricity, n, theta) -
-         timeSincePerigee(o.eccentricity, n, o.initial_true_anomaly_rad);
+  // The run's start, kept per thread for the last orbit (the same value, bit for bit).
+  thread_local double last[3] = {-1.0, 0.0, 0.0}, start = 0.0;
+  if (last[0] != o.eccentricity || last[1] != n || last[2] != o.initial_true_anomaly_rad) {
+    start = timeSincePerigee(o.eccentricity, n, o.initial_true_anomaly_rad);
+    last[0] = o.eccentricity;
+    last[1] = n;
+    last[2] = o.initial_true_anomaly_rad;
+  }
+  return timeSincePerigee(o.eccentricity, n, theta) - start;
 }
 
 /// Slew angles and deployed length of appendage i: free (from q), prescribed (profile

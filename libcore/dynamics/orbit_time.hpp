@@ -8,12 +8,23 @@
 
 namespace dsdsa::dynamics {
 
+/// (1 - e^2)^(3/2), kept per thread for the last eccentricity (the power is the dearest
+/// operation of the orbital rate; the same value, bit for bit).
+inline double oneMinusE2Pow15(double e) {
+  thread_local double last_e = -1.0, value = 0.0;
+  if (e != last_e) {
+    value = std::pow(1.0 - e * e, 1.5);
+    last_e = e;
+  }
+  return value;
+}
+
 /// theta_dot / n, the nondimensional orbital rate.
 template <class S>
 S orbitalRateRatio(double e, const S& theta) {
   using std::cos;
   const S p = 1.0 + e * cos(theta);
-  return p * p / std::pow(1.0 - e * e, 1.5);
+  return p * p / oneMinusE2Pow15(e);
 }
 
 /// Time since perigee [s] at true anomaly theta (not wrapped: theta = 2 pi k + ... gives

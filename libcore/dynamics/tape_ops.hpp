@@ -281,7 +281,9 @@ inline Dual<double> addAppendageKinetic(const AppendageMoments<TapeScalar>& am, 
   for (int k = 0; k < 9; ++k) S2.m[k] = am.S2.m[k].v;
   const double m = am.mass_kg;
   const D1 trS2 = S2(0, 0) + S2(1, 1) + S2(2, 2);
-  const V3<D1> S2W = S2 * W, S2tW = transpose(S2) * W;
+  // S2 is symmetric (appendageMoments copies S2(c, d), c > d, from S2(d, c), the same tape
+  // node): S2^T Omega = S2 Omega, and the pair (c, d), (d, c) takes one edge of twice the partial.
+  const V3<D1> S2W = S2 * W;
   const V3<D1> WxS1 = cross(W, S1);
   const D1 WW = dot(W, W);
   const D1 value =
@@ -289,11 +291,12 @@ inline Dual<double> addAppendageKinetic(const AppendageMoments<TapeScalar>& am, 
   const V3<D1> S1xv0 = cross(S1, v0), v0xW = cross(v0, W);
   for (int c = 0; c < 3; ++c) {
     s.addPartial(am.v0[c], 2.0 * m * v0[c] + 2.0 * (WxS1[c] + P1[c]));
-    s.addPartial(am.Omega[c], 2.0 * trS2 * W[c] - (S2W[c] + S2tW[c]) + 2.0 * S1xv0[c] + 2.0 * X[c]);
+    s.addPartial(am.Omega[c], 2.0 * (trS2 * W[c] - S2W[c] + S1xv0[c] + X[c]));
     s.addPartial(am.S1[c], 2.0 * v0xW[c]);
     s.addPartial(am.P1[c], 2.0 * v0[c]);
     s.addPartial(am.X[c], 2.0 * W[c]);
-    for (int d = 0; d < 3; ++d) s.addPartial(am.S2(c, d), (c == d ? WW : D1(0.0)) - W[c] * W[d]);
+    s.addPartial(am.S2(c, c), WW - W[c] * W[c]);
+    for (int d = c + 1; d < 3; ++d) s.addPartial(am.S2(c, d), -2.0 * (W[c] * W[d]));
   }
   s.addPartial(am.K, D1(1.0));
   return value;
@@ -347,15 +350,19 @@ inline void addAppendage(EnergySums<TapeScalar>& sums, const AppendageMoments<Ta
   }
   const V3<D1> mv = scale(m, v0) + cross(W, S1) + P1;
   for (int r = 0; r < 3; ++r) {
-    const V3<D1> a(D1(C(r, 0)), D1(C(r, 1)), D1(C(r, 2)));
-    const V3<D1> dW = cross(S1, a), dS1 = cross(a, W);
+    const double a[3] = {C(r, 0), C(r, 1), C(r, 2)};
+    // S1 x a and a x Omega, a constant
+    const D1 dW[3] = {S1[1] * a[2] - S1[2] * a[1], S1[2] * a[0] - S1[0] * a[2],
+                      S1[0] * a[1] - S1[1] * a[0]};
+    const D1 dS1[3] = {W[2] * a[1] - W[1] * a[2], W[0] * a[2] - W[2] * a[0],
+                       W[1] * a[0] - W[0] * a[1]};
     TapeSum s;
     D1 value(0.0);
     for (int c = 0; c < 3; ++c) {
-      value += C(r, c) * mv[c];
-      if (C(r, c) != 0.0) {
-        s.addPartial(am.v0[c], D1(C(r, c) * m));
-        s.addPartial(am.P1[c], D1(C(r, c)));
+      if (a[c] != 0.0) {
+        value += a[c] * mv[c];
+        s.addPartial(am.v0[c], D1(a[c] * m));
+        s.addPartial(am.P1[c], D1(a[c]));
       }
       addNonzero(s, am.Omega[c], dW[c]);
       addNonzero(s, am.S1[c], dS1[c]);
@@ -365,10 +372,11 @@ inline void addAppendage(EnergySums<TapeScalar>& sums, const AppendageMoments<Ta
   for (int r = 0; r < 3; ++r) {
     TapeSum s;
     D1 value(m * h[r]);
-    for (int c = 0; c < 3; ++c) {
-      value += C(r, c) * S1[c];
-      if (C(r, c) != 0.0) s.addPartial(am.S1[c], D1(C(r, c)));
-    }
+    for (int c = 0; c < 3; ++c)
+      if (C(r, c) != 0.0) {
+        value += C(r, c) * S1[c];
+        s.addPartial(am.S1[c], D1(C(r, c)));
+      }
     sums.m_pos[r] = accumulate(sums.m_pos[r], s, value);
   }
   V3<D1> ea;
