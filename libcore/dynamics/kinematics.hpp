@@ -124,7 +124,19 @@ void bodyAttitude(const Eigen::Matrix3d& As, const std::vector<S>& q, const std:
   omega = constTimes(As, bryantRate(q[1], q[2], qd[0], qd[1], qd[2])) + A.col(2);
 }
 
-/// The central body at (q, q', theta): A, omega, nu and the time (strain energy 0).
+/// Whether any appendage's prescribed motion (a slew, its length, its hinge's travel) changes
+/// with time: only then does the sample need the time since the start.
+inline bool motionDependsOnTime(const model::Spacecraft& sc) {
+  for (const model::Appendage& a : sc.appendages()) {
+    if (!a.length.isConstant() || a.translation) return true;
+    for (const model::SlewAxis& ax : a.slew)
+      if (ax.mode == model::AxisMode::Prescribed && !ax.profile.isConstant()) return true;
+  }
+  return false;
+}
+
+/// The central body at (q, q', theta): A, omega, nu and the time (strain energy 0; the time
+/// 0 when no prescribed motion depends on it).
 template <class S>
 SystemSample<S> sampleFrame(const model::Spacecraft& sc, const std::vector<S>& q,
                             const std::vector<S>& qd, const S& theta) {
@@ -133,7 +145,7 @@ SystemSample<S> sampleFrame(const model::Spacecraft& sc, const std::vector<S>& q
   using Th = ThetaScalarOf<S>;
   const ThetaScalar<S> th = Th::part(theta);
   out.nu = Th::lift(orbitalRateRatio(o.eccentricity, th));
-  out.time_s = Th::lift(runTime(sc, th));
+  if (motionDependsOnTime(sc)) out.time_s = Th::lift(runTime(sc, th));  // else unused: 0
   // Central body: A = A_s A_B(yaw, roll, pitch); omega = omega_rel + orbital rate along Z.
   bodyAttitude(sc.body().reference_orientation, q, qd, out.A, out.omega);
   return out;

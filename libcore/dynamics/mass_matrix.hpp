@@ -66,7 +66,6 @@ struct MassMatrixFromMoments {
   int frame_cols_ = 0;     ///< local columns 0 .. frame_cols_ - 1 move the frame (A, B)
   std::vector<double> A_, B_, P1_, X_, mA_;  ///< 3 x k, column-major (c + 3 j)
   std::vector<double> K_;                    ///< k x k
-  std::vector<double> Gr_[3];                ///< gram times the position coefficients
   std::vector<RateEntry> R_[3];
   std::vector<int> slew_axis_;  ///< per free slew column: the slew axis 0..2
   Eigen::Matrix3d C_;           ///< appendage -> body components
@@ -134,14 +133,15 @@ struct MassMatrixFromMoments {
       R_[2].push_back({basis, frame_cols_ + a, -c * inv_2l * q[off + b]});
       R_[2].push_back({basis, frame_cols_ + b, -c * inv_2l * q[off + a]});
     }
+  }
+
+  /// (gram times the position coefficients of component c) at one basis function.
+  template <class S>
+  static double gramTimesPosition(const AppendageMoments<S>& am, int c, int basis) {
     const Eigen::MatrixXd& G = *am.gram;
-    for (int c = 0; c < 3; ++c) {
-      Gr_[c].assign(static_cast<size_t>(G.rows()), 0.0);
-      for (const BasisTerm<S>& t : am.r[c]) {
-        const double v = scalarValue(t.coeff);
-        for (int b = 0; b < G.rows(); ++b) Gr_[c][static_cast<size_t>(b)] += G(b, t.basis) * v;
-      }
-    }
+    double sum = 0.0;
+    for (const BasisTerm<S>& t : am.r[c]) sum += G(basis, t.basis) * scalarValue(t.coeff);
+    return sum;
   }
 
   template <class S>
@@ -180,6 +180,7 @@ struct MassMatrixFromMoments {
 /// The block of one appendage: with W = P1 - [S1]x B,
 ///   m A^T A + A^T W + W^T A + B^T (tr S2 - S2) B + B^T X + X^T B + K,
 /// P1 = m_d gram(0, .) R, X = m_d (Gr_c1^T R_c2 - Gr_c2^T R_c1), K = m_d sum_c R_c^T gram R_c
+/// (Gr_c = gram times the position coefficients of component c)
 /// (the moments of assembled.hpp differentiated twice in q').
 template <class S>
 void MassMatrixFromMoments::addBlock(const AppendageMoments<S>& am) {
@@ -195,8 +196,8 @@ void MassMatrixFromMoments::addBlock(const AppendageMoments<S>& am) {
     const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
     for (const RateEntry& t : R_[c]) {
       at(P1_, c, t.col) += md * G(model::kBasisOne, t.basis) * t.value;
-      at(X_, c2, t.col) -= md * Gr_[c1][static_cast<size_t>(t.basis)] * t.value;
-      at(X_, c1, t.col) += md * Gr_[c2][static_cast<size_t>(t.basis)] * t.value;
+      at(X_, c2, t.col) -= md * gramTimesPosition(am, c1, t.basis) * t.value;
+      at(X_, c1, t.col) += md * gramTimesPosition(am, c2, t.basis) * t.value;
       for (const RateEntry& u : R_[c])
         K_[static_cast<size_t>(t.col + k * u.col)] += md * t.value * G(t.basis, u.basis) * u.value;
     }
