@@ -96,8 +96,9 @@ const Eigen::LLT<Eigen::MatrixXd>& factorize(const model::Spacecraft& sc, const 
   return llt;
 }
 
-/// Up to this size the loops below beat Eigen's blocked LLT (measured: 7 DOF 2.7k against 1.0k
-/// instructions for the factorisation and solves; at 47 DOF Eigen's is the cheaper).
+/// Up to this size the loops below beat Eigen's LLT and triangular solves (callgrind, Shuttle,
+/// 7 DOF: about 1.4k instructions against 2.3k; at 47 DOF they cost 36k more than Eigen's
+/// blocked, vectorised version).
 constexpr int kSmallSystem = 16;
 
 /// qdd = M^-1 qdd by the Cholesky factorisation M = L L^T in place (left-looking, as Eigen's
