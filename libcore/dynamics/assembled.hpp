@@ -143,7 +143,7 @@ void appendageMoments(const model::Spacecraft& sc, size_t i, const std::vector<S
     am.r[c].clear();
     am.rate[c].clear();
   }
-  am.frame = appendageFrame(sc, i, q, qd, body, regime);
+  appendageFrame(sc, i, q, qd, body, regime, am.frame);
   const AppendageFrame<S>& f = am.frame;
   if (f.moving_hinge)  // mass_matrix.hpp's v0 Jacobian needs the hinge where it is now
     for (int c = 0; c < 3; ++c) am.hinge_body_m[c] = scalarValue(f.hinge[c]);

@@ -186,32 +186,43 @@ void translateHinge(const model::Appendage& a, const ThetaScalar<S>& t,
   f.moving_hinge = true;
 }
 
+/// Fills `f` (every field: the assembled route reuses one frame from call to call).
 template <class S>
-AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
-                                 const std::vector<S>& qd, const SystemSample<S>& frame,
-                                 model::Regime regime) {
+void appendageFrame(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                    const std::vector<S>& qd, const SystemSample<S>& frame, model::Regime regime,
+                    AppendageFrame<S>& f) {
   const model::Appendage& a = sc.appendages()[i];
   using Th = ThetaScalarOf<S>;
   const ThetaScalar<S> dt_dtheta = 1.0 / (sc.meanMotion() * Th::part(frame.nu));
-  AppendageFrame<S> f;
   f.motion = appendageMotion(sc, i, q, qd, Th::part(frame.time_s), dt_dtheta, regime);
   const AppendageMotion<S>& mo = f.motion;
   bool held = true;
   for (const model::SlewAxis& ax : a.slew) held = held && ax.mode == model::AxisMode::Held;
+  f.constant_C = held;
   if (held) {  // a constant frame: the same products in double precision
     const M3<double> C = heldFrameRotation(a);  // C_i0 S(alpha_0)^T (held_frame.hpp)
     f.C = toScalar<S>(C);
-    f.constant_C = true;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) f.C_const(r, c) = C(r, c);
+    f.w_rel = V3<S>{};  // a held frame does not turn relative to the body
   } else {
     f.C = constTimes(a.nominal_orientation,
                      transpose(bryantMatrix(mo.alpha[0], mo.alpha[1], mo.alpha[2])));
+    f.w_rel =
+        bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1], mo.alpha_rate[2]);
   }
-  f.w_rel =
-      bryantRate(mo.alpha[1], mo.alpha[2], mo.alpha_rate[0], mo.alpha_rate[1], mo.alpha_rate[2]);
   f.hinge = toScalar<S>(a.hinge_body_m);
+  f.moving_hinge = false;
+  f.hinge_rate = V3<S>{};
   if (a.translation) translateHinge(a, Th::part(frame.time_s), dt_dtheta, regime, f);
+}
+
+template <class S>
+AppendageFrame<S> appendageFrame(const model::Spacecraft& sc, size_t i, const std::vector<S>& q,
+                                 const std::vector<S>& qd, const SystemSample<S>& frame,
+                                 model::Regime regime) {
+  AppendageFrame<S> f;
+  appendageFrame(sc, i, q, qd, frame, regime, f);
   return f;
 }
 

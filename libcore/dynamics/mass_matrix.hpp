@@ -209,12 +209,15 @@ void MassMatrixFromMoments::addBlock(const AppendageMoments<S>& am) {
     at(mA_, 1, j) = at(P1_, 1, j) - (S1_[2] * b0 - S1_[0] * b2);
     at(mA_, 2, j) = at(P1_, 2, j) - (S1_[0] * b1 - S1_[1] * b0);
   }
-  // (tr S2 - S2) B on the frame columns, once per column.
-  double rotB[3 * 6];
+  // Per frame column j: P_j = m A_j + W_j and Q_j = X_j + (tr S2 - S2) B_j, so that the
+  // frame x frame entry is A_l.P_j + W_l.A_j + B_l.Q_j + X_l.B_j.
+  double P[3 * 6], Q[3 * 6];
   for (int j = 0; j < frame_cols_; ++j)
-    for (int c = 0; c < 3; ++c)
-      rotB[c + 3 * j] =
-          rot(c, 0) * at(B_, 0, j) + rot(c, 1) * at(B_, 1, j) + rot(c, 2) * at(B_, 2, j);
+    for (int c = 0; c < 3; ++c) {
+      P[c + 3 * j] = m * at(A_, c, j) + at(mA_, c, j);
+      Q[c + 3 * j] = at(X_, c, j) + (rot(c, 0) * at(B_, 0, j) + rot(c, 1) * at(B_, 1, j) +
+                                     rot(c, 2) * at(B_, 2, j));
+    }
   // A and B vanish on the modal columns (l, j >= frame_cols_): there only K is left, and
   // between a frame column l and a modal one j only A_l^T W_j + B_l^T X_j (the terms with
   // the modal column's A and B are exact zeros, left out).
@@ -231,12 +234,9 @@ void MassMatrixFromMoments::addBlock(const AppendageMoments<S>& am) {
         for (int c = 0; c < 3; ++c)
           sum += at(A_, c, l) * at(mA_, c, j) + at(B_, c, l) * at(X_, c, j);
       } else {
-        for (int c = 0; c < 3; ++c) {
-          const double al = at(A_, c, l), aj = at(A_, c, j), bl = at(B_, c, l), bj = at(B_, c, j);
-          sum += m * al * aj + al * at(mA_, c, j) + at(mA_, c, l) * aj + bl * at(X_, c, j) +
-                 at(X_, c, l) * bj;
-          sum += bl * rotB[c + 3 * j];
-        }
+        for (int c = 0; c < 3; ++c)
+          sum += at(A_, c, l) * P[c + 3 * j] + at(mA_, c, l) * at(A_, c, j) +
+                 at(B_, c, l) * Q[c + 3 * j] + at(X_, c, l) * at(B_, c, j);
       }
       const int gl = cols_[static_cast<size_t>(l)];
       M(gl, gj) += sum;

@@ -23,6 +23,7 @@ inline double oneMinusE2Pow15(double e) {
 template <class S>
 S orbitalRateRatio(double e, const S& theta) {
   using std::cos;
+  if (e == 0.0) return S(1.0);  // a circular orbit: exactly 1
   const S p = 1.0 + e * cos(theta);
   return p * p / oneMinusE2Pow15(e);
 }
@@ -35,6 +36,7 @@ S timeSincePerigee(double e, double n, const S& theta) {
   using std::cos;
   using std::sin;
   using std::sqrt;
+  if (e == 0.0) return theta / n;  // a circular orbit: the mean anomaly is theta
   const double k = std::round(scalarValue(theta) / (2.0 * M_PI));
   const S th = theta - 2.0 * M_PI * k;  // in [-pi, pi]: cos(th / 2) >= 0
   const S E = 2.0 * atan2(std::sqrt(1.0 - e) * sin(th / 2.0), std::sqrt(1.0 + e) * cos(th / 2.0));

@@ -4,6 +4,7 @@
 // node per product and sum: the same values (the same sums in the same order), a shorter
 // tape. Found by argument-dependent lookup from the templates, which they overload.
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <vector>
 
@@ -209,6 +210,24 @@ inline void bodyAttitude(const Eigen::Matrix3d& As, const std::vector<TapeScalar
                        {ad.v * cb, D1(0.0), sb, D1(0.0), D1(1.0)}};
   const TapeScalar* angles[3] = {&a, &b, &c};
   const TapeScalar* inputs[6] = {&a, &b, &c, &ad, &bd, &cd};
+  if (As == Eigen::Matrix3d::Identity()) {  // the usual reference orientation: A = A_B
+    for (int k = 0; k < 9; ++k) {
+      TapeSum sum;
+      for (int x = 0; x < 3; ++x)
+        if (dB[x][k].a != 0.0 || dB[x][k].b != 0.0) sum.addPartial(*angles[x], dB[x][k]);
+      A.m[k] = sum.resultWithValue(B[k]);
+    }
+    for (int r = 0; r < 3; ++r) {
+      TapeSum sum;
+      for (int x = 0; x < 6; ++x) {
+        D1 d = x == 0 ? D1(0.0) : dw[r][x - 1];
+        if (x < 3) d += dB[x][3 * r + 2];
+        if (d.a != 0.0 || d.b != 0.0) sum.addPartial(*inputs[x], d);
+      }
+      omega[r] = sum.resultWithValue(w[r] + B[3 * r + 2]);
+    }
+    return;
+  }
   for (int r = 0; r < 3; ++r) {
     const double s0 = As(r, 0), s1 = As(r, 1), s2 = As(r, 2);
     D1 col2_partial[3];
@@ -242,24 +261,39 @@ inline TapeScalar strainEnergy(const model::Spacecraft& sc, size_t i,
   const model::AppendageCoordinates& coords = sc.layout().appendages[i];
   const int nm = coords.modal_count;
   const int off = coords.modal_offset;
+  // 1/2 stiff_mk(l) on the nonzero entries, kept per thread for the last tables (their
+  // serial) and length: at a fixed length they do not change from one call to the next.
+  struct Cache {
+    std::uint64_t serial = 0;
+    D1 l{-1.0};
+    std::vector<D1> half_stiff;
+  };
+  thread_local std::vector<Cache> caches;
+  if (caches.size() <= i) caches.resize(i + 1);
+  Cache& cache = caches[i];
   const D1 l = length.v;
-  const D1 inv_l = 1.0 / l;
-  const D1 c3 = inv_l * inv_l * inv_l;
+  if (cache.serial != tab.serial || tab.serial == 0 || cache.l.a != l.a || cache.l.b != l.b) {
+    const D1 inv_l = 1.0 / l;
+    const D1 c3 = inv_l * inv_l * inv_l;
+    cache.half_stiff.clear();
+    for (const model::AppendageTables::StiffnessEntry& e : tab.stiffness_entries)
+      cache.half_stiff.push_back(0.5 * (e.k3 * c3 + e.k1 * inv_l + e.km1 * l));
+    cache.serial = tab.serial;
+    cache.l = l;
+  }
   // One pass over the pairs: the (m, k) term's partials go to both u_m and u_k (the buffer
   // keeps its size from one call to the next).
   thread_local std::vector<D1> dV;
   dV.assign(static_cast<size_t>(nm), D1(0.0));
   D1 energy(0.0);
-  for (int m = 0; m < nm; ++m)
-    for (int k = 0; k < nm; ++k) {
-      const double k3 = tab.K_l3(m, k), k1 = tab.K_l1(m, k), km1 = tab.K_lm1(m, k);
-      if (k3 == 0.0 && k1 == 0.0 && km1 == 0.0) continue;
-      const D1 half_stiff = 0.5 * (k3 * c3 + k1 * inv_l + km1 * l);
-      const D1 &um = q[off + m].v, &uk = q[off + k].v;
-      energy += half_stiff * (um * uk);
-      dV[static_cast<size_t>(m)] += half_stiff * uk;
-      dV[static_cast<size_t>(k)] += half_stiff * um;
-    }
+  for (size_t p = 0; p < cache.half_stiff.size(); ++p) {
+    const model::AppendageTables::StiffnessEntry& e = tab.stiffness_entries[p];
+    const D1& hs = cache.half_stiff[p];
+    const D1 &um = q[off + e.m].v, &uk = q[off + e.k].v;
+    energy += hs * (um * uk);
+    dV[static_cast<size_t>(e.m)] += hs * uk;
+    dV[static_cast<size_t>(e.k)] += hs * um;
+  }
   TapeSum s;
   for (int m = 0; m < nm; ++m) s.addPartial(q[off + m], dV[static_cast<size_t>(m)]);
   // The twists' strain energy (section_rotation.hpp, docs/model.md section 2.5), as in the

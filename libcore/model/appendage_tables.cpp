@@ -4,6 +4,7 @@
 #include "model/appendage_tables.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 #include "model/appendage_kind.hpp"
 #include "modes/quadrature.hpp"
@@ -136,6 +137,12 @@ AppendageTables buildAppendageTables(const Appendage& a) {
     t.mode_names.push_back(modeName(s));
   }
   fillDeployed(kind, a, specs, t);
+  for (int m = 0; m < t.K_l3.rows(); ++m)
+    for (int k = 0; k < t.K_l3.cols(); ++k)
+      if (t.K_l3(m, k) != 0.0 || t.K_l1(m, k) != 0.0 || t.K_lm1(m, k) != 0.0)
+        t.stiffness_entries.push_back({m, k, t.K_l3(m, k), t.K_l1(m, k), t.K_lm1(m, k)});
+  static std::atomic<std::uint64_t> serials{0};
+  t.serial = ++serials;
   StowedMaterial stowed = kind.stowed(a, specs);
   t.stowed_y_m = std::move(stowed.y_m);
   t.stowed_frac = std::move(stowed.frac);

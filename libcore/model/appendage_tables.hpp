@@ -5,6 +5,7 @@
 // the strain-energy matrices. Derived once from the description (docs/model.md section 2).
 #include <Eigen/Dense>
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,15 @@ struct AppendageTables {
   double width_moment_stowed_m2 = 0.0;
   // Strain energy V = 1/2 u^T (K_l3 / l^3 + K_l1 / l + K_lm1 l) u, u in metres.
   Eigen::MatrixXd K_l3, K_l1, K_lm1;
+  /// Their nonzero entries (m, k), row by row.
+  struct StiffnessEntry {
+    int m, k;
+    double k3, k1, km1;
+  };
+  std::vector<StiffnessEntry> stiffness_entries;
+  /// Tables built at different times have different serials (copies share it with their
+  /// contents): a per-thread cache keyed on it cannot mistake one appendage for another.
+  std::uint64_t serial = 0;
   /// Tip value of each mode shape at (xi = 1, y = 0), for tip deflections.
   Eigen::VectorXd tip_shape;
 

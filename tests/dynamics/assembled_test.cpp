@@ -117,5 +117,24 @@ TEST(DynamicsAssembled, ManyAppendagesAtOnce) {
   expectSameEquationsStiffened(d, 0.2);
 }
 
+/// The body's attitude is one tape operation with a path of its own for A_s = identity (the
+/// usual reference orientation): a general rotation and a permutation (exact zeros in A_s)
+/// take the other path.
+TEST(DynamicsAssembled, ReferenceOrientationsOtherThanIdentity) {
+  Eigen::Matrix3d permutation;
+  permutation << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  for (const Eigen::Matrix3d& As :
+       {Eigen::Matrix3d(testing::rotX(0.4) * testing::rotZ(-0.2)), permutation}) {
+    model::SpacecraftDescription d = testing::shuttle(30 * kDeg, 0.1);
+    d.body.reference_orientation = As;
+    d.appendages[0].hinge_body_m = {0.5, -1.0, 2.0};
+    SCOPED_TRACE("held beam");
+    expectSameEquations(d, 0.3);
+    d.appendages[0].slew[1].mode = model::AxisMode::Free;
+    SCOPED_TRACE("free slew");
+    expectSameEquations(d, 0.3);
+  }
+}
+
 }  // namespace
 }  // namespace dsdsa
