@@ -1,8 +1,10 @@
 #pragma once
 // The frequent operations of the assembled route (assembled.hpp, vec3.hpp) for the tape
 // scalar (tape.hpp), each recorded as one operation with an edge per operand instead of one
-// node per product and sum: the same values (the same sums in the same order), a shorter
-// tape. Found by argument-dependent lookup from the templates, which they overload.
+// node per product and sum, with its partial derivatives written out: the same quantities as
+// the templates compute, in another order of the floating-point operations (docs/model.md
+// section 3.4, round-off), and a much shorter tape. Found by argument-dependent lookup from
+// the templates, which they overload.
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
