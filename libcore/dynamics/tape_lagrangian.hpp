@@ -7,21 +7,15 @@
 #include <vector>
 
 #include "dynamics/energy.hpp"
+#include "dynamics/orbit_time.hpp"
 #include "dynamics/tape.hpp"
 #include "dynamics/tape_ops.hpp"
 
 namespace dsdsa::dynamics {
 
-/// 1/2 / (1 - e^2)^(3/2), the constant factor of energy.hpp's gravityTerm (kept per thread
-/// for the last eccentricity: the power is the dearest operation of the term).
-inline double gravityTermFactor(double e) {
-  thread_local double last_e = -1.0, factor = 0.0;
-  if (e != last_e) {
-    factor = 0.5 / std::pow(1.0 - e * e, 1.5);
-    last_e = e;
-  }
-  return factor;
-}
+/// 1/2 / (1 - e^2)^(3/2), the constant factor of energy.hpp's gravityTerm (the power kept
+/// per thread, orbit_time.hpp).
+inline double gravityTermFactor(double e) { return 0.5 / oneMinusE2Pow15(e); }
 
 /// L = 1/2 nu Ttilde - V / (n^2 nu) - g(theta) shape, energy.hpp's lagrangian, with
 ///   Ttilde = sum_k J0_k omega_k^2 + kinetic - |m_vel|^2 / M,
