@@ -224,26 +224,24 @@ std::optional<QuasiStaticModes> quasiStaticModes(const model::Spacecraft& sc,
   if (opt.fast_modes == FastModes::Resolved) return std::nullopt;
   std::string reason;
   if (opt.fast_modes == FastModes::Auto) {
-    // Only where the resolved run would be integrated by BDF: its modes are stiff and BDF
-    // damps their vibration instead of following it (where the run starts vibrating, or H
-    // is conserved, Auto follows the vibration and so the modes stay resolved). The
-    // quasi-static limit is what BDF's damped solution tends to, at a small fraction of the
-    // cost: measured on Figure 6-11 at its defaults (rtol 1e-10), 1.6k evaluations and pitch
-    // within 3.8e-5 deg of the resolved rkf78 run, against BDF's 2.7M evaluations to 75 deg
-    // (BDF order 2 at the angles' atol 1e-12 follows the paddles' reaction on the pitch).
+    // Only where the resolved run is stiff (MethodChoice::quasi_static_candidate): Auto then
+    // follows the stiff vibration cycle by cycle, and the quasi-static limit costs a small
+    // fraction of that where a probe run shows it neglects less than the modal tolerance
+    // (dynamics/integrate.cpp). Measured on Figure 6-11 with atol_modal_m = 1e-6: 1.6k
+    // evaluations and pitch within 3.8e-5 deg of the resolved rkf78 run.
     if (opt.method != Method::Auto) return std::nullopt;
     const MethodChoice resolved = chooseMethod(sc, opt, initial, theta_end);
-    if (resolved.method != Method::Bdf) return std::nullopt;
+    if (!resolved.quasi_static_candidate) return std::nullopt;
     std::ostringstream why;
     why.precision(3);
     why << "auto (the resolved run is stiff, largest modal frequency "
-        << resolved.max_modal_rate_per_rad << " per rad: BDF, which damps the vibration; modes"
+        << resolved.max_modal_rate_per_rad << " per rad; modes"
         << " slowest at >= " << opt.fast_mode_ratio << " times the orbital rate are not resolved)";
     reason = why.str();
   }
   std::optional<QuasiStaticModes> q(std::in_place, sc, initial.theta, theta_end,
                                     opt.fast_mode_ratio, opt.rtol,
-                                    opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol);
+                                    modalTolerance(opt));
   if (q->empty()) return std::nullopt;
   if (opt.method == Method::Rosenbrock4)
     throw InputError("quasi-static modes need a method other than rosenbrock4");

@@ -42,25 +42,29 @@ Vec toVec(const State& s) {
   return x;
 }
 
-/// One absolute tolerance per component of x = (q, q'), by the kind of coordinate; the
-/// rate of a modal coordinate gets its tolerance times the mode's frequency per rad of true
-/// anomaly (`modal_rates`), the rate amplitude of a vibration at the tolerance. For BDF
-/// (`stiff`), which does not follow the vibration, the angle rates' tolerance is widened by
+/// One absolute tolerance per component of x = (q, q'), by the kind of coordinate; a rate
+/// gets its coordinate's tolerance (as Odeint's methods, which take the one atol for every
+/// component). BDF (`bdf`), which does not follow a vibration below the modal tolerance,
+/// weighs a modal rate by the mode's frequency per rad of true anomaly (`modal_rates`: the
+/// rate amplitude of a vibration at the tolerance), and widens the angle rates' tolerance by
 /// sqrt(omega_max): the attitude's reaction to the paddles' vibration (rates of omega times
 /// its amplitude) must not set the steps. Measured on Figure 6-11 (omega_max 1e5 per rad):
 /// factor 1 takes 60k evaluations to 90 deg, sqrt(omega_max) 30k to 180 deg with pitch within
-/// 4.4e-4 deg of the resolved run, omega_max itself 2.8k but 1e-2 deg.
+/// 4.4e-4 deg of the resolved run, omega_max itself 2.8k but 1e-2 deg. For Adams and erk8 that
+/// weighting let the phase of a followed vibration drift: Figure 6-12(b)'s 1 m paddles ended
+/// 3e-2 of their peak off at rtol 1e-12 (1.4e-4 without it).
 Vec atolPerComponent(const model::Spacecraft& sc, const IntegratorOptions& opt,
-                     const Eigen::VectorXd& modal_rates, bool stiff) {
+                     const Eigen::VectorXd& modal_rates, bool bdf) {
   const double max_rate = modal_rates.size() > 0 ? modal_rates.maxCoeff() : 0.0;
-  const double angle = opt.atol_angle_rad > 0 ? opt.atol_angle_rad : opt.atol;
-  const double modal = opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol;
+  const double angle = angleTolerance(opt), modal = modalTolerance(opt);
   const int n = sc.dof();
   Vec atol(2 * static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
     atol[i] = sc.layout().isAngle(i) ? angle : modal;
-    atol[n + i] = atol[i] * std::max(1.0, modal_rates[i]);
-    if (stiff && sc.layout().isAngle(i)) atol[n + i] *= std::sqrt(std::max(1.0, max_rate));
+    atol[n + i] = atol[i];
+    if (!bdf) continue;
+    atol[n + i] *= std::max(1.0, modal_rates[i]);
+    if (sc.layout().isAngle(i)) atol[n + i] *= std::sqrt(std::max(1.0, max_rate));
   }
   return atol;
 }
@@ -306,10 +310,17 @@ IntegrationResult integrateWith(const model::Spacecraft& sc, const State& initia
   } else {
     res.method_report = methodName(method);
   }
-  SegmentProblem sundials;
-  sundials.rtol = opt.rtol * rtol_factor;
   Eigen::VectorXd rates = modalRatesPerRad(sc, initial.theta, samples.back());
   for (int c : quasi_coords) rates[c] = 0.0;  // constant in x
+  if (method == Method::Bdf && rates.size() > 0 && rates.maxCoeff() > 1.0) {
+    std::ostringstream os;
+    os.precision(3);
+    os << " (bdf weighs a modal rate's tolerance by its mode's frequency per rad, up to "
+       << rates.maxCoeff() << ", and an angle rate's by its square root)";
+    res.method_report += os.str();
+  }
+  SegmentProblem sundials;
+  sundials.rtol = opt.rtol * rtol_factor;
   sundials.atol = atolPerComponent(sc, opt, rates, method == Method::Bdf);
   sundials.rhs = [&run](double theta, const double* xs, double* dxdt) { run.rhs(theta, xs, dxdt); };
 
@@ -354,34 +365,40 @@ IntegrationResult integrateWith(const model::Spacecraft& sc, const State& initia
   return res;
 }
 
+/// The most samples of the probe run (probeQuasiStatic).
+constexpr double kMaxProbeSamples = 1e5;
+
 /// FastModes::Auto's check of its quasi-static modes before the run: a probe run without
 /// output, sampled three times per period of the slowest quasi-static mode or at the run's
-/// shortest sample spacing if finer (so that the run's own report stays within), estimates what
-/// the modes neglect (QuasiStaticModes::maxNeglected_m: the inertia within the segments, the
-/// vibration started at the break points); above the modal tolerance (or when the probe stops)
-/// the modes are resolved after all and `rejected` says why. Figure 6-11 at its defaults:
-/// 1.8e-9 m (quasi-static pitch within 4e-5 deg of the resolved run); Figure 6-25: 1.2e-3 m
-/// (the deployment's stop starts a vibration of 1.0e-3 m in the resolved run).
+/// shortest sample spacing if finer (so that the run's own report stays within; at most
+/// kMaxProbeSamples), estimates what the modes neglect (QuasiStaticModes::maxNeglected_m: the
+/// inertia within the segments, the vibration started at the break points); above the modal
+/// tolerance (or when the probe stops) the modes are resolved after all and `rejected` says
+/// why. Figure 6-11: 1.8e-9 m (with atol_modal_m = 1e-6, quasi-static pitch within 4e-5 deg of
+/// the resolved run); Figure 6-25: 1.2e-3 m (the deployment's stop starts a vibration of
+/// 1.0e-3 m in the resolved run).
 long probeQuasiStatic(const model::Spacecraft& sc, const State& initial,
                       const SampleTimes& samples, const IntegratorOptions& opt,
                       std::optional<QuasiStaticModes>& quasi, std::string& rejected) {
-  const double theta_end = samples.back();
+  const double theta0 = initial.theta, theta_end = samples.back();
   double spacing = 2.0 / quasi->slowestRatePerRad();
   for (size_t k = 1; k < samples.size(); ++k)
     if (samples[k] - samples[k - 1] > 1e-9)
       spacing = std::min(spacing, samples[k] - samples[k - 1]);
-  // theta0 + k spacing below theta_end (k = 0 .. last), then theta_end: a rule, not a list.
-  const double theta0 = initial.theta;
-  auto last = static_cast<size_t>(std::floor((theta_end - theta0) / spacing));
-  while (last > 0 && theta0 + static_cast<double>(last) * spacing >= theta_end) --last;
-  while (theta0 + static_cast<double>(last + 1) * spacing < theta_end) ++last;
-  const SampleTimes probe(last + 2, [theta0, spacing, last, theta_end](size_t k) {
-    return k <= last ? theta0 + static_cast<double>(k) * spacing : theta_end;
+  // n equal steps to theta_end, at most kMaxProbeSamples (a mode of 1e18 per rad would ask for
+  // 1e18 samples: the estimates need the loads' variation resolved, not the mode's period): a
+  // rule, not a list.
+  const double n = std::clamp(std::ceil((theta_end - theta0) / spacing), 1.0,
+                              static_cast<double>(kMaxProbeSamples));
+  const double step = (theta_end - theta0) / n;
+  const auto count = static_cast<size_t>(n);
+  const SampleTimes probe(count + 1, [theta0, step, count, theta_end](size_t k) {
+    return k < count ? theta0 + static_cast<double>(k) * step : theta_end;
   });
   IntegratorOptions o = opt;
   o.keep_samples = false;
   const IntegrationResult r = integrateWith(sc, initial, probe, o, {}, quasi);
-  const double atol_modal = opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol;
+  const double atol_modal = modalTolerance(opt);
   if (r.interrupted) return r.rhs_evaluations;
   if (r.stopped || quasi->maxNeglected_m() > atol_modal) {
     std::ostringstream os;

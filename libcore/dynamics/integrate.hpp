@@ -25,8 +25,8 @@ namespace dsdsa::dynamics {
 /// Jacobian), Erk8 ARKODE's Fehlberg 7(8) with Hermite dense output (smooth runs, tight
 /// tolerances), Adams CVODE's Adams-Moulton methods of orders 1-12 (non-stiff runs: about
 /// two evaluations a step, samples interpolated). The SUNDIALS methods weigh errors per kind
-/// of coordinate (atol_angle_rad, atol_modal_m); the Odeint methods take the one atol. Auto
-/// picks Bdf, Adams or an Odeint method (dynamics/method_choice.hpp).
+/// of coordinate (atol_angle_rad, atol_modal_m, both atol unless given); the Odeint methods
+/// take the one atol. Auto picks Adams, Erk8 or Dopri5 (dynamics/method_choice.hpp).
 enum class Method { Dopri5, Rkf78, Rosenbrock4, Bdf, Erk8, Auto, Adams };
 
 /// The methods' names as the files and command lines spell them ("auto", "bdf", "adams",
@@ -51,9 +51,9 @@ struct IntegratorOptions {
   /// true anomaly, for Bdf, Adams and Erk8 [rad]; 0: atol.
   double atol_angle_rad = 0.0;
   /// Absolute tolerance of the modal coordinates and their rates per rad of true anomaly,
-  /// for Bdf, Adams and Erk8 [m] (their rates: times the mode's frequency per rad of true anomaly);
-  /// 0: atol. Vibration smaller than this (a micrometre by default) is not followed by Bdf.
-  double atol_modal_m = kDefaultAtolModal_m;
+  /// for Bdf, Adams and Erk8 [m]; 0: atol. Bdf weighs a modal rate by the mode's frequency
+  /// per rad of true anomaly and does not follow a vibration smaller than this.
+  double atol_modal_m = 0.0;
   /// Ends the run when it becomes non-zero (a SIGINT handler's flag, run/interrupt.hpp):
   /// checked at every right-hand-side evaluation and sample; null: never.
   const volatile std::sig_atomic_t* interrupt = nullptr;
@@ -66,9 +66,16 @@ struct IntegratorOptions {
   double fast_mode_ratio = kDefaultFastModeRatio;
 
   static constexpr double kDefaultFastModeRatio = 100.0;
-
-  static constexpr double kDefaultAtolModal_m = 1e-6;
 };
+
+/// The tolerances in force for the angles [rad] and the modal coordinates [m]: atol_angle_rad
+/// and atol_modal_m where given (> 0), else atol.
+inline double angleTolerance(const IntegratorOptions& opt) {
+  return opt.atol_angle_rad > 0 ? opt.atol_angle_rad : opt.atol;
+}
+inline double modalTolerance(const IntegratorOptions& opt) {
+  return opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol;
+}
 
 struct IntegrationResult {
   std::vector<State> samples;  ///< at the requested true anomalies, up to a stop

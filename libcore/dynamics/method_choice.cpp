@@ -12,23 +12,22 @@
 namespace dsdsa::dynamics {
 namespace {
 
-/// omega_max h_accuracy above which a run counts as stiff. The explicit Fehlberg 7(8) is
-/// stable up to |h lambda| ~ 4.5 on the imaginary axis, but modes up to ~20 times that are
-/// cheaper followed than damped: the Shuttle reference (223 per rad, ratio 12.6) takes 1.6k
-/// evaluations with Adams (8.8k with dopri5) against 94k with BDF; the SFU's 1 m paddles
-/// (ratio 1.3e4) 5.1M with rkf78 against 29k with BDF (Figure 6-11).
+/// omega_max h_accuracy above which a run counts as stiff: the explicit Fehlberg 7(8) is
+/// stable up to |h lambda| ~ 4.5 on the imaginary axis. Stiff runs whose H is conserved get
+/// dopri5 (the Jacobi integral is the check of such a run: H of dopri5 drifts less than
+/// Adams').
 constexpr double kStiffnessRatio = 100.0;
-/// The ratio above which BDF is chosen (a stiff run, H not conserved, no initial vibration);
-/// between kStiffnessRatio and this, Adams. At 100, the array and the 10 m SFU paddles at
-/// rtol 1e-7 (ratios 143, 133) went to BDF: Figure 6-43(b) took 1.06M evaluations and its yaw
-/// was 1.8e-3 deg from rkf78's at rtol 1e-10, where Adams (rtol 1e-9) takes 134k and is within
-/// 1.6e-6 deg (Figure 6-41(c): 111k, 1.7e-6 deg; BDF 662k, 1.8e-3 deg). Runs that start
-/// vibrating keep rkf78 above kStiffnessRatio: Adams' angles on Figure 6-37(b) were 0.013 deg
-/// from the rtol 1e-10 reference, rkf78's at 1e-7 3e-3 deg.
-constexpr double kBdfStiffnessRatio = 300.0;
-/// Initial modal amplitude, in modal tolerances, above which the vibration is followed: BDF
-/// damps it (Figure 6-28, the Shuttle's beam deploying from 3 m with u1_x1 = 0.2 m: BDF's
-/// first mode ends 0.075 m from rkf78's, yaw 0.009 deg).
+/// The ratio above which the modes are candidates for the quasi-static treatment
+/// (run.fast_modes = "auto", dynamics/fast_modes.cpp): a probe run then decides whether it
+/// neglects less than the modal tolerance. At 100, the array and the 10 m SFU paddles at
+/// rtol 1e-7 (ratios 143, 133) would be candidates although their vibration is above any
+/// tolerance.
+constexpr double kQuasiStaticRatio = 300.0;
+/// Initial modal amplitude, in modal tolerances, above which the run is one that starts
+/// vibrating: it gets ARKODE's Fehlberg 7(8), whose global error at rtol is that of a one-step
+/// method. Measured at rtol 1e-10, atol 1e-12 against rkf78 at rtol 1e-12: Figure 6-37(b)
+/// (the array tumbles after its 0.4 m tip deflection) yaw within 3.7e-8 deg with erk8 (2.27M
+/// evaluations), 2.6e-5 deg with Adams at rtol/100 (0.57M), 2.1e-6 deg at rtol/1000.
 constexpr double kFollowedVibration = 1e3;
 /// Adams' tolerance relative to the run's rtol (chooseMethod).
 constexpr double kAdamsRtolFactor = 1e-2;
@@ -106,7 +105,7 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
   const bool jacobi_conserved =
       sc.orbit().eccentricity == 0.0 && !sc.hasPrescribedMotion() && !hasGeneralizedForces(sc);
   const double vibration =
-      initialVibration(sc, initial, rates, opt.atol_modal_m > 0 ? opt.atol_modal_m : opt.atol);
+      initialVibration(sc, initial, rates, modalTolerance(opt));
   std::ostringstream why;
   why.precision(3);
   if (c.max_modal_rate_per_rad == 0.0) {
@@ -117,33 +116,30 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
         << stiffness;
   }
   const bool stiff = stiffness > kStiffnessRatio;
-  const bool damped = stiff && !jacobi_conserved && vibration <= kFollowedVibration;
-  if (damped && stiffness > kBdfStiffnessRatio) {
-    c.method = Method::Bdf;
-    why << " > " << kBdfStiffnessRatio << ": stiff, CVODE BDF (vibration below the modal "
-        << "tolerance is not followed)";
-  } else if (stiff && vibration > kFollowedVibration) {
-    // The vibration is followed (it was there at the start) and sets the steps: rkf78
-    // (Figure 6-28, 183k evaluations).
-    c.method = Method::Rkf78;
-    why << " > " << kStiffnessRatio << " but the initial vibration is " << vibration
-        << " times the modal tolerance: followed, rkf78";
-  } else if (stiff && !damped) {
+  c.quasi_static_candidate = stiffness > kQuasiStaticRatio && !jacobi_conserved &&
+                             vibration <= kFollowedVibration;
+  if (vibration > kFollowedVibration) {
+    c.method = Method::Erk8;
+    why << "; the initial vibration is " << vibration
+        << " times the modal tolerance: followed by a one-step method, ARKODE erk8";
+  } else if (stiff && jacobi_conserved) {
     c.method = Method::Dopri5;
     why << " > " << kStiffnessRatio
         << " but the Jacobi integral is conserved: vibration followed, dopri5";
   } else {
-    // Not stiff: the Adams methods (orders up to 12, about two evaluations a step, samples
+    // The Adams methods (orders up to 12, about two evaluations a step, samples
     // interpolated), at rtol / 100, where their global error matches the one-step methods'
-    // at rtol. Measured at rtol 1e-10 against rkf78 at 1e-11: Chapter 5's eight cases over
-    // 360 deg within 3.3e-9 rad (Adams at rtol itself: up to 1.9e-6 rad, Case 5) with 10.5k
-    // to 24k evaluations (rkf78: 19k to 38k); the Shuttle reference over 5 orbits 1.6k
-    // within 1.4e-10 rad (dopri5 8.8k); the array figures (at rtol) 2 to 4 times fewer
-    // than rkf78.
+    // at rtol. Stiff modes are followed too, cycle by cycle: BDF would damp or dephase their
+    // vibration. Measured at rtol 1e-10, atol 1e-12 against rkf78 at rtol 1e-12 on the 61
+    // Chapter 6 files: every angle within 1e-6 deg and every modal column within 1e-3 of its
+    // peak but Figure 6-37(b)'s yaw (a run that starts vibrating, erk8 above), with 12.3M
+    // evaluations in all against rkf78's 40.6M at rtol 1e-10 (BDF: yaw 2e-4 deg off, paddle
+    // vibration 1.8 times its amplitude off). Chapter 5's eight cases over 360 deg within
+    // 3.3e-9 rad (Adams at rtol itself: up to 1.9e-6 rad, Case 5).
     c.method = Method::Adams;
     c.rtol_factor = kAdamsRtolFactor;
-    if (damped)
-      why << " <= " << kBdfStiffnessRatio << ": mildly stiff, followed";
+    if (stiff)
+      why << " > " << kStiffnessRatio << ": stiff, its vibration followed cycle by cycle";
     else if (c.max_modal_rate_per_rad > 0.0)
       why << " <= " << kStiffnessRatio << ": not stiff";
     why << ", CVODE Adams at rtol " << opt.rtol * kAdamsRtolFactor;

@@ -15,18 +15,23 @@ struct MethodChoice {
   /// The method runs at rtol times this (Adams: its global error at a given local
   /// tolerance is larger than the one-step methods', method_choice.cpp).
   double rtol_factor = 1.0;
+  /// True when the resolved run is stiff (a ratio above 300), H is not conserved and the run
+  /// does not start vibrating: run.fast_modes = "auto" then tries the quasi-static modes
+  /// (dynamics/fast_modes.hpp), which a probe run accepts where they neglect less than the
+  /// modal tolerance.
+  bool quasi_static_candidate = false;
 };
 
 /// The stiffness test (as LSODA's, but once, before the run): the largest clamped modal
 /// frequency over the run (at the shortest deployed length, at the slowest orbital rate)
 /// times the step an 8th-order method needs for the tolerance, about rtol^(1/8) rad, against
-/// a bound (method_choice.cpp, measured). Stiff runs get CVODE BDF, which does not resolve
-/// vibration below the modal tolerance, except where the Jacobi integral is conserved
-/// (circular orbit, nothing prescribed, no generalized force): BDF's damping would show
-/// there as a drift of H, and where the run starts vibrating (modal amplitude above 1e3 modal
-/// tolerances): then the vibration is followed by Odeint's rkf78 (initial vibration) or
-/// dopri5 (H conserved). Every other run gets CVODE's Adams methods at rtol / 100, the mildly
-/// stiff ones too (a ratio up to 300, where BDF was both slower and less accurate).
+/// a bound (method_choice.cpp, measured). Auto follows every resolved vibration: it never
+/// picks BDF, which damps or dephases a vibration above the tolerance. A run that starts
+/// vibrating (modal amplitude above 1e3 modal tolerances) gets ARKODE's erk8; a stiff run whose
+/// Jacobi integral is conserved (circular orbit, nothing prescribed, no generalized force)
+/// Odeint's dopri5; every other run CVODE's Adams methods at rtol / 100, the stiff ones too
+/// (cycle by cycle). Where the modes are stiff, run.fast_modes = "auto" may make them
+/// quasi-static instead (MethodChoice::quasi_static_candidate).
 /// `quasi_static`: modal coordinates that are not integrated (dynamics/fast_modes.hpp).
 MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& opt,
                           const State& initial, double theta_end,

@@ -75,8 +75,8 @@ RunSettings readRun(const Section& s) {
   r.atol_modal_m = s.number("atol_modal_m", r.atol_modal_m);
   if (!(r.atol_angle >= 0) || !std::isfinite(r.atol_angle))
     s.fail("atol_angle", num(r.atol_angle) + " is not allowed (must be >= 0; 0: atol)");
-  if (!(r.atol_modal_m > 0) || !std::isfinite(r.atol_modal_m))
-    s.fail("atol_modal_m", num(r.atol_modal_m) + " is not allowed (must be > 0)");
+  if (!(r.atol_modal_m >= 0) || !std::isfinite(r.atol_modal_m))
+    s.fail("atol_modal_m", num(r.atol_modal_m) + " is not allowed (must be >= 0; 0: atol)");
   r.angle_limit_deg = s.number("angle_limit_deg", r.angle_limit_deg);
   r.fast_modes = s.choice("fast_modes", {"auto", "resolved", "quasi-static"}, r.fast_modes);
   r.fast_mode_ratio = s.number("fast_mode_ratio", r.fast_mode_ratio);

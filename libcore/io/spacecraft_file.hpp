@@ -24,8 +24,8 @@ struct RunSettings {
   double rtol = 1e-10;
   double atol = 1e-12;
   std::string method = "auto";  ///< auto | bdf | adams | erk8 | dopri5 | rkf78 | rosenbrock4
-  double atol_angle = 0.0;       ///< atol of angles [rad] for bdf, erk8 (0: atol)
-  double atol_modal_m = 1e-6;    ///< atol of modal coordinates [m] for bdf, erk8
+  double atol_angle = 0.0;       ///< atol of angles [rad] for bdf, adams, erk8 (0: atol)
+  double atol_modal_m = 0.0;     ///< atol of modal coordinates [m] for bdf, adams, erk8 (0: atol)
   double angle_limit_deg = 0.0;   ///< stop when a libration angle exceeds this (0: none)
   std::string fast_modes = "auto";  ///< auto | resolved | quasi-static (dynamics/fast_modes.hpp)
   double fast_mode_ratio = 100.0;  ///< quasi-static above this slowest frequency / orbital rate

@@ -66,8 +66,8 @@ void checkRunSettings(const io::RunSettings& run) {
           run.angle_limit_deg, "must be >= 0");
   require(std::isfinite(run.atol_angle) && run.atol_angle >= 0, "run.atol_angle", run.atol_angle,
           "must be >= 0 (0: atol)");
-  require(std::isfinite(run.atol_modal_m) && run.atol_modal_m > 0, "run.atol_modal_m",
-          run.atol_modal_m, "must be > 0");
+  require(std::isfinite(run.atol_modal_m) && run.atol_modal_m >= 0, "run.atol_modal_m",
+          run.atol_modal_m, "must be >= 0 (0: atol)");
   require(std::isfinite(run.fast_mode_ratio) && run.fast_mode_ratio > 0, "run.fast_mode_ratio",
           run.fast_mode_ratio, "must be > 0");
   if (run.fast_modes != "auto" && run.fast_modes != "resolved" && run.fast_modes != "quasi-static")

@@ -257,8 +257,14 @@ std::vector<std::string> simMetadata(const io::SpacecraftFile& f, const io::RunS
                                                " step_deg=" + io::formatNumber(r.step_deg);
   meta.push_back("options: " + span + " method=" + r.method +
                  " angle_limit_deg=" + io::formatNumber(r.angle_limit_deg));
-  meta.push_back("tolerances: rtol=" + io::formatNumber(r.rtol) +
-                 " atol=" + io::formatNumber(r.atol));
+  // Every tolerance in force, per kind (an angle's rate per rad of true anomaly has its
+  // angle's, a modal rate its coordinate's; how a method departs from that, e.g. auto's Adams
+  // at rtol/100, is in the trailing method_used line).
+  const dynamics::IntegratorOptions opt = integratorOptions(r);
+  meta.push_back("tolerances: rtol=" + io::formatNumber(r.rtol) + " atol=" +
+                 io::formatNumber(r.atol) + " atol_angle=" +
+                 io::formatNumber(dynamics::angleTolerance(opt)) +
+                 " atol_modal_m=" + io::formatNumber(dynamics::modalTolerance(opt)));
   meta.push_back(jacobi_conserved
                      ? "jacobi_rel: (H - H0)/|H0|, Jacobi integral H = T2 - T0 + V"
                      : "jacobi_rel: empty (H is not conserved: elliptic orbit, prescribed motion "

@@ -1,5 +1,5 @@
-// FastModes::Auto (the default): quasi-static modes where Method::Auto would give the resolved
-// run BDF, resolved everywhere else; and Odeint's controlled steppers retrying a trial step
+// FastModes::Auto (the default): quasi-static modes where the resolved run would be stiff
+// (MethodChoice::quasi_static_candidate) and a probe accepts them, resolved everywhere else; and Odeint's controlled steppers retrying a trial step
 // that leaves the admissible set (dynamics/odeint_retry.hpp).
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ std::vector<double> span(double end, int n) {
 }
 
 /// The SFU with 1 m paddles of 6 kg retrieving to 0.9 m in a minute (modes ~1e5 times the
-/// orbital rate, H not conserved): the resolved run's Auto choice is BDF.
+/// orbital rate, H not conserved): a candidate for quasi-static modes.
 model::SpacecraftDescription retrievingShortPaddles() {
   auto d = testing::sfu('B', 1.0);
   for (model::Appendage& a : d.appendages) {
@@ -41,8 +41,9 @@ model::SpacecraftDescription retrievingShortPaddles() {
   return d;
 }
 
-// By default the stiff retrieval's paddles are quasi-static, said so in the report (with why),
-// and the librations are those of the fully resolved explicit run.
+// With a modal tolerance of a micrometre, the stiff retrieval's paddles are quasi-static by
+// default, said so in the report (with why), and the librations are those of the fully
+// resolved explicit run.
 TEST(DynamicsFastModesAuto, StiffRunsGetQuasiStaticModes) {
   const model::Spacecraft sc(retrievingShortPaddles());
   model::State s0 = rest(sc);
@@ -50,8 +51,9 @@ TEST(DynamicsFastModesAuto, StiffRunsGetQuasiStaticModes) {
   dynamics::IntegratorOptions opt;
   opt.rtol = 1e-8;
   opt.atol = 1e-11;
+  opt.atol_modal_m = 1e-6;
   ASSERT_EQ(opt.fast_modes, dynamics::FastModes::Auto) << "the default";
-  ASSERT_EQ(dynamics::chooseMethod(sc, opt, s0, 2 * testing::kDeg).method, dynamics::Method::Bdf);
+  ASSERT_TRUE(dynamics::chooseMethod(sc, opt, s0, 2 * testing::kDeg).quasi_static_candidate);
   const std::vector<double> th = span(2 * testing::kDeg, 4);
   const dynamics::IntegrationResult automatic = dynamics::integrate(sc, s0, th, opt);
   ASSERT_FALSE(automatic.stopped) << automatic.stop_reason;
@@ -72,7 +74,7 @@ TEST(DynamicsFastModesAuto, StiffRunsGetQuasiStaticModes) {
   EXPECT_LT(10 * automatic.rhs_evaluations, resolved.rhs_evaluations);
 }
 
-// Where the resolved run is not BDF's, Auto resolves every mode: H conserved (free paddles),
+// Where the resolved run is not a candidate, Auto resolves every mode: H conserved (free paddles),
 // a run that starts vibrating, a non-stiff run; and "resolved" turns it off.
 TEST(DynamicsFastModesAuto, OtherRunsStayResolved) {
   dynamics::IntegratorOptions opt;
@@ -85,7 +87,7 @@ TEST(DynamicsFastModesAuto, OtherRunsStayResolved) {
 
   const model::Spacecraft retrieving(retrievingShortPaddles());
   model::State vibrating = rest(retrieving);
-  vibrating.q[3] = 2e-3;  // u1_x1 [m]: followed by rkf78
+  vibrating.q[3] = 2e-3;  // u1_x1 [m]: followed by erk8
   EXPECT_FALSE(dynamics::quasiStaticModes(retrieving, opt, vibrating, th.back()));
   EXPECT_TRUE(dynamics::quasiStaticModes(retrieving, opt, rest(retrieving), th.back()));
   opt.fast_modes = dynamics::FastModes::Resolved;
@@ -96,7 +98,7 @@ TEST(DynamicsFastModesAuto, OtherRunsStayResolved) {
 
   opt.method = dynamics::Method::Auto;
   const model::Spacecraft shuttle(testing::shuttle(20 * testing::kDeg, 0.1));
-  EXPECT_NE(dynamics::chooseMethod(shuttle, opt, rest(shuttle), 0.4).method, dynamics::Method::Bdf);
+  EXPECT_FALSE(dynamics::chooseMethod(shuttle, opt, rest(shuttle), 0.4).quasi_static_candidate);
   EXPECT_FALSE(dynamics::quasiStaticModes(shuttle, opt, rest(shuttle), 0.4));
 }
 

@@ -91,35 +91,48 @@ TEST(DynamicsSundials, BdfFollowsTheLibrationsOfAStiffSpacecraft) {
       << "stiff " << stiff_run.rhs_evaluations << ", explicit " << explicit_run.rhs_evaluations;
 }
 
-// Auto: BDF for the stiff paddles under a prescribed motion (H not conserved); an explicit
-// method where the Jacobi integral must be conserved or where the run starts vibrating
-// (BDF would damp what is asked for); CVODE Adams at rtol / 100 for a rigid body; the
-// reason names the numbers.
+// Auto never picks BDF: the stiff paddles under a prescribed motion (H not conserved) get
+// CVODE Adams at rtol / 100, which follows their vibration, and are candidates for the
+// quasi-static treatment; a run that starts vibrating gets ARKODE's erk8 (a one-step method),
+// stiff or not; a stiff run whose Jacobi integral is conserved dopri5; a rigid body Adams.
+// The reason names the numbers.
 TEST(DynamicsSundials, AutoPicksByStiffnessConservationAndVibration) {
   dynamics::IntegratorOptions opt;
   opt.rtol = 1e-7;
+  ASSERT_EQ(dynamics::modalTolerance(opt), opt.atol) << "the modal tolerance is atol by default";
   auto retrieval = sfuShortPaddles();
   for (model::Appendage& a : retrieval.appendages)
     a.length = model::Profile::constantRate(1.0, 0.9, 0, 60);
   const model::Spacecraft retrieving(retrieval);
   const dynamics::MethodChoice stiff =
       dynamics::chooseMethod(retrieving, opt, rest(retrieving), 1.0);
-  EXPECT_EQ(stiff.method, dynamics::Method::Bdf) << stiff.reason;
+  EXPECT_EQ(stiff.method, dynamics::Method::Adams) << stiff.reason;
+  EXPECT_EQ(stiff.rtol_factor, 1e-2);
+  EXPECT_TRUE(stiff.quasi_static_candidate);
   EXPECT_GT(stiff.max_modal_rate_per_rad, 1e4);
-  EXPECT_NE(stiff.reason.find("stiff"), std::string::npos);
+  EXPECT_NE(stiff.reason.find("stiff, its vibration followed"), std::string::npos);
 
   model::State vibrating = rest(retrieving);
-  vibrating.q[3] = 0.9e-3;  // u1_x1 [m], 900 modal tolerances
-  EXPECT_EQ(dynamics::chooseMethod(retrieving, opt, vibrating, 1.0).method, dynamics::Method::Bdf);
-  vibrating.q[3] = 2e-3;
+  vibrating.q[3] = 900 * opt.atol;  // u1_x1 [m], 900 modal tolerances
+  const dynamics::MethodChoice small = dynamics::chooseMethod(retrieving, opt, vibrating, 1.0);
+  EXPECT_EQ(small.method, dynamics::Method::Adams) << small.reason;
+  EXPECT_TRUE(small.quasi_static_candidate);
+  vibrating.q[3] = 2000 * opt.atol;
   const dynamics::MethodChoice followed = dynamics::chooseMethod(retrieving, opt, vibrating, 1.0);
-  EXPECT_EQ(followed.method, dynamics::Method::Rkf78) << followed.reason;
+  EXPECT_EQ(followed.method, dynamics::Method::Erk8) << followed.reason;
+  EXPECT_FALSE(followed.quasi_static_candidate);
   EXPECT_NE(followed.reason.find("initial vibration"), std::string::npos);
+  // The same vibration is below a modal tolerance given on its own.
+  opt.atol_modal_m = 1e-6;
+  EXPECT_EQ(dynamics::chooseMethod(retrieving, opt, vibrating, 1.0).method,
+            dynamics::Method::Adams);
+  opt.atol_modal_m = 0.0;
 
   const model::Spacecraft free_paddles(sfuShortPaddles());
   const dynamics::MethodChoice conserved =
       dynamics::chooseMethod(free_paddles, opt, rest(free_paddles), 1.0);
   EXPECT_EQ(conserved.method, dynamics::Method::Dopri5) << conserved.reason;
+  EXPECT_FALSE(conserved.quasi_static_candidate);
   EXPECT_NE(conserved.reason.find("Jacobi"), std::string::npos);
 
   const model::Spacecraft rigid(testing::rigidBody(300, 500, 700));
@@ -127,6 +140,7 @@ TEST(DynamicsSundials, AutoPicksByStiffnessConservationAndVibration) {
   EXPECT_EQ(r.method, dynamics::Method::Adams);
   EXPECT_EQ(r.rtol_factor, 1e-2);
   EXPECT_EQ(r.max_modal_rate_per_rad, 0.0);
+  EXPECT_FALSE(r.quasi_static_candidate);
 }
 
 // The default options (Auto) report what they chose.
@@ -139,7 +153,7 @@ TEST(DynamicsSundials, AutoReportsItsChoice) {
 }
 
 // A beam rigid in bending with one fast torsion mode (docs/model.md section 2.5): its shaft
-// frequency (pi / 2l) sqrt(GJ / I_p) is in the stiffness test, so the run gets the stiff route.
+// frequency (pi / 2l) sqrt(GJ / I_p) is in the stiffness test, so the run counts as stiff.
 TEST(DynamicsSundials, AFastTorsionModeAloneMakesARunStiff) {
   model::SpacecraftDescription d = testing::rigidBody(300, 500, 700, 0.1);
   model::Appendage a;
@@ -163,7 +177,7 @@ TEST(DynamicsSundials, AFastTorsionModeAloneMakesARunStiff) {
   dynamics::IntegratorOptions opt;
   opt.rtol = 1e-7;
   const dynamics::MethodChoice c = dynamics::chooseMethod(sc, opt, rest(sc), 2 * M_PI);
-  EXPECT_EQ(c.method, dynamics::Method::Bdf) << c.reason;
+  EXPECT_NE(c.reason.find("stiff"), std::string::npos) << c.reason;
   EXPECT_DOUBLE_EQ(c.max_modal_rate_per_rad, rates[t1]);
   // Without the torsion mode the beam is rigid: no modes.
   d.appendages[0].torsion_modes = 0;

@@ -40,8 +40,10 @@ TEST(SimTool, HeaderMetadataAndColumnsInOrder) {
         t.meta, [&](const std::string& m) { return m.find(s) != std::string::npos; });
   };
   EXPECT_TRUE(has("theta_end_deg=2 step_deg=1 method=auto angle_limit_deg=0"));
-  EXPECT_TRUE(has("method_used: auto -> adams (largest clamped modal frequency"));
-  EXPECT_TRUE(has("tolerances: rtol=1e-06 atol=1e-12"));
+  // The beams start vibrating: a one-step method follows them.
+  EXPECT_TRUE(has("method_used: auto -> erk8 (largest clamped modal frequency"));
+  // Every tolerance in force, per kind: atol for each unless given on its own.
+  EXPECT_TRUE(has("tolerances: rtol=1e-06 atol=1e-12 atol_angle=1e-12 atol_modal_m=1e-12"));
   // Elliptic orbit: the Jacobi integral is not conserved, the column is empty.
   for (double v : t.values("jacobi_rel")) EXPECT_TRUE(std::isnan(v));
   EXPECT_TRUE(r.err.empty()) << r.err;  // --quiet
