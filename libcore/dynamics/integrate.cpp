@@ -397,18 +397,27 @@ long probeQuasiStatic(const model::Spacecraft& sc, const State& initial,
   });
   IntegratorOptions o = opt;
   o.keep_samples = false;
-  const IntegrationResult r = integrateWith(sc, initial, probe, o, {}, quasi);
   const double atol_modal = modalTolerance(opt);
+  // The estimates only grow: the probe ends at the first sample beyond the tolerance (Figure
+  // 6-29(a) at the defaults: its whole probe took 216k evaluations, twice the resolved run).
+  double exceeded_at = -1.0;
+  const auto watch = [&](const State& s) {
+    if (quasi->maxNeglected_m() <= atol_modal) return;
+    exceeded_at = s.theta;
+    throw Diverged{"the quasi-static modes' estimate passed the modal tolerance"};
+  };
+  const IntegrationResult r = integrateWith(sc, initial, probe, o, watch, quasi);
   if (r.interrupted) return r.rhs_evaluations;
   if (r.stopped || quasi->maxNeglected_m() > atol_modal) {
     std::ostringstream os;
     os.precision(3);
     os << "auto: resolved (quasi-static modes ";
-    if (r.stopped)
+    if (r.stopped && exceeded_at < 0)
       os << "stopped: " << r.stop_reason;
     else
-      os << "would neglect ~" << quasi->maxNeglected_m()
-         << " m > the modal tolerance " << atol_modal << " m";
+      os << "would neglect ~" << quasi->maxNeglected_m() << " m"
+         << (exceeded_at >= 0 ? " " + where(exceeded_at) + " already" : std::string())
+         << " > the modal tolerance " << atol_modal << " m";
     os << ")";
     rejected = os.str();
     quasi.reset();
