@@ -3,7 +3,7 @@ BUILD      ?= build
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 
-.PHONY: all deps configure build install test bench bench-callgrind sanitize format lint reproduce reproduce-quick reproduce-tools clean
+.PHONY: all deps configure build install test bench bench-callgrind bench-accuracy sanitize format lint reproduce reproduce-quick reproduce-tools clean
 
 all: build
 
@@ -36,6 +36,12 @@ bench-callgrind: deps
 	@cmake -S . -B $(BUILD)-bench -DCMAKE_BUILD_TYPE=Release -DDSDSA_BENCH=ON $(CMAKE_ARGS) >/dev/null
 	@cmake --build $(BUILD)-bench -j $(JOBS) --target rhs_callgrind
 	@bench/rhs_callgrind.sh $(BUILD)-bench
+
+# Auto's global error on every Chapter 6 file against an rkf78 rtol 1e-12 reference, with its
+# right-hand sides, beside rkf78 at the same tolerances (bench/auto_accuracy.py; ~10 min on 2
+# cores, the references cached in out/bench-accuracy/ref/).
+bench-accuracy: build
+	@$(PYTHON) bench/auto_accuracy.py $(BUILD) --jobs $(JOBS)
 
 sanitize: deps
 	@cmake -S . -B $(BUILD)-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDSDSA_SANITIZE=ON $(CMAKE_ARGS) >/dev/null
