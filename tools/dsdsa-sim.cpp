@@ -163,6 +163,7 @@ int main(int argc, char** argv) {
     }
     if (!res.fast_modes_report.empty())
       std::cerr << "dsdsa-sim: note: " << res.fast_modes_report << '\n';
+    if (!res.warning.empty()) std::cerr << "dsdsa-sim: warning: " << res.warning << '\n';
     if (res.stopped) {
       run::printError("dsdsa-sim", "stopped: " + res.stop_reason);
       return run::kExitStopped;

@@ -7,6 +7,8 @@
 #include "analysis/periodic_shooting.hpp"
 #include "dsdsa_error.hpp"
 #include "model/bryant.hpp"
+#include "model/checks.hpp"
+#include "model/limits.hpp"
 
 namespace dsdsa::analysis {
 
@@ -59,13 +61,15 @@ void centreChart(const Equilibrium& e, Eigen::Matrix3d& chart, Eigen::VectorXd& 
   }
 }
 
-/// Nothing prescribed, eccentricities ascending in [0, 1), at least one arc.
+/// Nothing prescribed, eccentricities ascending in [0, model::kMaxEccentricity], at least one
+/// arc.
 void checkContinuation(const model::SpacecraftDescription& d, const std::vector<double>& es,
                        const PeriodicOptions& opt) {
   requireEquilibriumProblem(model::Spacecraft(circularDescription(d)));  // nothing prescribed
   for (size_t i = 0; i < es.size(); ++i)
-    if (!(es[i] >= 0.0 && es[i] < 1.0) || (i > 0 && es[i] < es[i - 1]))
-      throw InputError("periodic: eccentricities must be ascending in [0, 1)");
+    if (!(es[i] >= 0.0 && es[i] <= model::kMaxEccentricity) || (i > 0 && es[i] < es[i - 1]))
+      throw InputError("periodic: eccentricities must be ascending in [0, " +
+                       model::num(model::kMaxEccentricity) + "]");
   if (opt.segments < 1) throw InputError("periodic: segments must be at least 1");
 }
 

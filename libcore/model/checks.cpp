@@ -23,6 +23,17 @@ void requireNonNegative(const std::string& what, double v, const std::string& un
     fail(what, num(v) + " " + unit + " is not allowed (must be >= 0)");
 }
 
+void requirePeakRate(const std::string& what, const Profile& p, double max, double unit_scale,
+                     const std::string& unit) {
+  const double rate = p.peakRate();
+  if (rate <= max) return;
+  // The key that sets the rate: a rotation's rate, else the maneuver's duration.
+  const bool rotation = p.kind == ProfileKind::Rotation || p.kind == ProfileKind::SpinUp;
+  fail(what + (rotation ? ".rate_deg_per_min" : ".duration_min"), "a peak rate of " + num(rate / unit_scale) + " " + unit +
+                 " is not allowed (must be <= " + num(max / unit_scale) + " " + unit +
+                 ": beyond the linear modal model and any run time)");
+}
+
 void requireInRange(const std::string& what, double v, const std::string& unit, const KeyRange& r) {
   const bool above = r.min_inclusive ? v >= r.min : v > r.min;
   const bool below = r.max_inclusive ? v <= r.max : v < r.max;

@@ -48,6 +48,7 @@ void validateTranslation(const Appendage& a, const std::string& path) {
   // The profile is monotonic between its ends: the hinge's extremes are at from_m and to_m.
   requireHingeWithinLimits(a, s.value0, p + ".from_m");
   requireHingeWithinLimits(a, s.value1, p + ".to_m");
+  requirePeakRate(p, s, kMaxLengthRate_m_s, 1.0, "m/s");
 }
 
 }  // namespace dsdsa::model

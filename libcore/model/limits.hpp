@@ -15,6 +15,12 @@ inline constexpr double kMaxLength_m = 1e5;
 /// 1/l^3 (strain energy) and the modal frequency grows as 1/l^2, so a deployment from a
 /// micrometre is stiff beyond any integrator. The thesis' shortest is 1 m of 10 m (0.1).
 inline constexpr double kMinDeployedFraction = 0.01;
+/// Largest eccentricity: the true anomaly from Kepler's equation (dynamics::trueAnomalyAt, for
+/// the maneuver times and spans in minutes) is within 1e-10 rad of the time's over two turns
+/// at 0.99; beyond, near perigee the anomaly grows (1 + e)^2 / (1 - e^2)^1.5 times faster than
+/// the mean anomaly (1.4e3 at 0.99, 4.5e4 at 0.999, 2.8e12 at 1 - 1e-8) and so does the
+/// round-off of the time in it.
+inline constexpr double kMaxEccentricity = 0.99;
 /// Largest magnitude of an angle in the input (initial values, held angles, slew ends,
 /// the true anomaly at the start) [rad]: ten turns.
 inline constexpr double kMaxAngle_rad = 3600.0 * kDeg;
@@ -22,6 +28,17 @@ inline constexpr double kMaxAngle_rad = 3600.0 * kDeg;
 inline constexpr double kMaxTwist_rad = 2.0 * M_PI;
 /// Largest magnitude of an initial rate dq/dtheta [rad/rad or m/rad].
 inline constexpr double kMaxInitialRate = 1e6;
+/// Largest rate of a prescribed slew or rotation [rad/s]: ten turns a second. The equations hold
+/// for any rate, but a faster one is a spin (its centrifugal load breaks any appendage of the
+/// linear modal model) and its steps take the integrator past any run time (1e12 deg/min ran
+/// on and on).
+inline constexpr double kMaxAngleRate_rad_s = 3600.0 * kDeg;
+/// Largest rate of a prescribed deployment, retrieval or hinge translation [m/s] (a 100 km
+/// travel in 1e-6 min bent a 3 m beam by 1.6e10 m).
+inline constexpr double kMaxLengthRate_m_s = 100.0;
+/// Largest designed closed-loop frequency of a pd or computed-torque law [Hz]: beyond the
+/// bandwidth of any attitude actuator, and 1e8 cycles per orbit ran on and on.
+inline constexpr double kMaxControlFrequency_hz = 10.0;
 /// |cos(roll)| below this: the Bryant angles are singular (docs/model.md section 1); the
 /// same band as dynamics::kBryantSingularCos (tests/model/initial_state_test.cpp checks).
 inline constexpr double kBryantSingularCos = 1e-6;

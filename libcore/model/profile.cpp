@@ -47,6 +47,21 @@ std::vector<double> Profile::breakPoints() const {
   return {};
 }
 
+double Profile::peakRate() const {
+  switch (kind) {
+    case ProfileKind::Constant:
+      return 0.0;
+    case ProfileKind::Sinusoidal:
+      return 2.0 * std::abs(value1 - value0) / duration_s;
+    case ProfileKind::ConstantRate:
+      return std::abs(value1 - value0) / duration_s;
+    case ProfileKind::Rotation:
+    case ProfileKind::SpinUp:
+      return std::abs(rate_per_s);
+  }
+  return 0.0;
+}
+
 double Profile::maxValue(double t_end_s) const {
   const double end = std::max(t_end_s, 0.0);
   // Monotonic in t: the extreme values are at the ends.

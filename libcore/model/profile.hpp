@@ -65,6 +65,9 @@ struct Profile {
   double maxValue(double t_end_s) const;
   double minValue(double t_end_s) const;
   bool isConstant() const { return kind == ProfileKind::Constant; }
+  /// The largest |rate| the profile takes [rad/s or m/s] (a sinusoidal maneuver's peak is
+  /// twice its mean rate).
+  double peakRate() const;
 
   /// Value at time t [s].
   template <class S>

@@ -66,6 +66,7 @@ void validateDeployment(const Appendage& a, const std::string& p) {
     fail(p + ".deployment", "deployed length " + num(L.minValue(0)) +
                                 " m is too short (must be >= " + num(100 * kMinDeployedFraction) +
                                 "% of length_m, " + num(kMinDeployedFraction * a.length_m) + " m)");
+  requirePeakRate(p + ".deployment", L, kMaxLengthRate_m_s, 1.0, "m/s");
   if (L.maxValue(0) > a.length_m * (1.0 + 1e-12))
     fail(p + ".deployment",
          "deployed length " + num(L.maxValue(0)) +
@@ -94,6 +95,7 @@ void validateSlews(const Appendage& a, const std::string& p) {
     if (s.mode != AxisMode::Prescribed && !s.profile.isConstant())
       fail(what, "only a prescribed axis may have a maneuver profile (this one is held or free)");
     for (double v : {s.profile.value0, s.profile.value1}) requireAngle(what, v);
+    requirePeakRate(what, s.profile, kMaxAngleRate_rad_s, kDeg, "deg/s");
     validateHingeSpring(s, what);
   }
 }
@@ -133,8 +135,11 @@ void validate(const SpacecraftDescription& d) {
   for (size_t i = 0; i < d.appendages.size(); ++i)
     validateAppendage(d.appendages[i], "appendage[" + std::to_string(i + 1) + "]");
   const double e = d.orbit.eccentricity;
-  if (!(e >= 0.0 && e < 1.0))
-    fail("orbit.eccentricity", num(e) + " is not allowed (must be in [0, 1))");
+  if (!(e >= 0.0 && e <= kMaxEccentricity))
+    fail("orbit.eccentricity",
+         num(e) + " is not allowed (must be in [0, " + num(kMaxEccentricity) +
+             "]: closer to a parabola, Kepler's equation no longer gives the true anomaly of a "
+             "time to 1e-10 rad)");
   requirePositive("orbit.period_min", d.orbit.period_s / 60.0, "min");
   requireAngle("orbit.true_anomaly_deg", d.orbit.initial_true_anomaly_rad);
   if (d.control) {
@@ -144,6 +149,13 @@ void validate(const SpacecraftDescription& d) {
       dof += static_cast<int>(kindModelOf(a, "appendage").modes(a).size());
     }
     validateControl(*d.control, dof);
+    const double hz = d.control->natural_frequency_cycles_per_orbit / d.orbit.period_s;
+    if (d.control->law != ControlLaw::Lqr && hz > kMaxControlFrequency_hz)
+      fail("control.natural_frequency_cycles_per_orbit",
+           num(d.control->natural_frequency_cycles_per_orbit) + " cycles per orbit (" + num(hz) +
+               " Hz) is not allowed (must be <= " + num(kMaxControlFrequency_hz) +
+               " Hz, " + num(kMaxControlFrequency_hz * d.orbit.period_s) +
+               " cycles per orbit: beyond any attitude actuator and any run time)");
   }
 }
 

@@ -64,6 +64,49 @@ struct ControlColumns {
   }
 };
 
+/// The linear modal model (docs/model.md section 2: small deflections, linear strain) no
+/// longer describes an appendage whose modal coordinate passes this fraction of its deployed
+/// length (a first mode's tip deflection is twice the coordinate: 20% of the length), nor a
+/// beam twisted by more than kLinearTwist_rad.
+constexpr double kLinearModalFraction = 0.1;
+constexpr double kLinearTwist_rad = 0.5;
+
+/// The first sample at which a modal coordinate leaves the linear modal model: one warning
+/// for the run (SimResult::warning).
+struct LinearModelWatch {
+  std::vector<int> appendage_of;  ///< per coordinate: its appendage, -1 for an angle
+
+  explicit LinearModelWatch(const model::Spacecraft& sc)
+      : appendage_of(static_cast<size_t>(sc.dof()), -1) {
+    for (size_t i = 0; i < sc.appendages().size(); ++i) {
+      const model::AppendageCoordinates& c = sc.layout().appendages[i];
+      for (int k = 0; k < c.modal_count; ++k)
+        appendage_of[static_cast<size_t>(c.modal_offset + k)] = static_cast<int>(i);
+      for (int k = 0; k < c.torsion_count; ++k)
+        appendage_of[static_cast<size_t>(c.torsion_offset + k)] = static_cast<int>(i);
+    }
+  }
+  /// Empty, or the warning for this sample (time t [s]).
+  std::string check(const model::Spacecraft& sc, const model::State& s, double t) const {
+    for (int i = 0; i < sc.dof(); ++i) {
+      const int a = appendage_of[static_cast<size_t>(i)];
+      if (a < 0) continue;
+      const double l = sc.appendages()[static_cast<size_t>(a)].length.value(t);
+      const bool twist = sc.layout().isTwist(i);
+      const double bound = twist ? kLinearTwist_rad : kLinearModalFraction * l;
+      if (!(std::abs(s.q[i]) > bound)) continue;
+      std::ostringstream os;
+      os << sc.layout().columnName(i) << " = " << io::formatNumber(s.q[i])
+         << (twist ? " rad" : " m") << " at theta = " << io::formatNumber(s.theta / kDeg)
+         << " deg passes " << (twist ? "" : "10% of the deployed length, ")
+         << io::formatNumber(bound) << (twist ? " rad" : " m")
+         << ": beyond the linear modal model (small deflections) from there on";
+      return os.str();
+    }
+    return {};
+  }
+};
+
 }  // namespace
 
 SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
@@ -84,6 +127,7 @@ SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
   const double t0 = dynamics::timeSincePerigee(e, n, s0.theta);
   const double span = thetas.back() - thetas.front();
   ControlColumns control;
+  const LinearModelWatch linear(sc);
 
   std::vector<double>& v = r.last_row;  // one row's storage, reused
   v.reserve(r.columns.size());
@@ -97,6 +141,7 @@ SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
     for (int i = 0; i < sc.dof(); ++i) v.push_back(sc.layout().toColumnUnit(i, s.q[i]));
     for (const auto& a : sc.appendages()) v.push_back(a.length.value(t));
     if (sc.description().control) control.append(sc, s, t, v);
+    if (r.warning.empty()) r.warning = linear.check(sc, s, t);
     if (r.jacobi_conserved) {
       const double H = dynamics::jacobiIntegral(sc, s);
       v.push_back(H0 != 0.0 ? (H - H0) / std::abs(H0) : H - H0);
@@ -278,6 +323,7 @@ std::vector<std::string> simTrailer(const SimResult& res) {
     lines.push_back("method_used: " + io::escapeText(res.method_report));
   if (!res.fast_modes_report.empty())
     lines.push_back("fast_modes: " + io::escapeText(res.fast_modes_report));
+  if (!res.warning.empty()) lines.push_back("warning: " + io::escapeText(res.warning));
   if (res.stopped) lines.push_back("stopped: " + io::escapeText(res.stop_reason));
   return lines;
 }

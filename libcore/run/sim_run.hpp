@@ -27,6 +27,9 @@ struct SimResult {
   /// The quasi-static modes' names (u1_x1, ...): their columns follow the static deflection.
   std::vector<std::string> quasi_static_modes;
   bool jacobi_conserved = false;  ///< jacobi_rel is filled (circular, nothing prescribed, Q = 0)
+  /// Empty, or the first sample at which a modal coordinate passed 10% of its appendage's
+  /// deployed length (a twist 0.5 rad): the linear modal model no longer holds.
+  std::string warning;
 };
 
 /// Column names for a spacecraft: theta_deg, orbit, t_min, yaw_deg, roll_deg, pitch_deg,
@@ -83,8 +86,9 @@ std::string samplingSummary(const model::Spacecraft& sc, const io::RunSettings& 
 std::vector<std::string> simMetadata(const io::SpacecraftFile& f, const io::RunSettings& run,
                                      const std::vector<std::string>& sets, bool jacobi_conserved);
 
-/// The '#' lines after the rows (docs/dsdsa-sim.md): "rhs_evaluations: N", "method_used: ..."
-/// and, for a run that stopped, "stopped: WHY".
+/// The '#' lines after the rows (docs/dsdsa-sim.md): "rhs_evaluations: N", "method_used: ...",
+/// "fast_modes: ..." with quasi-static modes, "warning: ..." for a run that left the linear modal
+/// model, and, for a run that stopped, "stopped: WHY".
 std::vector<std::string> simTrailer(const SimResult& res);
 
 /// The table: `meta`, the header, the rows, then simTrailer.

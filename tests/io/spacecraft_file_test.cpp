@@ -249,7 +249,9 @@ TEST(SpacecraftFile, NonphysicalValueIsTheModelsErrorWithFileAndKey) {
   EXPECT_EQ(errorOf(replaced(kBase, "mass_kg = 10\n", "mass_kg = -10\n")),
             "case.toml: appendage[1].mass_kg: -10 kg is not allowed (must be > 0)");
   EXPECT_EQ(errorOf(replaced(kBase, "eccentricity = 0.1", "eccentricity = 1.2")),
-            "case.toml: orbit.eccentricity: 1.2 is not allowed (must be in [0, 1))");
+            "case.toml: orbit.eccentricity: 1.2 is not allowed (must be in [0, 0.99]: closer to a "
+            "parabola, Kepler's equation no longer gives the true anomaly of a time to 1e-10 "
+            "rad)");
   EXPECT_NE(errorOf(replaced(kBase, "duration_min = 2.5", "duration_min = 0"))
                 .find("case.toml: appendage[1].slew_y: "),
             std::string::npos);

@@ -84,13 +84,57 @@ TEST(ModelValidate, ProfileEndingBeforeItStarts) {
 TEST(ModelValidate, OrbitAndMissingStiffness) {
   auto d = testing::shuttle();
   d.orbit.eccentricity = 1.0;
-  expectRejected(d, "orbit.eccentricity", "must be in [0, 1)");
+  expectRejected(d, "orbit.eccentricity", "must be in [0, 0.99]");
+  d.orbit.eccentricity = 1.0 - 1e-16;  // a forward run in minutes went backwards in anomaly
+  expectRejected(d, "orbit.eccentricity", "must be in [0, 0.99]");
+  d.orbit.eccentricity = 0.99;
+  EXPECT_NO_THROW(model::validate(d));
   d = testing::shuttle();
   d.appendages[0].ei_y_nm2 = 0;
   expectRejected(d, "appendage[1].ei_y_nm2", "must be > 0");
   d = testing::shuttle();
   d.appendages[0].slew[0].profile = model::Profile::sinusoidal(0, 1, 0, 60);  // held axis
   expectRejected(d, "appendage[1].slew_x", "only a prescribed axis");
+}
+
+}  // namespace
+}  // namespace dsdsa
+
+namespace dsdsa {
+namespace {
+
+// Prescribed motions and control laws far beyond what the model describes are refused at load
+// (issue 31, item 12): a rotation at 1e12 deg/min and a pd law at 1e8 cycles per orbit ran on
+// and on; a hinge travel of 100 km in 1e-6 min bent a 3 m beam by 1.6e10 m. At the limits
+// themselves the files load.
+TEST(ModelValidate, PrescribedRatesAndControlFrequencyWithinTheModel) {
+  auto d = testing::shuttle();
+  const double t = 60.0;  // [s]
+  d.appendages[0].slew[1] = model::SlewAxis{model::AxisMode::Prescribed,
+                                            model::Profile::rotation(0, 1e12 * testing::kDeg / 60.0, 0)};
+  expectRejected(d, "appendage[1].slew_y.rate_deg_per_min", "must be <= 3600 deg/s");
+  // A sinusoidal slew peaks at twice its mean rate: 90 deg in 0.0499 s, 3607 deg/s.
+  d.appendages[0].slew[1].profile = model::Profile::sinusoidal(0, 90 * testing::kDeg, 0, 0.0499);
+  expectRejected(d, "appendage[1].slew_y.duration_min", "a peak rate of 3607");
+  d.appendages[0].slew[1].profile = model::Profile::sinusoidal(0, 90 * testing::kDeg, 0, 0.05);
+  EXPECT_NO_THROW(model::validate(d));
+  d = testing::shuttle();
+  d.appendages[0].length = model::Profile::constantRate(3, 33, 0, 0.2);  // 150 m/s
+  expectRejected(d, "appendage[1].deployment.duration_min", "must be <= 100 m/s");
+  d.appendages[0].length = model::Profile::constantRate(3, 33, 0, t);
+  EXPECT_NO_THROW(model::validate(d));
+  d.appendages[0].translation =
+      model::HingeTranslation{Eigen::Vector3d::UnitX(), model::Profile::constantRate(0, 1e3, 0, 1)};
+  expectRejected(d, "appendage[1].translation.duration_min", "must be <= 100 m/s");
+  d = testing::shuttle();
+  model::ControlSpec c;
+  c.law = model::ControlLaw::Pd;
+  c.natural_frequency_cycles_per_orbit = 1e8;
+  c.damping_ratio = 0.7;
+  d.control = c;
+  expectRejected(d, "control.natural_frequency_cycles_per_orbit", "must be <= 10 Hz, 54000 cycles");
+  d.control->natural_frequency_cycles_per_orbit = 54000;
+  EXPECT_NO_THROW(model::validate(d));
 }
 
 }  // namespace
