@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "dsdsa_error.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::analysis {
 
@@ -228,11 +229,9 @@ void forcing(const PlanarSlew& p, const SlewTrig& tr, StandardForm& sf) {
   for (ForcingComponent& c : sf.forcing) {
     const Eigen::Matrix2d A = K - c.frequency * c.frequency * M;  // Delta_i of eq. (5.21)
     if (std::abs(A.determinant()) < 1e-9 * std::abs(K.determinant())) {
-      std::ostringstream os;
-      os << "forcing frequency " << c.frequency
-         << " per rad resonates with a linear frequency of the "
-         << "standard form: the method does not apply";
-      throw EvaluationError(os.str());
+      throw EvaluationError("forcing frequency " + numberText(c.frequency) +
+                            " per rad resonates with a linear frequency of the standard form: the "
+                            "method does not apply");
     }
     const Eigen::Vector2d X = A.partialPivLu().solve(Eigen::Vector2d(c.D1, c.D2));
     c.psi = X[0], c.u = X[1];

@@ -7,6 +7,7 @@
 #include "dynamics/dual.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/scalar.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::analysis {
 
@@ -39,7 +40,7 @@ model::SpacecraftDescription withChart(const model::SpacecraftDescription& d,
 void requireEquilibriumProblem(const model::Spacecraft& sc) {
   if (sc.orbit().eccentricity > 0.0)
     throw InputError("relative equilibria need a circular orbit: orbit eccentricity is " +
-                     std::to_string(sc.orbit().eccentricity) + ", expected 0");
+                     numberText(sc.orbit().eccentricity) + ", expected 0");
   if (sc.hasPrescribedMotion())
     throw InputError(
         "relative equilibria need every prescribed quantity frozen (frozenDescription)");

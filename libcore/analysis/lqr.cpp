@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dsdsa_error.hpp"
+#include "number_text.hpp"
 
 // SLICOT (Fortran 77, Debian libslicot-dev): SB02OD, the continuous or discrete algebraic
 // Riccati equation by the generalized Schur method. Fortran passes everything by reference;
@@ -89,7 +90,7 @@ RiccatiSolution solveContinuousRiccati(const Eigen::MatrixXd& A, const Eigen::Ma
   if (!(rightmost < -kStabilityMargin * largest))
     throw InputError("control: lqr: SLICOT SB02OD found no stabilizing Riccati solution: " +
                      riccatiFailure(5, n) + "; closed-loop eigenvalue with real part " +
-                     std::to_string(rightmost));
+                     numberText(rightmost));
   return out;
 }
 

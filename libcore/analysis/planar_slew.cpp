@@ -8,6 +8,7 @@
 #include "model/appendage_tables.hpp"
 #include "model/units.hpp"
 #include "modes/mode_shapes.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::analysis {
 
@@ -132,9 +133,8 @@ PlanarSlew::PlanarSlew(const model::Spacecraft& sc) {
   if (a.kind != model::AppendageKind::Beam)
     refuse("appendage '" + a.name + "' is a plate, expected a beam");
   if (d.orbit.eccentricity != 0.0) {
-    std::ostringstream os;
-    os << "orbit eccentricity " << d.orbit.eccentricity << ", expected a circular orbit (0)";
-    refuse(os.str());
+    refuse("orbit eccentricity " + numberText(d.orbit.eccentricity) +
+           ", expected a circular orbit (0)");
   }
   if (!d.gravity_gradient) refuse("gravity gradient is off; the method assumes it");
   if (d.generalized_force) refuse("a generalized force is given; the method assumes none");

@@ -11,6 +11,7 @@
 #include "dynamics/tape.hpp"
 #include "dynamics/tape_lagrangian.hpp"
 #include "dynamics/tape_ops.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::dynamics {
 namespace {
@@ -74,14 +75,12 @@ Equations& computeEquations(const model::Spacecraft& sc, const State& st, model:
 
 /// The state in words for an error message: theta [deg] and each coordinate and rate.
 std::string describeState(const model::Spacecraft& sc, const State& s) {
-  std::ostringstream os;
-  os.precision(10);
-  os << "theta = " << s.theta * 180.0 / M_PI << " deg;";
+  std::string text = "theta = " + numberText(s.theta * 180.0 / M_PI) + " deg;";
   const model::CoordinateLayout& lay = sc.layout();
   for (int i = 0; i < sc.dof(); ++i)
-    os << " " << lay.columnName(i) << " = " << lay.toColumnUnit(i, s.q[i]) << " (rate "
-       << lay.toColumnUnit(i, s.qd[i]) << " per rad)";
-  return os.str();
+    text += " " + lay.columnName(i) + " = " + numberText(lay.toColumnUnit(i, s.q[i])) + " (rate " +
+            numberText(lay.toColumnUnit(i, s.qd[i])) + " per rad)";
+  return text;
 }
 
 /// Cholesky factorisation of M, checked: EvaluationError naming the state when M is not

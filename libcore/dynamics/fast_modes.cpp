@@ -9,6 +9,7 @@
 #include "dynamics/method_choice.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/system_properties.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::dynamics {
 namespace {
@@ -122,7 +123,7 @@ void QuasiStaticModes::accelerations(const model::Spacecraft& sc, model::Regime 
     last_step = step;
   }
   throw EvaluationError("quasi-static modes: Newton's method did not converge at theta = " +
-                        std::to_string(s.theta * 180.0 / M_PI) + " deg");
+                        numberText(s.theta * 180.0 / M_PI) + " deg");
 }
 
 Eigen::VectorXd QuasiStaticModes::ratesAfterJump(const model::Spacecraft& sc, const State& at_break,

@@ -1,10 +1,10 @@
 #include "dynamics/initial_inertia.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "dsdsa_error.hpp"
 #include "dynamics/equations.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::dynamics {
 
@@ -16,13 +16,12 @@ void checkInitialInertia(const model::Spacecraft& sc, const model::State& s) {
     double pivot = M(k, k);
     for (int j = 0; j < k; ++j) pivot -= L(k, j) * L(k, j);
     if (!(M(k, k) > 0.0) || !(pivot > kInertiaPivotFraction * M(k, k))) {
-      std::ostringstream os;
-      os << "initial." << sc.layout().columnName(k) << ": the coordinate '"
-         << sc.layout().names[static_cast<size_t>(k)]
-         << "' carries no inertia at the initial state (the mass matrix is singular there: "
-            "pivot "
-         << pivot << " of diagonal " << M(k, k) << "); hold or prescribe it, or change the model";
-      throw InputError(os.str());
+      throw InputError("initial." + sc.layout().columnName(k) + ": the coordinate '" +
+                       sc.layout().names[static_cast<size_t>(k)] +
+                       "' carries no inertia at the initial state (the mass matrix is singular "
+                       "there: pivot " +
+                       numberText(pivot) + " of diagonal " + numberText(M(k, k)) +
+                       "); hold or prescribe it, or change the model");
     }
     L(k, k) = std::sqrt(pivot);
     for (int i = k + 1; i < n; ++i) {

@@ -13,6 +13,7 @@
 #include "dynamics/odeint_retry.hpp"
 #include "dynamics/orbit_time.hpp"
 #include "dynamics/stiff_stepper.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::dynamics {
 namespace {
@@ -66,9 +67,7 @@ Vec atolPerComponent(const model::Spacecraft& sc, const IntegratorOptions& opt,
 }
 
 std::string where(double theta) {
-  std::ostringstream os;
-  os << "at theta = " << theta * 180.0 / M_PI << " deg";
-  return os.str();
+  return "at theta = " + numberText(theta * 180.0 / M_PI) + " deg";
 }
 
 /// One run: the spacecraft, the options, the result being filled, and the segment's regime.
@@ -156,10 +155,9 @@ struct Run {
       for (int k = 0; k < 3; ++k)
         if (std::abs(s.q[k]) > opt.angle_limit_rad) {
           static const char* names[3] = {"yaw", "roll", "pitch"};
-          std::ostringstream os;
-          os << names[k] << " = " << s.q[k] * 180.0 / M_PI << " deg exceeds the angle limit "
-             << opt.angle_limit_rad * 180.0 / M_PI << " deg " << where(theta);
-          throw Diverged{os.str()};
+          throw Diverged{std::string(names[k]) + " = " + numberText(s.q[k] * 180.0 / M_PI) +
+                         " deg exceeds the angle limit " +
+                         numberText(opt.angle_limit_rad * 180.0 / M_PI) + " deg " + where(theta)};
         }
   }
   template <class Stepper>
@@ -346,8 +344,7 @@ IntegrationResult integrateWith(const model::Spacecraft& sc, const State& initia
     res.stop_reason = "interrupted after the sample " + where(run.last_sample_theta);
   } catch (const EvaluationError& e) {
     res.stopped = true;
-    res.stop_reason = std::string(e.what()) + " (last sample at theta = " +
-                      std::to_string(run.last_sample_theta * 180.0 / M_PI) + " deg)";
+    res.stop_reason = std::string(e.what()) + " (last sample " + where(run.last_sample_theta) + ")";
   }
   if (quasi) res.fast_modes_report = quasi->report(sc);
   res.quasi_static_coordinates = quasi_coords;

@@ -10,6 +10,7 @@
 #include "model/appendage_kind.hpp"
 #include "model/bryant.hpp"
 #include "model/units.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::io {
 namespace {
@@ -142,7 +143,7 @@ std::vector<double> readDamping(const Section& s, const model::Appendage& a) {
     if (!v) failAt(s, "damping_ratio", e, "expected a number, got " + typeName(e));
     if (!std::isfinite(*v) || *v < 0.0)
       failAt(s, "damping_ratio", e,
-             std::to_string(*v) + " is not allowed (a finite number >= 0 is required)");
+             numberText(*v) + " is not allowed (a finite number >= 0 is required)");
     return *v;
   };
   if (const toml::array* arr = n->as_array()) {

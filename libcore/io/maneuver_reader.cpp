@@ -60,7 +60,7 @@ model::SlewAxis readSlew(const Section& s) {
     const double v0 = s.number("from_deg", 0.0) * kDeg;
     ax.profile = failed ? model::Profile::constant(0.0)
                         : model::Profile::rotation(v0, s.number("rate_deg_per_min") * kDeg / kMin,
-                                                   s.number("start_min", 0.0) * kMin);
+                                                   s.seconds("start_min", 0.0));
     return ax;
   }
   if (profile == "spin_up") {
@@ -69,13 +69,13 @@ model::SlewAxis readSlew(const Section& s) {
         {"mode", "profile", "from_deg", "rate_deg_per_min", "start_min", "duration_min", "failed"});
     const double v0 = s.number("from_deg", 0.0) * kDeg;
     const double rate = s.number("rate_deg_per_min") * kDeg / kMin;
-    const double t0 = s.number("start_min", 0.0) * kMin, T = s.number("duration_min") * kMin;
+    const double t0 = s.seconds("start_min", 0.0), T = s.seconds("duration_min");
     ax.profile = failed ? model::Profile::constant(0.0) : model::Profile::spinUp(v0, rate, t0, T);
     return ax;
   }
   s.allow({"mode", "profile", "from_deg", "to_deg", "start_min", "duration_min", "failed"});
   const double v0 = s.number("from_deg") * kDeg, v1 = s.number("to_deg") * kDeg;
-  const double t0 = s.number("start_min", 0.0) * kMin, T = s.number("duration_min") * kMin;
+  const double t0 = s.seconds("start_min", 0.0), T = s.seconds("duration_min");
   if (failed) {
     // docs/model.md section 4 [choice]: a failed slew keeps the nominal orientation (angle 0).
     ax.profile = model::Profile::constant(0.0);
@@ -95,8 +95,8 @@ model::Profile readDeployment(const Section& d) {
     for (const char* k : {"to_m", "duration_min"}) (void)d.number(k);
     return model::Profile::constant(l0);
   }
-  return model::Profile::constantRate(l0, d.number("to_m"), d.number("start_min", 0.0) * kMin,
-                                      d.number("duration_min") * kMin);
+  return model::Profile::constantRate(l0, d.number("to_m"), d.seconds("start_min", 0.0),
+                                      d.seconds("duration_min"));
 }
 
 model::HingeTranslation readTranslation(const Section& t, const model::Appendage& a,
@@ -111,7 +111,7 @@ model::HingeTranslation readTranslation(const Section& t, const model::Appendage
     const std::string profile =
         t.choice("profile", {"constant_rate", "sinusoidal"}, "constant_rate");
     const double s0 = t.number("from_m"), s1 = t.number("to_m");
-    const double t0 = t.number("start_min", 0.0) * kMin, T = t.number("duration_min") * kMin;
+    const double t0 = t.seconds("start_min", 0.0), T = t.seconds("duration_min");
     tr.offset = profile == "sinusoidal" ? model::Profile::sinusoidal(s0, s1, t0, T)
                                         : model::Profile::constantRate(s0, s1, t0, T);
     model::Appendage nominal = a;  // the keys are checked whether or not the translation fails

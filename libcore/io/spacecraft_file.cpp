@@ -26,18 +26,14 @@
 #include "model/bryant.hpp"
 #include "model/initial_state_check.hpp"
 #include "model/units.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::io {
 namespace {
 
 using model::kDeg;
-using model::kMin;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return numberText(v); }
 
 /// run.minutes and run.step_min: a span in time, exclusive of the span in true anomaly.
 void readTimeSpan(const Section& s, RunSettings& r) {
@@ -119,7 +115,7 @@ void readOrbit(const Section& top, model::Orbit& o) {
   const Section s = top.sub(*orbit, "orbit");
   s.allow({"eccentricity", "period_min", "true_anomaly_deg"});
   o.eccentricity = s.number("eccentricity");
-  o.period_s = s.number("period_min") * kMin;
+  o.period_s = s.seconds("period_min");
   o.initial_true_anomaly_rad = s.number("true_anomaly_deg", 0.0) * kDeg;
 }
 

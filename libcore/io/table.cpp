@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "dsdsa_error.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::io {
 namespace {
@@ -130,18 +131,10 @@ Table readTableFile(const std::string& path) {
 }
 
 std::string formatCell(double value) {
-  if (std::isnan(value)) return {};
-  char buf[64];
-  const auto [end, ec] =
-      std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 12);
-  if (ec != std::errc()) throw std::logic_error("formatCell: buffer too small");
-  return std::string(buf, end);
+  return std::isnan(value) ? std::string() : numberText(value);
 }
 
-std::string formatNumber(double value) {
-  if (std::isnan(value)) return "nan";
-  return formatCell(value);  // to_chars writes "inf" and "-inf"
-}
+std::string formatNumber(double value) { return numberText(value); }
 
 std::string escapeText(std::string_view text) {
   std::string out;

@@ -7,6 +7,8 @@
 
 #include "dsdsa_error.hpp"
 #include "io/text_distance.hpp"
+#include "model/limits.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::io {
 
@@ -56,9 +58,7 @@ void Section::allow(const std::vector<std::string>& allowed) const {
 
 double Section::finite(std::string_view k, double v) const {
   if (std::isfinite(v)) return v;
-  std::ostringstream os;
-  os << v;
-  fail(k, os.str() + " is not allowed (a finite number is required)");
+  fail(k, numberText(v) + " is not allowed (a finite number is required)");
 }
 
 double Section::number(std::string_view k) const {
@@ -67,6 +67,14 @@ double Section::number(std::string_view k) const {
   if (auto v = n->value_exact<double>()) return finite(k, *v);
   if (auto v = n->value_exact<int64_t>()) return static_cast<double>(*v);
   fail(k, "expected a number, got " + typeName(*n));
+}
+
+double Section::seconds(std::string_view k) const {
+  const double minutes = number(k);
+  if (std::abs(minutes) > model::kMaxTime_min)
+    fail(k, numberText(minutes) + " min is beyond the allowed range (at most " +
+                numberText(model::kMaxTime_min) + " min)");
+  return minutes * model::kMin;
 }
 
 int Section::integer(std::string_view k, int fallback) const {

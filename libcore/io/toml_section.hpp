@@ -38,6 +38,12 @@ class Section {
   /// or infinite.
   double number(std::string_view k) const;
   double number(std::string_view k, double fallback) const { return has(k) ? number(k) : fallback; }
+  /// A time in minutes, number(k) within +-model::kMaxTime_min (a larger one overflows in
+  /// seconds), returned in seconds.
+  double seconds(std::string_view k) const;
+  double seconds(std::string_view k, double fallback_s) const {
+    return has(k) ? seconds(k) : fallback_s;
+  }
   int integer(std::string_view k, int fallback) const;
   std::string string(std::string_view k) const;
   std::string string(std::string_view k, const std::string& fallback) const {

@@ -1,17 +1,14 @@
 #include "model/checks.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "number_text.hpp"
 
 namespace dsdsa::model {
 
 void fail(const std::string& what, const std::string& msg) { throw InputError(what + ": " + msg); }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return numberText(v); }
 
 void requirePositive(const std::string& what, double v, const std::string& unit) {
   if (!(v > 0.0) || !std::isfinite(v))

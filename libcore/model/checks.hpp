@@ -14,7 +14,7 @@ inline constexpr KeyRange kNonNegative{0.0, std::numeric_limits<double>::infinit
 inline constexpr KeyRange kPositive{0.0, std::numeric_limits<double>::infinity(), false, false};
 
 [[noreturn]] void fail(const std::string& what, const std::string& msg);
-/// A number as the messages print it (ostream default: 6 significant digits).
+/// A number as the messages print it (numberText: 12 significant digits, as the tables).
 std::string num(double v);
 void requirePositive(const std::string& what, double v, const std::string& unit);
 void requireNonNegative(const std::string& what, double v, const std::string& unit);

@@ -20,6 +20,14 @@ inline constexpr double kMinDeployedFraction = 0.01;
 inline constexpr double kMaxAngle_rad = 3600.0 * kDeg;
 /// Largest magnitude of an initial torsion twist [rad]: one turn (docs/model.md section 2.5).
 inline constexpr double kMaxTwist_rad = 2.0 * M_PI;
+/// Largest mass of the central body or an appendage [kg] (the largest flown, the ISS, is
+/// 4.2e5 kg): beyond it the mass matrix, products of masses and squared lengths, can overflow.
+inline constexpr double kMaxMass_kg = 1e12;
+/// Largest principal moment of the central body [kg m^2]: kMaxMass_kg at kMaxLength_m.
+inline constexpr double kMaxInertia_kgm2 = 1e22;
+/// Longest time of the input (a maneuver's start and duration, the orbital period) [min]:
+/// about 1900 years, beyond any run (model times are in seconds: 1e308 min overflows).
+inline constexpr double kMaxTime_min = 1e9;
 /// Largest magnitude of an initial rate dq/dtheta [rad/rad or m/rad].
 inline constexpr double kMaxInitialRate = 1e6;
 /// |cos(roll)| below this: the Bryant angles are singular (docs/model.md section 1); the

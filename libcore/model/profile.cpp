@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "number_text.hpp"
+
 namespace dsdsa::model {
 
 double scalarValue(double x) { return x; }
@@ -19,17 +21,14 @@ void Profile::validate(const std::string& what) const {
       !std::isfinite(duration_s) || !std::isfinite(rate_per_s))
     fail("every profile value must be finite");
   if (start_s < 0) {
-    std::ostringstream os;
-    os << "maneuver start " << start_s / 60.0 << " min is before the run starts (allowed: >= 0)";
-    fail(os.str());
+    fail("maneuver start " + numberText(start_s / 60.0) +
+         " min is before the run starts (allowed: >= 0)");
   }
   if ((kind == ProfileKind::Sinusoidal || kind == ProfileKind::ConstantRate ||
        kind == ProfileKind::SpinUp) &&
       !(duration_s > 0)) {
-    std::ostringstream os;
-    os << "maneuver duration " << duration_s / 60.0
-       << " min: the profile ends before it starts (allowed: > 0)";
-    fail(os.str());
+    fail("maneuver duration " + numberText(duration_s / 60.0) +
+         " min: the profile ends before it starts (allowed: > 0)");
   }
 }
 

@@ -13,6 +13,10 @@ namespace dsdsa::model {
 namespace {
 
 constexpr double kOrthonormalTol = 1e-9;  // rotation matrices typed with ~12 digits
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// The limits (model/limits.hpp) beyond which the mass matrix could overflow.
+constexpr KeyRange kMassLimit{-kInf, kMaxMass_kg, false, true};
+constexpr KeyRange kInertiaLimit{-kInf, kMaxInertia_kgm2, false, true};
 
 void requireRotation(const std::string& what, const Eigen::Matrix3d& C) {
   if (!C.allFinite()) fail(what, "has a non-finite entry");
@@ -31,8 +35,12 @@ void requireAngle(const std::string& what, double v_rad) {
 
 void validateBody(const CentralBody& b) {
   requirePositive("central_body.mass_kg", b.mass_kg, "kg");
+  requireInRange("central_body.mass_kg", b.mass_kg, "kg", kMassLimit);
   const char* names[3] = {"central_body.j1_kgm2", "central_body.j2_kgm2", "central_body.j3_kgm2"};
-  for (int i = 0; i < 3; ++i) requirePositive(names[i], b.J_body_kgm2[i], "kg m^2");
+  for (int i = 0; i < 3; ++i) {
+    requirePositive(names[i], b.J_body_kgm2[i], "kg m^2");
+    requireInRange(names[i], b.J_body_kgm2[i], "kg m^2", kInertiaLimit);
+  }
   const Eigen::Vector3d& J = b.J_body_kgm2;
   for (int i = 0; i < 3; ++i) {
     const double others = J[(i + 1) % 3] + J[(i + 2) % 3];
@@ -111,6 +119,7 @@ void validateDamping(const Appendage& a, const AppendageKindModel& kind, const s
 
 void validateAppendage(const Appendage& a, const std::string& p) {
   requirePositive(p + ".mass_kg", a.mass_kg, "kg");
+  requireInRange(p + ".mass_kg", a.mass_kg, "kg", kMassLimit);
   requirePositive(p + ".length_m", a.length_m, "m");
   requireInRange(p + ".length_m", a.length_m, "m",
                  KeyRange{kMinAppendageLength_m, kMaxLength_m, true, true});

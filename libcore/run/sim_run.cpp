@@ -222,7 +222,7 @@ std::vector<std::string> samplingNotes(const model::Spacecraft& sc, const io::Ru
   for (const AliasedMode& a : aliasedModes(sc, run, res)) {
     // Three significant digits: a readable note, not a table cell.
     std::ostringstream os;
-    os << "the output step " << step.step << " " << step.unit
+    os << "the output step " << io::formatNumber(step.step) << " " << step.unit
        << " is longer than half the period of mode " << a.name << " (appendage " << a.appendage + 1
        << " \"" << io::escapeText(sc.appendages()[a.appendage].name) << "\", "
        << std::setprecision(3) << a.period << " " << step.period << " at l = " << a.length_m
@@ -241,8 +241,8 @@ std::string samplingSummary(const model::Spacecraft& sc, const io::RunSettings& 
   const StepUnit step(run);
   std::ostringstream os;
   os << modes.size() << " modal column" << (modes.size() == 1 ? " is" : "s are")
-     << " aliased by the output step " << step.step << " " << step.unit << "; " << step.option
-     << " " << std::setprecision(3) << shortest / 8.0 << " resolves "
+     << " aliased by the output step " << io::formatNumber(step.step) << " " << step.unit << "; "
+     << step.option << " " << std::setprecision(3) << shortest / 8.0 << " resolves "
      << (modes.size() == 1 ? "it" : "them all");
   return os.str();
 }

@@ -354,6 +354,35 @@ void expectError(const std::string& text, const std::vector<std::string>& sets,
   EXPECT_NE(e.find(expected), std::string::npos) << e;
 }
 
+// Issue 31: numbers in messages had 6 significant digits ("3 m is beyond ... <= 3 m" for
+// 3.0000001); they have 12, as the table cells.
+TEST(SpacecraftFileLimits, MessagesWriteTwelveDigits) {
+  expectError(kBase + "[appendage.deployment]\nfrom_m = 1\nto_m = 5.0000001\nduration_min = 10\n",
+              {},
+              "deployed length 5.0000001 m is beyond the full length (allowed <= length_m = 5 m)");
+  expectError(kBase, {"initial.pitch_deg=3600.0000001"}, "3600.0000001 deg is not allowed");
+  expectError(kBase, {"orbit.eccentricity=1.0000000001"}, "1.0000000001 is not allowed");
+  expectError(kBase, {"run.rtol=1.00000001"}, "run.rtol: 1.00000001 is not allowed");
+}
+
+// Issue 31: a start of 1e308 min was "not finite" (it overflowed on the way to seconds); an
+// absurd mass named initial.roll_deg (the mass matrix overflowed). Each names its key and range.
+TEST(SpacecraftFileLimits, HugeValuesNameTheirKey) {
+  expectError(kBase, {"appendage[1].slew_y.start_min=1e308"},
+              "appendage[1].slew_y.start_min: 1e+308 min is beyond the allowed range");
+  expectError(kBase, {"appendage[1].slew_y.duration_min=1e308"},
+              "appendage[1].slew_y.duration_min: 1e+308 min is beyond the allowed range");
+  expectError(kBase, {"orbit.period_min=1e308"}, "orbit.period_min: 1e+308 min is beyond");
+  expectError(kBase, {"appendage[1].mass_kg=1e300"},
+              "appendage[1].mass_kg: 1e+300 kg is not allowed");
+  expectError(kBase, {"central_body.mass_kg=1e300"},
+              "central_body.mass_kg: 1e+300 kg is not allowed");
+  expectError(
+      kBase,
+      {"central_body.j1_kgm2=1e300", "central_body.j2_kgm2=1e300", "central_body.j3_kgm2=1e300"},
+      "central_body.j1_kgm2: 1e+300 kg m^2 is not allowed");
+}
+
 TEST(SpacecraftFileLimits, NonFiniteNumbersInAnyKey) {
   expectError(kBase, {"initial.pitch_deg=nan"},
               "initial.pitch_deg: nan is not allowed (a finite number is required)");

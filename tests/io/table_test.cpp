@@ -150,6 +150,10 @@ TEST(Table, OneNumberFormat) {
   EXPECT_EQ(formatNumber(std::nan("")), "nan");
   EXPECT_EQ(formatNumber(-HUGE_VAL), "-inf");
   EXPECT_EQ(formatNumber(123456789.0123456), "123456789.012");
+  // Issue 32: the control columns printed -0; zero has one spelling in every table.
+  EXPECT_EQ(formatCell(-0.0), "0");
+  EXPECT_EQ(formatNumber(-0.0), "0");
+  EXPECT_EQ(formatCell(-1e-300), "-1e-300");
 }
 
 // What a '#' line may print of a user string: one line, control characters visible.

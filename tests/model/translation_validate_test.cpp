@@ -35,7 +35,7 @@ TEST(ModelTranslation, AcceptsATravelThroughTheBodyCentre) {
 
 TEST(ModelTranslation, RejectsWhatNoFileCanGive) {
   EXPECT_EQ(errorOf(translated({1.0, 1.0, 0.0}, model::Profile::constantRate(0, 1, 0, 60))),
-            "appendage[1].translation.axis: must be a unit vector (|e| = 1.41421)");
+            "appendage[1].translation.axis: must be a unit vector (|e| = 1.41421356237)");
   EXPECT_EQ(errorOf(translated(Eigen::Vector3d::UnitY(), model::Profile::rotation(0, 1, 0))),
             "appendage[1].translation.profile: a translation moves from from_m to to_m: "
             "constant_rate or sinusoidal");
@@ -47,7 +47,7 @@ TEST(ModelTranslation, RejectsWhatNoFileCanGive) {
             "appendage[1].translation.to_m: nan is not allowed (a finite number)");
   // A held offset (a failed translation) is checked where it holds the hinge.
   EXPECT_EQ(errorOf(translated(Eigen::Vector3d::UnitZ(), model::Profile::constant(-1e6))),
-            "appendage[1].translation.from_m: -1e+06 m puts the hinge at (2, 0, -1e+06) m, "
+            "appendage[1].translation.from_m: -1000000 m puts the hinge at (2, 0, -1000000) m, "
             "beyond 100000 m on a body axis (the limit of hinge_m)");
 }
 

@@ -268,3 +268,22 @@ TEST(SimTool, QuietCollapsesTheNotesOfTenAppendagesIntoOneLine) {
   EXPECT_NE(quiet.err.find("20 modal columns are aliased"), std::string::npos) << quiet.err;
   EXPECT_EQ(dsdsa::testing::parseTable(quiet.out).rows.size(), 3u);
 }
+
+namespace {
+
+// Issue 32: the torque and impulse columns printed -0 (a zero torque negated); a zero is 0 in
+// every table.
+TEST(SimTool, NoCellIsNegativeZero) {
+  const auto r = runSim("data/beyond/fig6-30a-pd.toml --theta-end 10 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream in(r.out);
+  int cells = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind('#', 0) == 0) continue;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, '\t'); ++cells) EXPECT_NE(cell, "-0") << line;
+  }
+  EXPECT_GT(cells, 100);
+}
+
+}  // namespace
