@@ -1,12 +1,12 @@
 // dsdsa-linearize: the linear state-space model x' = A x + B u of a spacecraft file about a
 // relative equilibrium, over the true anomaly (analysis/state_space.hpp), for control design.
-#include <charconv>
 #include <iostream>
 #include <sstream>
 
 #include "dsdsa_error.hpp"
 #include "io/spacecraft_file.hpp"
 #include "io/table.hpp"
+#include "number_text.hpp"
 #include "run/linearize.hpp"
 #include "run/metadata.hpp"
 #include "run/tool_cli.hpp"
@@ -23,13 +23,6 @@ struct Options {
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
 };
-
-/// 17 significant digits: the matrices read back to the last bit.
-std::string exact(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-  return {buf, r.ptr};
-}
 
 std::string jsonString(const std::string& s) {
   std::string o = "\"";
@@ -50,7 +43,7 @@ std::string jsonMatrix(const Eigen::MatrixXd& m) {
   std::string o = "[";
   for (int r = 0; r < m.rows(); ++r) {
     o += r ? ",\n    [" : "\n    [";
-    for (int c = 0; c < m.cols(); ++c) o += (c ? ", " : "") + exact(m(r, c));
+    for (int c = 0; c < m.cols(); ++c) o += (c ? ", " : "") + dsdsa::exactNumberText(m(r, c));
     o += "]";
   }
   return o + "]";
@@ -80,7 +73,7 @@ int run(const Options& o) {
         << ",\n  \"input\": " << jsonString(f.source) << ",\n  \"set\": " << jsonList(o.sets)
         << ",\n  \"fnv1a64\": " << jsonString(f.content_hash)
         << ",\n  \"about\": " << jsonString(about)
-        << ",\n  \"at_minute\": " << exact(o.at_minute)
+        << ",\n  \"at_minute\": " << dsdsa::exactNumberText(o.at_minute)
         << ",\n  \"states\": " << jsonList(ss.states) << ",\n  \"inputs\": " << jsonList(ss.inputs)
         << ",\n  \"A\": " << jsonMatrix(ss.A) << ",\n  \"B\": " << jsonMatrix(ss.B)
         << ",\n  \"units\": {\"independent_variable\": \"rad of true anomaly\", \"states\": "
@@ -105,8 +98,9 @@ int run(const Options& o) {
         << ss.A.cols() << ":]   Octave: M = load(f); A = M(:, 1:" << ss.A.cols()
         << "); B = M(:, " << ss.A.cols() + 1 << ":end)\n";
     for (int r = 0; r < ss.A.rows(); ++r) {
-      for (int c = 0; c < ss.A.cols(); ++c) out << (c ? "\t" : "") << exact(ss.A(r, c));
-      for (int c = 0; c < ss.B.cols(); ++c) out << '\t' << exact(ss.B(r, c));
+      for (int c = 0; c < ss.A.cols(); ++c)
+        out << (c ? "\t" : "") << dsdsa::exactNumberText(ss.A(r, c));
+      for (int c = 0; c < ss.B.cols(); ++c) out << '\t' << dsdsa::exactNumberText(ss.B(r, c));
       out << '\n';
     }
   }

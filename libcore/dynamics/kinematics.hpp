@@ -13,12 +13,12 @@
 #include "dynamics/section_rotation.hpp"
 #include "dynamics/vec3.hpp"
 #include "model/appendage_tables.hpp"
+#include "model/bryant.hpp"
 #include "model/spacecraft.hpp"
 
 namespace dsdsa::dynamics {
 
-/// |cos(roll)| below this: the Bryant angles are singular (docs/model.md section 1).
-inline constexpr double kBryantSingularCos = 1e-6;
+using model::kBryantSingularCos;  // model/bryant.hpp: the one singular band
 
 template <class S>
 struct MassPoint {

@@ -8,6 +8,10 @@
 
 namespace dsdsa::model {
 
+/// |cos(roll)| below this: the Bryant angles are singular (docs/model.md section 1). One band
+/// for the load-time checks (model/initial_state_check) and the equations (dynamics/kinematics).
+inline constexpr double kBryantSingularCos = 1e-6;
+
 /// Writes A_B(a, b, c) into `A` (a = yaw about x, b = roll about the new y, c = pitch
 /// about the new z).
 template <class S, class Mat>

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "model/appendage_kind.hpp"
+#include "model/bryant.hpp"
 #include "model/checks.hpp"
 #include "model/limits.hpp"
 

@@ -30,8 +30,6 @@ inline constexpr double kMaxInertia_kgm2 = 1e22;
 inline constexpr double kMaxTime_min = 1e9;
 /// Largest magnitude of an initial rate dq/dtheta [rad/rad or m/rad].
 inline constexpr double kMaxInitialRate = 1e6;
-/// |cos(roll)| below this: the Bryant angles are singular (docs/model.md section 1); the
-/// same band as dynamics::kBryantSingularCos (tests/model/initial_state_test.cpp checks).
-inline constexpr double kBryantSingularCos = 1e-6;
+// kBryantSingularCos, the band of the Bryant-angle singularity: model/bryant.hpp.
 
 }  // namespace dsdsa::model

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "dsdsa_error.hpp"
-#include "dynamics/kinematics.hpp"
 #include "kind_descriptions.hpp"
 #include "model/initial_state_check.hpp"
 #include "model/limits.hpp"
@@ -16,9 +15,6 @@ using model::kDeg;
 using testing_model::beam;
 using testing_model::plate;
 using testing_model::withAppendage;
-
-static_assert(model::kBryantSingularCos == dynamics::kBryantSingularCos,
-              "the load-time band must be the dynamics' singular band");
 
 model::State atRest(const model::Spacecraft& sc) {
   return model::State{0.0, Eigen::VectorXd::Zero(sc.dof()), Eigen::VectorXd::Zero(sc.dof())};
