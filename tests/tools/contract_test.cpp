@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using dsdsa::testing::expectOneLine;
 using dsdsa::testing::slurp;
 using Result = dsdsa::testing::ToolResult;
 
@@ -41,12 +42,6 @@ Result runTool(const std::string& tool, const std::string& args,
   r.out = out_redirect.empty() ? slurp(out) : std::string();
   r.err = slurp(err);
   return r;
-}
-
-/// Exactly one line on stderr, starting with the tool's name.
-void expectOneLine(const Result& r, const std::string& tool) {
-  EXPECT_EQ(std::ranges::count(r.err, '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.rfind(tool + ": ", 0), 0u) << r.err;
 }
 
 /// A small dsdsa-sim table in the scratch directory (for dsdsa-compare).
