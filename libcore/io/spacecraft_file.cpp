@@ -9,9 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <iostream>
-#include <iterator>
 #include <sstream>
 
 #include "analysis/lqr.hpp"
@@ -21,6 +18,7 @@
 #include "io/appendage_reader.hpp"
 #include "io/control_reader.hpp"
 #include "io/initial_reader.hpp"
+#include "io/input_file.hpp"
 #include "io/toml_override.hpp"
 #include "io/toml_section.hpp"
 #include "model/bryant.hpp"
@@ -248,18 +246,13 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
   return SpacecraftDocument(text, source).interpret(overrides);
 }
 
+std::string readSpacecraftText(const std::string& path) {
+  return InputFile(path, kMaxSpacecraftFileBytes, "a spacecraft file").readAll();
+}
+
 SpacecraftFile loadSpacecraftFile(const std::string& path,
                                   const std::vector<std::string>& overrides) {
-  std::string text;
-  if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    return parseSpacecraftFile(text, "-", overrides);
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path + ": cannot read the file");
-  return parseSpacecraftFile(text, path, overrides);
+  return parseSpacecraftFile(readSpacecraftText(path), path, overrides);
 }
 
 model::State initialState(const model::Spacecraft& sc, const SpacecraftFile& f) {

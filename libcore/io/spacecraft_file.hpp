@@ -68,6 +68,10 @@ class SpacecraftDocument {
   std::string source_, content_hash_;
 };
 
+/// The text of a spacecraft file ("-": stdin), at most io::kMaxSpacecraftFileBytes, read once
+/// (io/input_file.hpp: a directory, a device or a larger input is InputError).
+std::string readSpacecraftText(const std::string& path);
+
 /// Reads a path ("-": stdin) and parses it.
 SpacecraftFile loadSpacecraftFile(const std::string& path,
                                   const std::vector<std::string>& overrides = {});

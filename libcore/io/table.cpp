@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 
 #include "dsdsa_error.hpp"
+#include "io/input_file.hpp"
 #include "number_text.hpp"
 
 namespace dsdsa::io {
@@ -47,6 +45,20 @@ std::optional<double> parseCell(std::string_view cell) {
   throw InputError(source + ":" + std::to_string(line) + ": " + what);
 }
 
+/// std::getline, but a line stops growing one byte past kMaxTableLineBytes (the rest of it is
+/// left unread): a huge file without a newline is refused, not held in memory.
+bool readLine(std::istream& in, std::string& line) {
+  line.clear();
+  std::streambuf& buf = *in.rdbuf();
+  for (;;) {
+    const int c = buf.sbumpc();
+    if (c == std::char_traits<char>::eof()) return !line.empty();
+    if (c == '\n') return true;
+    line.push_back(static_cast<char>(c));
+    if (line.size() > kMaxTableLineBytes) return true;
+  }
+}
+
 void checkNoNewline(const std::string& s) {
   if (s.find_first_of("\n\r") != std::string::npos)
     throw std::invalid_argument("table line contains a newline: " + s);
@@ -74,8 +86,10 @@ Table readTable(std::istream& in, const std::string& source_name) {
   t.source = source_name;
   std::string line;
   int n = 0;
-  while (std::getline(in, line)) {
+  while (readLine(in, line)) {
     ++n;
+    if (line.size() > kMaxTableLineBytes)
+      fail(source_name, n, "a line longer than 1 MiB (not a table?)");
     const std::string_view text = trim(line);
     if (text.empty()) continue;
     if (text.front() == '#') {
@@ -112,6 +126,8 @@ Table readTable(std::istream& in, const std::string& source_name) {
              "column '" + t.columns[i] + "': '" + std::string(cells[i]) + "' is not a number");
       row.push_back(*value);
     }
+    if (t.rows.size() == kMaxTableRows)
+      fail(source_name, n, "more than " + std::to_string(kMaxTableRows) + " rows");
     t.rows.push_back(std::move(row));
   }
   if (in.bad()) fail(source_name, n, "read error");
@@ -122,12 +138,8 @@ Table readTable(std::istream& in, const std::string& source_name) {
 }
 
 Table readTableFile(const std::string& path) {
-  if (path == "-") return readTable(std::cin, "<stdin>");
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory");
-  std::ifstream file(path);
-  if (!file) throw InputError(path + ": cannot open for reading");
-  return readTable(file, path);
+  InputFile file(path, kMaxTableBytes, "a table");
+  return readTable(file.stream(), path == "-" ? "<stdin>" : path);
 }
 
 std::string formatCell(double value) {

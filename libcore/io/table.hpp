@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -21,14 +22,20 @@ struct Table {
   std::vector<double> values(std::string_view name) const;
 };
 
+/// The longest line a table may have: 1 MiB (tens of thousands of cells).
+inline constexpr std::size_t kMaxTableLineBytes = std::size_t{1} << 20;
+/// The most rows a table may have (as many as a run may write, run::kMaxRows).
+inline constexpr std::size_t kMaxTableRows = 10'000'000;
+
 /// Reads a table. Blank lines are ignored (so a NaN row of a one-column table is lost); '#' lines
 /// may come anywhere. Throws InputError "source_name:LINE: what" for a missing header, a duplicate
-/// or empty column name, a row with the wrong number of cells, a non-numeric cell and a table
-/// without rows.
+/// or empty column name, a row with the wrong number of cells, a non-numeric cell, a line over
+/// kMaxTableLineBytes, more than kMaxTableRows rows and a table without rows.
 Table readTable(std::istream& in, const std::string& source_name);
 
-/// Reads the file at `path`, or standard input (named "<stdin>") if `path` is "-".
-/// Throws InputError if the file cannot be opened.
+/// Reads the file at `path`, or standard input (named "<stdin>") if `path` is "-", at most
+/// io::kMaxTableBytes (io/input_file.hpp). Throws InputError if the file cannot be opened or read,
+/// is not a file or a pipe, or is larger.
 Table readTableFile(const std::string& path);
 
 /// A number as tables write it: 12 significant digits (printf's %.12g), empty for NaN. The one

@@ -2,9 +2,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <iostream>
-#include <iterator>
 #include <ostream>
 #include <sstream>
 
@@ -21,17 +18,6 @@ namespace dsdsa::run {
 namespace an = analysis;
 
 namespace {
-
-/// The file's text, read once (as io::loadSpacecraftFile reads it).
-std::string readText(const std::string& path) {
-  if (path == "-")
-    return {std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError(path + ": cannot read the file");
-  return text;
-}
 
 std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::SpacecraftFile& f,
                                        const std::vector<an::ChartPoint>& pts, double secs) {
@@ -59,8 +45,6 @@ std::string tomlOverride(const std::string& key, double value) {
   return key + "=" + tomlNumber(value);  // run/sweep.hpp
 }
 
-std::string readSpacecraftText(const std::string& path) { return readText(path); }
-
 /// The frozen description and the initial coordinates of the file with these overrides.
 std::pair<model::SpacecraftDescription, Eigen::VectorXd> chartProblem(
     const io::SpacecraftDocument& doc, const std::vector<std::string>& sets, double at_minute,
@@ -78,7 +62,7 @@ void writeStabilityChart(const EquilibriaRun& r, std::ostream& out) {
   const an::ChartAxis a = an::parseChartAxis(r.chart[0]), b = an::parseChartAxis(r.chart[1]);
   // The file is read and parsed once; each grid point interprets a copy of the document
   // with its two values set.
-  const io::SpacecraftDocument doc(readText(r.file), r.file);
+  const io::SpacecraftDocument doc(io::readSpacecraftText(r.file), r.file);
   io::SpacecraftFile f;
   chartProblem(doc, r.sets, r.at_minute, &f);  // the nominal file must load as given
   an::SearchOptions so;

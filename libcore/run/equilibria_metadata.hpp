@@ -44,9 +44,6 @@ std::vector<std::string> searchWarnings(const analysis::EquilibriumSearch& searc
 
 // Shared by the two charts (defined in chart_table.cpp).
 
-/// The file's text, read once (as io::loadSpacecraftFile reads it; "-": standard input).
-std::string readSpacecraftText(const std::string& path);
-
 /// "key=value" with the value as a TOML float that reads back as the same double.
 std::string tomlOverride(const std::string& key, double value);
 

@@ -107,7 +107,7 @@ void writePeriodicChart(const EquilibriaRun& r, std::ostream& out) {
   const an::ChartAxis a = an::parseChartAxis(r.chart[0]), b = an::parseChartAxis(r.chart[1]);
   if (a.key == kEccentricity && b.key == kEccentricity)
     throw InputError("--periodic --chart: orbit.eccentricity may be one of the two keys, not both");
-  const io::SpacecraftDocument doc(readSpacecraftText(r.file), r.file);
+  const io::SpacecraftDocument doc(io::readSpacecraftText(r.file), r.file);
   io::SpacecraftFile f;
   chartProblem(doc, r.sets, r.at_minute, &f);  // the nominal file must load as given
   const an::PeriodicOptions opt;

@@ -119,6 +119,22 @@ class Load(unittest.TestCase):
         self.assertEqual("dsdsa-sim: " + str(e.exception), err.strip())
 
 
+class Paths(unittest.TestCase):
+    def test_a_directory_is_an_input_error(self):
+        with self.assertRaises(dsdsa.InputError) as e:
+            dsdsa.load(SOURCE)
+        self.assertIn("directory", str(e.exception))
+        with self.assertRaises(dsdsa.InputError):
+            dsdsa.simulate(SOURCE, theta_end_deg=1)
+
+    def test_a_nul_byte_is_a_value_error_not_a_shorter_path(self):
+        for f in (dsdsa.load, dsdsa.simulate, dsdsa.linearize, dsdsa.equilibria):
+            with self.subTest(f=f.__name__):
+                with self.assertRaises(ValueError) as e:
+                    f(CASE + "\0ignored")
+                self.assertIn("NUL", str(e.exception))
+
+
 class Equilibria(unittest.TestCase):
     def test_same_rows_as_the_tool(self):
         f = os.path.join(SOURCE, "data/ch4/orientation-a-stable.toml")

@@ -151,7 +151,7 @@ TEST_P(SimToolBadInput, ExitTwoOneMessageNothingOnStdout) {
 INSTANTIATE_TEST_SUITE_P(
     Kinds, SimToolBadInput,
     ::testing::Values(
-        BadInput{"MissingFile", "no/such/file.toml", "", "no/such/file.toml: cannot open the file"},
+        BadInput{"MissingFile", "no/such/file.toml", "", "no/such/file.toml: cannot open: No such file or directory"},
         BadInput{"SyntaxError", "-", "[orbit]\neccentricity = = 0\n", "-:2:"},
         BadInput{"UnknownKey", "data/ch5/case1.toml --set orbit.eccentricty=0", "",
                  "unknown key 'orbit.eccentricty' (did you mean 'orbit.eccentricity'?)"},
