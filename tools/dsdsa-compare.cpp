@@ -1,5 +1,6 @@
 // dsdsa-compare: compare two dsdsa tables column by column over theta_deg.
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -61,8 +62,10 @@ int main(int argc, char** argv) {
   app.add_option("B", path_b, "table to compare (file, or - for stdin; at most one -)")->required();
   app.add_option("--columns", columns,
                  "comma-separated columns (default: all in both but theta_deg, orbit, t_min)");
-  const auto* tol_opt = app.add_option("--tol", tol, "exit 1 if any max_abs_diff exceeds X")
-                            ->check(CLI::NonNegativeNumber);
+  const auto* tol_opt =
+      app.add_option("--tol", tol,
+                     "exit 1 if any max_abs_diff exceeds X (finite, >= 0) or a column has "
+                     "nothing compared");
   app.add_option("--plot", plot_path, "draw A (lines) and B (points) per column into OUT.png");
   app.add_flag("-q,--quiet", quiet, "print no table and no notes; errors and --tol failures only");
   app.footer(
@@ -73,6 +76,9 @@ int main(int argc, char** argv) {
       "options, 4 plot failed, 70 an internal error, 74 the output could not be written.");
   return run::runTool("dsdsa-compare", app, argc, argv, [&]() -> int {
     if (path_a == "-" && path_b == "-") throw InputError("at most one input may be '-' (stdin)");
+    if (tol_opt->count() && !(std::isfinite(tol) && tol >= 0))
+      throw InputError("--tol " + dsdsa::io::formatNumber(tol) +
+                       ": not allowed (a finite number >= 0 is required)");
     const bool plotting = app.count("--plot") > 0;
     if (plotting) {
       run::checkOutputPath("--plot", plot_path);

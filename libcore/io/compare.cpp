@@ -18,18 +18,35 @@ constexpr const char* kTheta = "theta_deg";
 
 std::string where(const Table& t) { return t.source + ":" + std::to_string(t.header_line); }
 
-/// B's theta_deg and columns with the rows that have no theta dropped; theta must not decrease.
+/// "source:LINE" of data row r (0-based), or "source: data row N" for a table not read from text.
+std::string rowPlace(const Table& t, std::size_t r) {
+  if (r < t.row_lines.size()) return t.source + ":" + std::to_string(t.row_lines[r]);
+  return t.source + ": data row " + std::to_string(r + 1);
+}
+
+/// The theta_deg column of t; InputError naming the row unless every value is finite (a row
+/// without one would be dropped unseen).
+std::vector<double> thetaOf(const Table& t) {
+  std::vector<double> theta = t.values(kTheta);
+  for (std::size_t r = 0; r < theta.size(); ++r)
+    if (!std::isfinite(theta[r]))
+      throw InputError(rowPlace(t, r) + ": theta_deg: " +
+                       (std::isnan(theta[r]) ? "nan or empty" : formatNumber(theta[r])) +
+                       ", expected a finite number (every row is placed by its theta_deg)");
+  return theta;
+}
+
+/// B's theta_deg and columns; theta must be finite and must not decrease.
 struct Samples {
   std::vector<double> theta;
   std::vector<std::vector<double>> columns;
 };
 
 Samples samplesOf(const Table& t, const std::vector<std::string>& names) {
-  const auto theta = t.values(kTheta);
+  const auto theta = thetaOf(t);
   Samples s;
   s.columns.resize(names.size());
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    if (std::isnan(theta[r])) continue;
     if (!s.theta.empty() && theta[r] < s.theta.back())
       throw InputError(t.source + ": theta_deg decreases at data row " + std::to_string(r + 1) +
                        " (" + formatCell(theta[r]) + " after " + formatCell(s.theta.back()) + ")");
@@ -89,7 +106,7 @@ double interpolate(const std::vector<double>& theta_b, const std::vector<double>
 Comparison compareTables(const Table& a, const Table& b, const std::vector<std::string>& columns) {
   if (columns.empty())
     throw InputError(where(a) + ": no columns in common with " + b.source + " to compare");
-  const auto theta_a = a.values(kTheta);
+  const auto theta_a = thetaOf(a);
   b.values(kTheta);  // throws naming B if absent
   for (const auto& c : columns)
     for (const Table* t : {&a, &b})
@@ -105,7 +122,7 @@ Comparison compareTables(const Table& a, const Table& b, const std::vector<std::
   for (std::size_t c = 0; c < columns.size(); ++c) cmp.columns[c].column = columns[c];
   for (std::size_t r = 0; r < a.rows.size(); ++r) {
     const double theta = theta_a[r];
-    if (!(theta >= cmp.theta_min_deg && theta <= cmp.theta_max_deg)) {  // NaN lands here too
+    if (!(theta >= cmp.theta_min_deg && theta <= cmp.theta_max_deg)) {
       ++cmp.outside_range;
       continue;
     }

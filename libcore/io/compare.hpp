@@ -23,7 +23,7 @@ struct ColumnDiff {
 struct Comparison {
   std::vector<ColumnDiff> columns;
   std::size_t samples = 0;        ///< rows of A inside B's theta_deg range
-  std::size_t outside_range = 0;  ///< rows of A outside it (or with no theta_deg)
+  std::size_t outside_range = 0;  ///< rows of A outside it
   double theta_min_deg = 0.0;     ///< B's theta_deg range
   double theta_max_deg = 0.0;
 };
@@ -37,8 +37,9 @@ double interpolate(const std::vector<double>& theta_b, const std::vector<double>
                    double theta_deg);
 
 /// Aligns B onto A's theta_deg samples and compares the columns. Throws InputError
-/// naming the file and header line for a missing column, and for a B theta_deg that
-/// decreases, a theta range without overlap or no columns to compare.
+/// naming the file and header line for a missing column, naming the row's line for a
+/// theta_deg that is not finite (in A or B) and for a B theta_deg that decreases, and for a
+/// theta range without overlap or no columns to compare.
 Comparison compareTables(const Table& a, const Table& b, const std::vector<std::string>& columns);
 
 /// Columns whose max_abs_diff exceeds tol, or where nothing could be compared.

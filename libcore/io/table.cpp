@@ -129,6 +129,7 @@ Table readTable(std::istream& in, const std::string& source_name) {
     if (t.rows.size() == kMaxTableRows)
       fail(source_name, n, "more than " + std::to_string(kMaxTableRows) + " rows");
     t.rows.push_back(std::move(row));
+    t.row_lines.push_back(n);
   }
   if (in.bad()) fail(source_name, n, "read error");
   const int end_line = std::max(n, 1);

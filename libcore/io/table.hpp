@@ -15,6 +15,7 @@ struct Table {
   std::vector<std::vector<double>> rows;  ///< NaN for empty cells
   std::string source;                     ///< name used in error messages
   int header_line = 0;                    ///< 1-based line of the header in `source`
+  std::vector<int> row_lines;             ///< 1-based line of each row (readTable)
 
   /// Index of the column, -1 if absent.
   int column(std::string_view name) const;

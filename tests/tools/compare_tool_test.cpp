@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -134,6 +135,36 @@ TEST_F(CompareTool, OtherBadInputIsExit2) {
   EXPECT_EQ(run("- -", "a.tsv").status, 2);
   EXPECT_EQ(run(path("a.tsv")).status, 2);  // B missing
   EXPECT_EQ(run(path("a.tsv") + " " + path("b.tsv") + " --tol -1").status, 2);
+}
+
+// Issue 31: --tol nan passed every column; --tol -1 printed a 309-digit bound.
+TEST_F(CompareTool, ANonNumericOrNegativeToleranceIsExit2WithOneLine) {
+  for (const char* tol : {"nan", "-nan", "-1", "-inf", "inf", "x"}) {
+    SCOPED_TRACE(tol);
+    const Result r = run(path("a.tsv") + " " + path("b.tsv") + " --tol " + tol);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("--tol"), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 160u) << r.err;
+  }
+}
+
+// Issue 31: a nan (or an empty cell) in theta_deg dropped its row silently.
+TEST_F(CompareTool, AMissingThetaIsExit2NamingTheLine) {
+  for (const char* theta : {"nan", "", "inf"}) {
+    SCOPED_TRACE(theta);
+    write("gap.tsv", std::string("# m\ntheta_deg\tpitch_deg\tu1_x1_m\n1\t1\t0.5\n") + theta +
+                         "\t2\t0.5\n5\t5\t0.5\n");
+    for (const std::string& args :
+         {path("a.tsv") + " " + path("gap.tsv"), path("gap.tsv") + " " + path("b.tsv")}) {
+      const Result r = run(args);
+      EXPECT_EQ(r.status, 2) << args;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      EXPECT_NE(r.err.find(path("gap.tsv") + ":4: theta_deg"), std::string::npos) << r.err;
+    }
+  }
 }
 
 TEST_F(CompareTool, ReadsStdin) {
