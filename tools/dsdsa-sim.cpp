@@ -1,54 +1,11 @@
 // dsdsa-sim: integrate a spacecraft file over the true anomaly and print the table.
-#include <unistd.h>
-
-#include <cmath>
-#include <iostream>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "io/table.hpp"
-#include "run/interrupt.hpp"
 #include "run/output_file.hpp"
 #include "run/settings.hpp"
-#include "run/sim_run.hpp"
+#include "run/sim_tool.hpp"
 #include "run/tool_cli.hpp"
-
-namespace {
-
-/// Progress on stderr: a bar on a terminal, a line every 10% otherwise.
-class Progress {
- public:
-  explicit Progress(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {}
-  ~Progress() { done(); }
-  void operator()(double f) {
-    if (quiet_) return;
-    const int pct = static_cast<int>(std::floor(f * 100.0 + 1e-9));
-    if (tty_) {
-      if (pct == last_) return;
-      last_ = pct;
-      const int w = 40, fill = pct * w / 100;
-      std::cerr << "\rdsdsa-sim [" << std::string(static_cast<size_t>(fill), '#')
-                << std::string(static_cast<size_t>(w - fill), ' ') << "] " << pct << "%"
-                << std::flush;
-    } else {
-      const int tenth = pct / 10;
-      if (tenth == last_) return;
-      last_ = tenth;
-      std::cerr << "dsdsa-sim: " << tenth * 10 << "%\n";
-    }
-  }
-  void done() {
-    if (!quiet_ && tty_ && last_ >= 0) std::cerr << '\n';
-    last_ = -1;
-  }
-
- private:
-  bool quiet_, tty_;
-  int last_ = -1;
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   namespace run = dsdsa::run;
@@ -117,56 +74,6 @@ int main(int argc, char** argv) {
     if (o_lim->count()) r.angle_limit_deg = angle_limit;
     run::checkRunSettings(r);  // before any output
     if (to_file) run::checkOutputTarget(out_path);
-
-    const dsdsa::model::Spacecraft& sc = *f.spacecraft;  // built once, by the reader
-    const std::vector<std::string> meta = run::simMetadata(f, r, sets, run::jacobiConserved(sc));
-    // Rows are written as they come (docs/dsdsa-sim.md): the header first, the end-of-run
-    // lines after the rows. The first Ctrl-C ends the run after the current step.
-    const run::InterruptScope interrupt_scope(/*graceful=*/true, "dsdsa-sim");
-    Progress progress(quiet);
-    run::SimResult res;
-    auto write = [&](std::ostream& os) {
-      // The header with the first row: a run refused at its start (InputError) prints nothing.
-      std::optional<dsdsa::io::TableWriter> w;
-      auto writer = [&]() -> dsdsa::io::TableWriter& {
-        if (!w) w.emplace(os, meta, run::simColumns(sc));
-        return *w;
-      };
-      run::SimStreaming stream;
-      stream.row = [&](const std::vector<double>& row) {
-        writer().row(row);
-        if (!os)
-          throw run::OutputError(to_file ? "cannot write " + out_path
-                                         : "cannot write the output to stdout");
-      };
-      stream.progress = [&](double frac) { progress(frac); };
-      stream.interrupt = run::interruptFlag();
-      res = run::simulateStreaming(sc, dsdsa::io::initialState(sc, f), r, stream);
-      progress.done();
-      for (const std::string& line : run::simTrailer(res)) writer().comment(line);
-      if (res.interrupted)  // -o: the temporary file is removed, OUT untouched
-        throw run::Interrupted(res.stop_reason + " (SIGINT): " + std::to_string(res.row_count) +
-                               " rows " +
-                               (to_file ? "discarded, " + out_path + " untouched" : "written"));
-    };
-    if (to_file) {
-      run::writeOutputFile(out_path, write);
-    } else {
-      write(std::cout);
-    }
-    if (quiet) {
-      const std::string summary = run::samplingSummary(sc, r, res);
-      if (!summary.empty()) std::cerr << "dsdsa-sim: note: " << summary << '\n';
-    } else {
-      for (const std::string& note : run::samplingNotes(sc, r, res))
-        std::cerr << "dsdsa-sim: note: " << note << '\n';
-    }
-    if (!res.fast_modes_report.empty())
-      std::cerr << "dsdsa-sim: note: " << res.fast_modes_report << '\n';
-    if (res.stopped) {
-      run::printError("dsdsa-sim", "stopped: " + res.stop_reason);
-      return run::kExitStopped;
-    }
-    return run::kExitOk;
+    return run::runSimTool(f, r, {sets, to_file ? out_path : std::string(), quiet});
   });
 }
