@@ -11,6 +11,7 @@
 #include "io/compare.hpp"
 #include "io/table.hpp"
 #include "run/compare_plot.hpp"
+#include "run/output_file.hpp"
 #include "run/tool_cli.hpp"
 
 namespace {
@@ -66,7 +67,8 @@ int main(int argc, char** argv) {
       app.add_option("--tol", tol,
                      "exit 1 if any max_abs_diff exceeds X (finite, >= 0) or a column has "
                      "nothing compared");
-  app.add_option("--plot", plot_path, "draw A (lines) and B (points) per column into OUT.png");
+  app.add_option("--plot", plot_path,
+                 "draw A (lines) and B (points) per column into OUT.png (not A or B)");
   app.add_flag("-q,--quiet", quiet, "print no table and no notes; errors and --tol failures only");
   app.footer(
       "Example:\n"
@@ -83,6 +85,7 @@ int main(int argc, char** argv) {
     if (plotting) {
       run::checkOutputPath("--plot", plot_path);
       run::checkPlotTarget(plot_path);
+      run::checkNotAnInput("--plot", plot_path, {path_a, path_b});
     }
     const auto a = dsdsa::io::readTableFile(path_a);
     const auto b = dsdsa::io::readTableFile(path_b);

@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
   app.add_option("--set", sets, "override a file key before interpretation: key.path=TOML value")
       ->take_all();
   app.add_option("-o,--output", out_path,
-                 "write the table to OUT (whole or not at all: a temporary file beside it, "
-                 "renamed at the end)");
+                 "write the table to OUT (whole or not at all: a new temporary file beside it, "
+                 "renamed at the end; not FILE itself)");
   app.add_flag("-q,--quiet", quiet, "no progress on stderr; the aliasing notes in one line");
   app.footer(
       "Example:\n"
@@ -73,7 +73,10 @@ int main(int argc, char** argv) {
     if (o_meth->count()) r.method = method;
     if (o_lim->count()) r.angle_limit_deg = angle_limit;
     run::checkRunSettings(r);  // before any output
-    if (to_file) run::checkOutputTarget(out_path);
+    if (to_file) {
+      run::checkOutputTarget(out_path);
+      run::checkNotAnInput("-o", out_path, {input});
+    }
     return run::runSimTool(f, r, {sets, to_file ? out_path : std::string(), quiet});
   });
 }

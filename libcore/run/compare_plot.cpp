@@ -1,15 +1,20 @@
 #include "run/compare_plot.hpp"
 
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "dsdsa_error.hpp"
 #include "io/table.hpp"
+#include "run/interrupt.hpp"
+#include "run/output_file.hpp"
+#include "run/tool_main.hpp"
 
 extern char** environ;
 
@@ -61,38 +66,57 @@ void checkPlotTarget(const std::string& out_png) {
 void plotComparison(const io::Comparison& c, const io::Table& a, const io::Table& b,
                     const std::string& out_png) {
   checkPlotTarget(out_png);
-  const std::string tmp_png = out_png + ".tmp";
-  std::string script;
+  const std::string terminal = pngTerminal();
+  // gnuplot writes into a file made here, new (O_EXCL): never through a link planted at its
+  // name. The script goes to a private temporary file too.
+  TemporaryFile png;
+  TemporaryFile script;
+  auto cleanup = [&] {
+    for (TemporaryFile* f : {&png, &script})
+      if (!f->path.empty()) {
+        if (f->fd >= 0) ::close(f->fd);
+        ::unlink(f->path.c_str());
+      }
+  };
   try {
-    script = io::gnuplotScript(c, a, b, pngTerminal(), tmp_png);
-  } catch (const std::runtime_error& e) {  // nothing to plot
-    throw PlotError(e.what());
-  }
-  std::string script_path = (fs::temp_directory_path() / "dsdsa-compare-XXXXXX.gp").string();
-  const int fd = mkstemps(script_path.data(), 3);
-  if (fd < 0) throw PlotError("cannot create a temporary gnuplot script");
-  close(fd);
-  std::error_code ec;
-  {
-    std::ofstream out(script_path);
-    out << script;
-    out.close();
-    if (!out) {
-      fs::remove(script_path, ec);
-      throw PlotError("cannot write the temporary gnuplot script " + script_path);
+    png = createTemporaryBeside(out_png);
+    const TemporaryFileGuard guard(png.path);  // SIGINT, SIGTERM: removed (run/interrupt.hpp)
+    script.path = (fs::temp_directory_path() / "dsdsa-compare-XXXXXX.gp").string();
+    script.fd = ::mkstemps(script.path.data(), 3);
+    if (script.fd < 0) {
+      script.path.clear();
+      throw PlotError("cannot create a temporary gnuplot script");
     }
-  }
-  const int rc = runGnuplot(script_path);
-  fs::remove(script_path, ec);
-  if (rc != 0 || !fs::exists(tmp_png) || fs::file_size(tmp_png, ec) == 0) {
-    fs::remove(tmp_png, ec);
-    throw PlotError("gnuplot failed to render " + out_png);
-  }
-  fs::rename(tmp_png, out_png, ec);
-  if (ec) {
-    std::error_code ec2;
-    fs::remove(tmp_png, ec2);
-    throw PlotError("cannot rename " + tmp_png + " to " + out_png + ": " + ec.message());
+    std::string text;
+    try {
+      text = io::gnuplotScript(c, a, b, terminal, png.path);
+    } catch (const std::runtime_error& e) {  // nothing to plot
+      throw PlotError(e.what());
+    }
+    if (writeFully(script.fd, text.data(), text.size()) != 0 || ::close(script.fd) != 0) {
+      script.fd = -1;
+      throw PlotError("cannot write the temporary gnuplot script " + script.path);
+    }
+    script.fd = -1;
+    const int rc = runGnuplot(script.path);
+    struct stat st {};
+    if (rc != 0 || ::fstat(png.fd, &st) != 0 || st.st_size == 0)
+      throw PlotError("gnuplot failed to render " + out_png);
+    if (::fchmod(png.fd, replacementMode(out_png)) != 0 || ::close(png.fd) != 0) {
+      png.fd = -1;
+      throw PlotError("cannot write " + png.path);
+    }
+    png.fd = -1;
+    if (::rename(png.path.c_str(), out_png.c_str()) != 0)
+      throw PlotError("cannot rename " + png.path + " to " + out_png + ": " + std::strerror(errno));
+    png.path.clear();  // renamed: nothing to remove
+    cleanup();
+  } catch (const OutputError& e) {
+    cleanup();
+    throw PlotError(e.what());
+  } catch (...) {
+    cleanup();
+    throw;
   }
 }
 

@@ -17,8 +17,10 @@ class PlotError : public std::runtime_error {
 /// in it (it would reach gnuplot's code), no such directory, or an existing non-regular file.
 void checkPlotTarget(const std::string& out_png);
 
-/// Renders the comparison into out_png via a temporary script and out_png.tmp, then renames;
-/// leaves neither temporary behind. PlotError when there is nothing to plot or gnuplot fails.
+/// Renders the comparison into out_png: gnuplot, run on a temporary script, writes a new
+/// temporary file beside out_png (run::createTemporaryBeside, never through a planted link),
+/// renamed to out_png with its mode (run::replacementMode); neither temporary is left behind.
+/// PlotError when there is nothing to plot or gnuplot fails.
 void plotComparison(const io::Comparison& c, const io::Table& a, const io::Table& b,
                     const std::string& out_png);
 
