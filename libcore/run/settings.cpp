@@ -22,7 +22,9 @@ double wholeSteps(const io::RunSettings& run) {
 /// rule (no storage).
 dynamics::SampleTimes offsets(double span, double step) {
   const auto n = static_cast<size_t>(wholeSteps(span, step));
-  const bool end_extra = span - static_cast<double>(n) * step > 1e-9 * step;
+  // The end within 1e-9 steps of the last whole step is that step; but no span ends at its
+  // start: a step longer than the span gives the start and the end.
+  const bool end_extra = n == 0 || span - static_cast<double>(n) * step > 1e-9 * step;
   return dynamics::SampleTimes(n + 1 + (end_extra ? 1 : 0), [n, step, span](size_t k) {
     return k <= n ? static_cast<double>(k) * step : span;
   });
@@ -43,8 +45,8 @@ void checkRunSettings(const io::RunSettings& run) {
       throw InputError(std::string(run.minutes == 0.0 ? "--step-min" : "--minutes") +
                        ": a span in time is sampled in time: give --minutes and --step-min "
                        "(run.minutes, run.step_min) together, or neither");
-    require(std::isfinite(run.minutes) && run.minutes > 0, "--minutes", run.minutes,
-            "must be > 0 min, with --step-min");
+    require(std::isfinite(run.minutes) && run.minutes >= kMinSpanMin, "--minutes", run.minutes,
+            "must be at least " + io::formatNumber(kMinSpanMin) + " min, with --step-min");
     require(std::isfinite(run.step_min) && run.step_min > 0, "--step-min", run.step_min,
             "must be > 0 min, with --minutes");
     if (!(wholeSteps(run) < static_cast<double>(kMaxRows)))
@@ -53,8 +55,10 @@ void checkRunSettings(const io::RunSettings& run) {
                        io::formatNumber(run.step_min) + ")");
   } else {
     const double end = run.theta_end_deg, step = run.step_deg;
-    require(std::isfinite(end) && end > 0 && end <= kMaxSpanDeg, "--theta-end/--orbits", end,
-            "must be > 0 deg and at most " + io::formatNumber(kMaxSpanDeg) + " deg, 10^5 orbits");
+    require(std::isfinite(end) && end >= kMinSpanDeg && end <= kMaxSpanDeg, "--theta-end/--orbits",
+            end,
+            "must be at least " + io::formatNumber(kMinSpanDeg) + " deg and at most " +
+                io::formatNumber(kMaxSpanDeg) + " deg, 10^5 orbits");
     require(std::isfinite(step) && step > 0, "--step", step, "must be > 0");
     if (!(wholeSteps(run) < static_cast<double>(kMaxRows)))
       throw InputError("theta_end / step gives more than 10^7 rows (theta_end " +
@@ -95,6 +99,9 @@ dynamics::SampleTimes sampleThetas(const model::Spacecraft& sc, const io::RunSet
                           model::kDeg;
   require(span_deg <= kMaxSpanDeg, "--minutes", run.minutes,
           "must be at most " + io::formatNumber(kMaxSpanDeg) + " deg of true anomaly, 10^5 orbits");
+  require(span_deg >= kMinSpanDeg, "--minutes", run.minutes,
+          "is " + io::formatNumber(span_deg) + " deg of true anomaly: must be at least " +
+              io::formatNumber(kMinSpanDeg) + " deg");
   const dynamics::SampleTimes minutes = offsets(run.minutes, run.step_min);
   // Kepler's equation there and back gives theta0 to round-off: the first sample is theta0.
   return dynamics::SampleTimes(minutes.size(), [minutes, e, n, t0, theta0](size_t k) {

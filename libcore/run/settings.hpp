@@ -14,10 +14,15 @@ namespace dsdsa::run {
 inline constexpr double kMaxSpanDeg = 3.6e7;
 /// The most rows a table may have.
 inline constexpr long kMaxRows = 10'000'000;
+/// The shortest span a run may ask for: 1e-9 deg of true anomaly (--theta-end), 1e-9 min
+/// (--minutes). Below it the end is within the integrators' round-off of the start.
+inline constexpr double kMinSpanDeg = 1e-9;
+inline constexpr double kMinSpanMin = 1e-9;
 
 /// InputError (one line, naming the option, the value printed by io::formatNumber) unless
-/// 0 < theta_end_deg <= kMaxSpanDeg, step_deg > 0 with at most kMaxRows rows (or, for a span
-/// in time, minutes > 0 and step_min > 0 with at most kMaxRows rows, both given), 0 < rtol < 1,
+/// kMinSpanDeg <= theta_end_deg <= kMaxSpanDeg, step_deg > 0 with at most kMaxRows rows (or, for
+/// a span in time, minutes >= kMinSpanMin and step_min > 0 with at most kMaxRows rows, both
+/// given, and at least kMinSpanDeg of true anomaly: sampleThetas), 0 < rtol < 1,
 /// atol > 0, angle_limit_deg >= 0, all finite, and the method one of methodNames().
 void checkRunSettings(const io::RunSettings& run);
 
@@ -25,7 +30,8 @@ void checkRunSettings(const io::RunSettings& run);
 bool spanInTime(const io::RunSettings& run);
 
 /// The sampled offsets from the initial true anomaly [rad]: 0, step, 2 step, ..., theta_end
-/// (the end included when it is not a multiple of the step), a rule: no storage per row.
+/// (the end included when it is not a multiple of the step, and always when the step is longer
+/// than the span), a rule: no storage per row.
 /// Call checkRunSettings first.
 dynamics::SampleTimes sampleOffsetsRad(const io::RunSettings& run);
 

@@ -58,6 +58,30 @@ TEST(RunSettings, OffsetsIncludeTheEnd) {
   EXPECT_EQ(run::sampleOffsetsRad(r).size(), 3u);  // 0, 0.5, 1: the end is a step
 }
 
+// Issue 31: --theta-end 1e-300 reached CVODE, which refused it (exit 3): a span too short to
+// integrate is bad input, below a stated minimum.
+TEST(RunSettings, ASpanBelowTheMinimumIsRefused) {
+  io::RunSettings r;
+  for (double end : {1e-300, 1e-10, 0.99e-9}) {
+    r.theta_end_deg = end;
+    EXPECT_NE(message(r).find("at least 1e-09 deg"), std::string::npos) << end << message(r);
+  }
+  r.theta_end_deg = 1e-9;
+  EXPECT_EQ(message(r), "");
+}
+
+// A span shorter than the step is two rows, its start and its end (the end was dropped when
+// it was within 1e-9 steps of the start, leaving a run of one row and nothing to integrate).
+TEST(RunSettings, ASpanShorterThanTheStepIsItsStartAndEnd) {
+  io::RunSettings r;
+  r.theta_end_deg = 1e-9;
+  r.step_deg = 1;
+  const std::vector<double> th = run::sampleOffsetsRad(r).toVector();
+  ASSERT_EQ(th.size(), 2u);
+  EXPECT_EQ(th[0], 0.0);
+  EXPECT_DOUBLE_EQ(th[1], 1e-9 * M_PI / 180);
+}
+
 TEST(RunSettings, MethodNamesRoundTrip) {
   for (const std::string& n : run::methodNames())
     EXPECT_EQ(run::methodName(run::parseMethod(n)), n);
@@ -96,6 +120,12 @@ TEST(RunSettingsTimeSpan, BothOrNeitherAndPositive) {
   EXPECT_NE(message(inTime(0, 0.1)).find("--step-min: a span in time"), std::string::npos);
   EXPECT_NE(message(inTime(-1, 0.1)).find("--minutes: -1 is not allowed"), std::string::npos);
   EXPECT_NE(message(inTime(1, 1e-300)).find("more than 10^7 rows"), std::string::npos);
+  // Issue 31: as for a span in true anomaly, a minimum.
+  EXPECT_NE(message(inTime(1e-300, 1e-300)).find("--minutes: 1e-300 is not allowed"),
+            std::string::npos)
+      << message(inTime(1e-300, 1e-300));
+  EXPECT_NE(message(inTime(1e-300, 1)).find("at least 1e-09 min"), std::string::npos);
+  EXPECT_EQ(message(inTime(1e-9, 1)), "");
 }
 
 TEST(RunSettingsTimeSpan, SamplesAreAtEqualTimesByKeplersEquation) {

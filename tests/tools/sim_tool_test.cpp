@@ -286,4 +286,19 @@ TEST(SimTool, NoCellIsNegativeZero) {
   EXPECT_GT(cells, 100);
 }
 
+// Issue 31: --theta-end 1e-300 reached CVODE (exit 3); a span below the minimum is bad input,
+// and the shortest allowed span runs, from its start to its end, whatever the step.
+TEST(SimTool, ASpanTooShortToIntegrateIsBadInput) {
+  for (const char* args : {"--theta-end 1e-300", "--minutes 1e-300 --step-min 1"}) {
+    SCOPED_TRACE(args);
+    const auto r = runSim(std::string("data/ch4/orientation-b.toml -q ") + args);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const auto shortest = runSim("data/ch4/orientation-b.toml -q --theta-end 1e-9 --step 1");
+  ASSERT_EQ(shortest.status, 0) << shortest.err;
+  EXPECT_EQ(parseTable(shortest.out).values("theta_deg"), (std::vector<double>{0, 1e-9}));
+}
+
 }  // namespace
