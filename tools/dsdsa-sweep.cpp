@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -12,12 +13,9 @@
 #include <vector>
 
 #include "dsdsa/version.hpp"
-#include "run/tool_cli.hpp"
 #include "dsdsa_error.hpp"
-#include "io/spacecraft_file.hpp"
-#include "io/table.hpp"
-#include "model/spacecraft.hpp"
 #include "run/sweep.hpp"
+#include "run/tool_cli.hpp"
 
 extern char** environ;
 
@@ -28,7 +26,7 @@ using dsdsa::InputError;
 
 struct Options : dsdsa::run::SweepSpec {
   std::string sim;
-  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  unsigned jobs = std::clamp(std::thread::hardware_concurrency(), 1u, dsdsa::run::kMaxSweepJobs);
   bool slurm = false, collect = false;
 };
 
@@ -67,34 +65,30 @@ int sweep(Options o) {
     return collect(d, dsdsa::run::parseSweepGrid(d.grid));
   }
   const dsdsa::run::SweepGrid grid = dsdsa::run::parseSweepGrid(o.grid);
-  {  // the nominal file must load and be a valid spacecraft before anything runs
-    const dsdsa::io::SpacecraftFile f = dsdsa::io::loadSpacecraftFile(o.file);
-    (void)dsdsa::model::Spacecraft(f.description);
-  }
+  dsdsa::run::checkSweepKeys(o, grid);  // before anything is made or run
   // Absolute paths in the jobs: a cluster's tasks may start in another directory.
   o.file = fs::absolute(o.file).string();
-  fs::create_directories(fs::path(o.folder) / "runs");
-  fs::create_directories(fs::path(o.folder) / "logs");
+  dsdsa::run::makeSweepFolder(o.folder);
   o.folder = fs::absolute(o.folder).lexically_normal().string();
   dsdsa::run::writeSweepDescription(o);
   const std::string jobs = o.folder + "/jobs.txt";
-  {
-    std::ofstream j(jobs);
-    const std::string sim = o.sim.empty() ? simPath() : o.sim;
-    for (std::size_t i = 0; i < grid.size(); ++i)
-      j << dsdsa::run::runCommand(sim, o.file, grid, i, o.sim_args, o.folder) << '\n';
-    if (!j) throw std::runtime_error("cannot write " + jobs);
-  }
+  std::string lines;
+  for (std::size_t i = 0; i < grid.size(); ++i)
+    lines += dsdsa::run::runCommand(o.sim, o.file, grid, i, o.sim_args, o.folder) + '\n';
+  dsdsa::run::writeSweepFile(jobs, lines);
+  const std::string again = "dsdsa-sweep --collect --out " + dsdsa::run::shellQuote(o.folder);
   if (o.slurm) {
     const std::string script = o.folder + "/sweep.slurm";
-    std::ofstream(script) << dsdsa::run::slurmScript(jobs, grid.size(), o.folder);
+    dsdsa::run::writeSweepFile(script, dsdsa::run::slurmScript(jobs, grid.size(), o.folder));
     std::cerr << "dsdsa-sweep: wrote " << script << " (" << grid.size()
-              << " array tasks); submit it with sbatch, then: dsdsa-sweep --collect " << o.folder
-              << '\n';
+              << " array tasks); submit it with sbatch, then: " << again << '\n';
     return 0;
   }
-  std::vector<std::string> par = {"parallel", "--will-cite", "--jobs", std::to_string(o.jobs),
-                                  "--joblog", o.folder + "/joblog", "--resume", "--arg-file", jobs};
+  const std::size_t at_once = std::min<std::size_t>(o.jobs, grid.size());
+  std::vector<std::string> par = {
+      "parallel", "--will-cite",        "--jobs",   std::to_string(at_once),
+      "--joblog", o.folder + "/joblog", "--resume", "--arg-file",
+      jobs};
   if (isatty(STDERR_FILENO)) par.insert(par.begin() + 1, "--bar");
   const int rc = spawnWait(par);
   if (rc < 0) throw InputError("cannot run GNU parallel (install the Debian package parallel)");
@@ -116,11 +110,11 @@ int main(int argc, char** argv) {
       "KEY=VALUE ...), locally through GNU parallel or on a cluster as a Slurm job array, and\n"
       "print one table: a row per grid point with its keys, dsdsa-sim's exit status, max |yaw|,\n"
       "|roll|, |pitch|, max |u| per appendage and the final Jacobi drift."};
-  app.add_option("FILE", o.file, "spacecraft file (TOML)");
+  app.add_option("FILE", o.file, "spacecraft file (TOML; not -: every run reads it)");
   app.add_option("--grid", o.grid, "KEY=FROM:TO:N, repeatable (cartesian product)");
   app.add_option("--out", o.folder, "sweep folder: runs/, logs/, jobs.txt, joblog, summary.tsv")
       ->capture_default_str();
-  app.add_option("--jobs", o.jobs, "parallel runs (default: all cores)");
+  app.add_option("--jobs", o.jobs, "parallel runs (default: all cores; at most 256)");
   app.add_flag("--slurm", o.slurm, "write FOLDER/sweep.slurm (sbatch it) instead of running");
   app.add_flag("--collect", o.collect, "summarize the finished runs of --out FOLDER (after Slurm)");
   app.add_option("--sim", o.sim, "the dsdsa-sim to run (default: beside this tool, else PATH)");
@@ -133,11 +127,17 @@ int main(int argc, char** argv) {
       "  dsdsa-sweep data/ch5/case1.toml --grid orbit.period_min=90:120:7 --slurm --out p -- "
       "--theta-end 30\n"
       "  sbatch p/sweep.slurm; dsdsa-sweep --collect --out p > p.tsv\n"
-      "Exit status (docs/dsdsa-tools.md): 0 every run ok, 2 bad input or options, 3 some run\n"
-      "exited non-zero, 70 an internal error, 74 the output could not be written.");
+      "The keys are checked with the first grid point before anything runs.\n"
+      "Exit status (docs/dsdsa-tools.md): 0 every run ok, 2 bad input or options (nothing\n"
+      "run), 3 some run exited non-zero, 70 an internal error, 74 the output could not be\n"
+      "written.");
   return dsdsa::run::runTool("dsdsa-sweep", app, split, argv, [&]() -> int {
     if (!o.collect && o.file.empty()) throw InputError("FILE is required (or --collect)");
-    if (o.jobs < 1) throw InputError("--jobs must be at least 1");
+    if (o.jobs < 1 || o.jobs > dsdsa::run::kMaxSweepJobs)
+      throw InputError("--jobs " + std::to_string(o.jobs) + ": must be in [1, " +
+                       std::to_string(dsdsa::run::kMaxSweepJobs) + "] (runs at a time)");
+    if (o.sim.empty()) o.sim = simPath();
+    dsdsa::run::checkSweepWords(o, o.sim);
     if (!o.collect) dsdsa::run::checkInputPath(o.file);
     return sweep(o);
   });

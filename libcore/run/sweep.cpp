@@ -1,16 +1,18 @@
 #include "run/sweep.hpp"
 
-#include <charconv>
-#include <filesystem>
-#include <iostream>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <sstream>
 
 #include "dsdsa/version.hpp"
 #include "dsdsa_error.hpp"
+#include "io/spacecraft_file.hpp"
+#include "number_text.hpp"
+#include "run/tool_main.hpp"
 
 namespace dsdsa::run {
 
@@ -30,6 +32,12 @@ std::vector<std::pair<std::string, double>> SweepGrid::point(std::size_t index) 
     index /= n;
   }
   return p;
+}
+
+std::vector<std::string> SweepGrid::overrides(std::size_t index) const {
+  std::vector<std::string> sets;
+  for (const auto& [key, value] : point(index)) sets.push_back(key + "=" + tomlNumber(value));
+  return sets;
 }
 
 SweepGrid parseSweepGrid(const std::vector<std::string>& specs) {
@@ -58,9 +66,11 @@ std::string shellQuote(const std::string& word) {
 }
 
 std::string tomlNumber(double value) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 17);
-  std::string t(buf, r.ptr);
+  // Integral values (within the doubles' exact integers) as TOML integers: an integer key
+  // (appendage[1].modes_x) takes them, and a number key reads them as the same double.
+  if (std::isfinite(value) && value == std::trunc(value) && std::abs(value) <= 0x1p53)
+    return std::to_string(static_cast<long long>(value));
+  std::string t = exactNumberText(value);
   if (t.find_first_of(".eE") == std::string::npos && std::isfinite(value)) t += ".0";
   return t;
 }
@@ -74,28 +84,36 @@ std::string runCommand(const std::string& sim, const std::string& file, const Sw
                        std::size_t index, const std::vector<std::string>& sim_args,
                        const std::string& folder) {
   std::string cmd = shellQuote(sim) + " " + shellQuote(file);
-  for (const auto& [key, value] : grid.point(index))
-    cmd += " --set " + shellQuote(key + "=" + tomlNumber(value));
+  for (const std::string& set : grid.overrides(index)) cmd += " --set " + shellQuote(set);
   for (const std::string& a : sim_args) cmd += " " + shellQuote(a);
   return cmd + " -q -o " + shellQuote(folder + "/" + runTableName(index));
 }
 
 std::string slurmScript(const std::string& jobs_file, std::size_t count,
                         const std::string& folder) {
+  // sbatch splits an #SBATCH line at blanks and reads '#', quotes, '\\' and '%' itself: a
+  // folder with any of them is not put there; the script sends the output to the log itself.
+  const bool plain = !folder.empty() && folder.find_first_not_of(
+                                            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                            "0123456789_-+=.,/:@") == std::string::npos;
+  const std::string logs = shellQuote(folder + "/logs");
   std::ostringstream s;
   s << "#!/bin/bash\n"
     << "# dsdsa-sweep: one array task per grid point; line TASK_ID + 1 of the jobs file.\n"
     << "# Submit: sbatch " << shellQuote(folder + "/sweep.slurm")
-    << "; when every task has ended: dsdsa-sweep --collect " << shellQuote(folder) << "\n"
+    << "; when every task has ended: dsdsa-sweep --collect --out " << shellQuote(folder) << "\n"
     << "#SBATCH --job-name=dsdsa-sweep\n"
     << "#SBATCH --array=0-" << (count == 0 ? 0 : count - 1) << "\n"
     << "#SBATCH --ntasks=1\n"
     << "#SBATCH --cpus-per-task=1\n"
-    << "#SBATCH --output=" << folder << "/logs/%a.out\n"
-    << "set -u\n"
-    << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << shellQuote(jobs_file) << ")\n"
+    << "#SBATCH --output=" << (plain ? folder + "/logs/%a.out" : "/dev/null") << "\n"
+    << "set -u\n";
+  if (!plain)
+    s << "# (the folder's name is not one word for sbatch: Slurm's own messages are not kept)\n"
+      << "exec >>" << logs << "/\"$SLURM_ARRAY_TASK_ID\".out 2>&1\n";
+  s << "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << shellQuote(jobs_file) << ")\n"
     << "bash -c \"$line\"\n"
-    << "echo $? > " << shellQuote(folder) << "/logs/${SLURM_ARRAY_TASK_ID}.status\n";
+    << "echo $? > " << logs << "/\"$SLURM_ARRAY_TASK_ID\".status\n";
   return s.str();
 }
 
@@ -148,6 +166,44 @@ RunSummary summarize(const io::Table& t) {
   return s;
 }
 
+void checkSweepWords(const SweepSpec& o, const std::string& sim) {
+  auto check = [](const std::string& option, const std::string& word) {
+    for (const char c : word)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        throw InputError(option + " " + io::escapeText(word) +
+                         ": a control character is not allowed (a newline would end a line of "
+                         "jobs.txt and start a command of its own)");
+  };
+  check("FILE", o.file);
+  check("--out", o.folder);
+  for (const std::string& g : o.grid) check("--grid", g);
+  check("--sim", sim);
+  for (const std::string& a : o.sim_args) check("the dsdsa-sim option after --", a);
+  if (o.file == "-")
+    throw InputError(
+        "FILE -: every run reads the file, so standard input cannot be swept; "
+        "give a file");
+}
+
+void checkSweepKeys(const SweepSpec& o, const SweepGrid& grid) {
+  (void)io::loadSpacecraftFile(o.file, grid.overrides(0));  // validated by the reader
+}
+
+void makeSweepFolder(const std::string& folder) {
+  std::error_code ec;
+  for (const char* sub : {"runs", "logs"}) {
+    fs::create_directories(fs::path(folder) / sub, ec);
+    if (ec) throw InputError("--out " + folder + ": cannot make the folder: " + ec.message());
+  }
+}
+
+void writeSweepFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw OutputError("cannot write " + path);
+}
+
 /// The sweep's own description in its folder; a folder holding another sweep is refused.
 void writeSweepDescription(const SweepSpec& o) {
   std::string text = "file\t" + o.file + "\n";
@@ -162,7 +218,7 @@ void writeSweepDescription(const SweepSpec& o) {
                        ": the folder holds another sweep (its sweep.txt differs); use a new folder");
     return;
   }
-  std::ofstream(p) << text;
+  writeSweepFile(p.string(), text);
 }
 
 SweepSpec readSweepDescription(const std::string& folder) {

@@ -94,8 +94,10 @@ TEST(SweepTool, SlurmScriptIsAJobArrayOverTheJobsFile) {
   std::string line;
   std::getline(lines, line);
   std::getline(lines, line);
-  EXPECT_NE(line.find("--set " + std::string(kKey) + "=1000000.0"), std::string::npos) << line;
-  EXPECT_NE(line.find("--set orbit.period_min=100.0"), std::string::npos) << line;
+  // Integral values as TOML integers (an integer key takes them, a number key reads them as
+  // the same double).
+  EXPECT_NE(line.find("--set " + std::string(kKey) + "=1000000 "), std::string::npos) << line;
+  EXPECT_NE(line.find("--set orbit.period_min=100 "), std::string::npos) << line;
   EXPECT_NE(line.find("--theta-end 1 -q -o"), std::string::npos) << line;
 }
 
