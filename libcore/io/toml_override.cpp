@@ -64,6 +64,10 @@ void applyOverride(toml::table& doc, const std::string& text) {
   }
   const toml::node* v = parsed.get("v");
   if (!v) throw InputError(what + ": no value");
+  // "v = 1\nbogus = 2" parses as two keys: what follows a newline would be dropped unseen.
+  if (parsed.size() != 1)
+    throw InputError(what + ": not one TOML value (a newline ends the value; what follows it " +
+                     "would be dropped)");
 
   const auto parts = splitPath(path, what);
   toml::table* t = &doc;

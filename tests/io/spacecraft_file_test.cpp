@@ -291,6 +291,21 @@ TEST(SpacecraftFile, BadOverridesAreErrors) {
   EXPECT_NE(errorOf(kBase, {"appendage.mass_kg=1"}).find("name the element"), std::string::npos);
 }
 
+// Issue 31: a newline in a --set value ended the value; what followed (an unknown key, a table)
+// was parsed as more TOML and silently dropped.
+TEST(SpacecraftFile, AnOverrideIsOneValue) {
+  for (const char* set : {"run.rtol=1e-8\nbogus=1", "run.rtol=1e-8\n[orbit]\nperiod_min=1",
+                          "run.rtol=1e-8\r\nrun.atol = 2"}) {
+    SCOPED_TRACE(set);
+    EXPECT_NE(errorOf(kBase, {set}).find("one TOML value"), std::string::npos)
+        << errorOf(kBase, {set});
+  }
+  // A value may still span lines where TOML allows it, and carry a comment.
+  const auto f = parseSpacecraftFile(
+      kBase, "c", {"appendage[1].hinge_m=[1,\n 0, 0]", "run.rtol = 1e-8 # tighter"});
+  EXPECT_EQ(f.run.rtol, 1e-8);
+}
+
 TEST(SpacecraftFile, HashIsFnv1a64OfTheText) {
   // Test vectors of FNV-1a 64 (Fowler, Noll, Vo): "" and "a".
   EXPECT_EQ(dsdsa::io::fnv1a64Hex(""), "cbf29ce484222325");

@@ -301,4 +301,13 @@ TEST(SimTool, ASpanTooShortToIntegrateIsBadInput) {
   EXPECT_EQ(parseTable(shortest.out).values("theta_deg"), (std::vector<double>{0, 1e-9}));
 }
 
+// Issue 31: a newline in a --set value dropped what followed it, unknown keys included.
+TEST(SimTool, ANewlineInASetValueIsBadInput) {
+  const auto r = runSim("data/ch5/case1.toml --theta-end 1 -q --set 'run.rtol=1e-8\nbogus=1'");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("--set"), std::string::npos) << r.err;
+}
+
 }  // namespace
