@@ -71,12 +71,13 @@ int main(int argc, char** argv) {
                "periodic solutions of the file's elliptic orbit, continued in e from the "
                "circular-orbit equilibria, with their Floquet multipliers and verdict");
   auto* chart_opt =
-      app.add_option("--chart", o.chart, "stability chart: KEY1=FROM:TO:N KEY2=FROM:TO:M")
+      app.add_option("--chart", o.chart,
+                     "stability chart: KEY1=FROM:TO:N KEY2=FROM:TO:M (two different keys)")
           ->expected(2);
   nominal_opt->excludes(chart_opt);
   app.add_option("--jobs", o.jobs,
                  "threads for the chart's grid points and the periodic continuations (default "
-                 "0: all cores); the output does not depend on it");
+                 "0: all cores; at most 256); the output does not depend on it");
   app.footer(
       "Exit status (docs/dsdsa-tools.md): 0 ok, 2 bad input or options (nothing on stdout),\n"
       "3 an evaluation stopped, 70 an internal error, 74 the output could not be written,\n"

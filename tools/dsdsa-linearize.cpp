@@ -7,6 +7,7 @@
 #include "io/spacecraft_file.hpp"
 #include "io/table.hpp"
 #include "number_text.hpp"
+#include "run/equilibria_table.hpp"
 #include "run/linearize.hpp"
 #include "run/metadata.hpp"
 #include "run/tool_cli.hpp"
@@ -122,7 +123,9 @@ int main(int argc, char** argv) {
   app.add_option("--equilibrium", o.equilibrium,
                  "linearize about equilibrium INDEX of dsdsa-equilibria (same --starts, --seed); "
                  "default 0: the one at the file's own orientation");
-  app.add_option("--starts", o.starts, "random starts of the search (with --equilibrium)");
+  app.add_option("--starts", o.starts,
+                 "random starts of the search (with --equilibrium; default 200, at most " +
+                     std::to_string(dsdsa::run::kMaxStarts) + ")");
   app.add_option("--seed", o.seed, "seed of the search (with --equilibrium)");
   app.add_option("--inputs", o.inputs, "body (default) or hinge (body and free-hinge torques)")
       ->check(CLI::IsMember({"body", "hinge"}));

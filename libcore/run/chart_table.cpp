@@ -41,6 +41,15 @@ std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::Spacecr
 
 }  // namespace
 
+std::pair<an::ChartAxis, an::ChartAxis> parseChartAxes(const std::vector<std::string>& chart) {
+  if (chart.size() != 2) throw InputError("--chart takes two sweeps, KEY1=A:B:N KEY2=C:D:M");
+  an::ChartAxis a = an::parseChartAxis(chart[0]), b = an::parseChartAxis(chart[1]);
+  if (a.key == b.key)
+    throw InputError("--chart " + chart[0] + " " + chart[1] + ": the key " + a.key +
+                     " is swept twice (a chart is over two different keys)");
+  return {std::move(a), std::move(b)};
+}
+
 std::string tomlOverride(const std::string& key, double value) {
   return key + "=" + tomlNumber(value);  // run/sweep.hpp
 }
@@ -58,8 +67,7 @@ std::pair<model::SpacecraftDescription, Eigen::VectorXd> chartProblem(
 
 void writeStabilityChart(const EquilibriaRun& r, std::ostream& out) {
   checkEquilibriaRun(r);
-  if (r.chart.size() != 2) throw InputError("--chart takes two sweeps, KEY1=A:B:N KEY2=C:D:M");
-  const an::ChartAxis a = an::parseChartAxis(r.chart[0]), b = an::parseChartAxis(r.chart[1]);
+  const auto [a, b] = parseChartAxes(r.chart);
   // The file is read and parsed once; each grid point interprets a copy of the document
   // with its two values set.
   const io::SpacecraftDocument doc(io::readSpacecraftText(r.file), r.file);

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/chart.hpp"
 #include "analysis/equilibria.hpp"
 #include "io/spacecraft_file.hpp"
 #include "run/equilibria_table.hpp"
@@ -44,7 +45,12 @@ std::vector<std::string> searchWarnings(const analysis::EquilibriumSearch& searc
 
 // Shared by the two charts (defined in chart_table.cpp).
 
-/// "key=value" with the value as a TOML float that reads back as the same double.
+/// The two axes of --chart, KEY1=A:B:N KEY2=C:D:M: InputError unless there are two, each
+/// well formed, over two different keys.
+std::pair<analysis::ChartAxis, analysis::ChartAxis> parseChartAxes(
+    const std::vector<std::string>& chart);
+
+/// "key=value" with the value as TOML text that reads back as the same double (tomlNumber).
 std::string tomlOverride(const std::string& key, double value);
 
 /// The frozen description (at `at_minute`) and the initial coordinates of the document with

@@ -16,14 +16,19 @@
 namespace dsdsa::run {
 namespace an = analysis;
 
-void checkEquilibriaRun(const EquilibriaRun& r) {
-  if (r.starts < 1 || r.starts > kMaxStarts)
+void checkStarts(int starts) {
+  if (starts < 1 || starts > kMaxStarts)
     throw InputError("--starts must be in [1, " + std::to_string(kMaxStarts) + "], got " +
-                     std::to_string(r.starts));
+                     std::to_string(starts));
+}
+
+void checkEquilibriaRun(const EquilibriaRun& r) {
+  checkStarts(r.starts);
   if (!std::isfinite(r.at_minute) || r.at_minute < 0)
     throw InputError("--at-minute must be a finite time >= 0 [min]");
-  if (r.jobs < 0)
-    throw InputError("--jobs must be >= 0 (0: all cores), got " + std::to_string(r.jobs));
+  if (r.jobs < 0 || r.jobs > kMaxJobs)
+    throw InputError("--jobs must be in [0, " + std::to_string(kMaxJobs) +
+                     "] (0: all cores), got " + std::to_string(r.jobs));
 }
 
 namespace {

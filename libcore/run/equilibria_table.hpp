@@ -30,7 +30,13 @@ struct EquilibriaRun {
   int jobs = 0;
 };
 
-/// InputError unless 1 <= starts <= kMaxStarts, at_minute is finite and >= 0 and jobs >= 0.
+/// The most threads --jobs may ask for (more than the cores only queue).
+inline constexpr int kMaxJobs = 256;
+
+/// InputError unless 1 <= starts <= kMaxStarts (dsdsa-equilibria's and dsdsa-linearize's).
+void checkStarts(int starts);
+
+/// InputError unless checkStarts passes, at_minute is finite and >= 0 and 0 <= jobs <= kMaxJobs.
 void checkEquilibriaRun(const EquilibriaRun& r);
 
 /// The search: run::metadataHeader, the options and the counts, then one row per equilibrium.

@@ -5,6 +5,7 @@
 #include "analysis/equilibria.hpp"
 #include "analysis/equivalent_potential.hpp"
 #include "dsdsa_error.hpp"
+#include "run/equilibria_table.hpp"
 
 namespace dsdsa::run {
 
@@ -14,6 +15,7 @@ LinearModel linearizeFile(const io::SpacecraftFile& f, const LinearizeSettings& 
   if (!std::isfinite(s.at_minute) || s.at_minute < 0)
     throw InputError("--at-minute must be a finite time >= 0 [min]");
   if (s.equilibrium < 0) throw InputError("--equilibrium must be >= 0");
+  checkStarts(s.starts);  // as dsdsa-equilibria's
   const model::Spacecraft nominal(f.description);
   const model::State s0 = io::initialState(nominal, f);
   const model::SpacecraftDescription frozen = an::frozenDescription(f.description, s.at_minute * 60.0);

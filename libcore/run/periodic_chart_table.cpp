@@ -103,10 +103,7 @@ an::PeriodicWork chartWork(const an::ChartAxis& a, const an::ChartAxis& b,
 
 void writePeriodicChart(const EquilibriaRun& r, std::ostream& out) {
   checkEquilibriaRun(r);
-  if (r.chart.size() != 2) throw InputError("--chart takes two sweeps, KEY1=A:B:N KEY2=C:D:M");
-  const an::ChartAxis a = an::parseChartAxis(r.chart[0]), b = an::parseChartAxis(r.chart[1]);
-  if (a.key == kEccentricity && b.key == kEccentricity)
-    throw InputError("--periodic --chart: orbit.eccentricity may be one of the two keys, not both");
+  const auto [a, b] = parseChartAxes(r.chart);
   const io::SpacecraftDocument doc(io::readSpacecraftText(r.file), r.file);
   io::SpacecraftFile f;
   chartProblem(doc, r.sets, r.at_minute, &f);  // the nominal file must load as given

@@ -144,7 +144,8 @@ TEST_F(EquilibriaTool, BadInputExitsTwoWithNothingOnStdout) {
         path("rigid.toml") + " --set central_body.j9_kgm2=1.0", path("missing.toml"),
         path("rigid.toml") + " --starts 0", path("rigid.toml") + " --at-minute -1",
         path("rigid.toml") + " --chart central_body.j1_kgm2=1:2 central_body.j2_kgm2=1:2:2",
-        path("rigid.toml") + " --bogus"}) {
+        path("rigid.toml") + " --bogus",
+        path("rigid.toml") + " --jobs 100000"}) {  // issue 31: a thread each
     const Result r = run(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_TRUE(r.out.empty()) << args;
@@ -174,6 +175,18 @@ TEST_F(EquilibriaTool, ChartOfOrientationA) {
     stable += j3 > j2;
   }
   EXPECT_EQ(stable, 6);
+}
+
+// Issue 31: the same key twice made a chart whose rows were labelled with the wrong values.
+TEST_F(EquilibriaTool, AChartOverOneKeyTwiceIsRefused) {
+  for (const char* flags : {"", " --periodic"}) {
+    const Result r = run(path("rigid.toml") + flags +
+                         " --chart central_body.j1_kgm2=300:350:2 central_body.j1_kgm2=310:320:2");
+    EXPECT_EQ(r.status, 2) << flags << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("central_body.j1_kgm2"), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace

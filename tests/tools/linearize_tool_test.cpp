@@ -82,9 +82,13 @@ TEST(LinearizeTool, EigenvaluesAreTheEquilibriaToolsFrequencies) {
 }
 
 TEST(LinearizeTool, BadInputIsExit2WithOneLine) {
-  for (const std::string& args : {std::string("data/ch4/orientation-a-stable.toml --format xml"),
-                                  std::string("data/ch6/sfu/fig6-06a.toml --set orbit.eccentricity=0.1"),
-                                  std::string("nonexistent.toml")}) {
+  for (const std::string& args :
+       {std::string("data/ch4/orientation-a-stable.toml --format xml"),
+        std::string("data/ch6/sfu/fig6-06a.toml --set orbit.eccentricity=0.1"),
+        std::string("nonexistent.toml"),
+        // issue 31: --starts was unbounded
+        std::string("data/ch4/orientation-a-stable.toml --equilibrium 1 "
+                    "--starts 2000000000")}) {
     SCOPED_TRACE(args);
     const ToolResult r = runTool("dsdsa-linearize", args);
     EXPECT_EQ(r.status, 2);
