@@ -112,13 +112,51 @@ analysis::EquilibriumSearch searchOrNominal(const EquilibriaRun& r,
   return s;
 }
 
+namespace {
+
+/// K's eigenvalues that vanish (|k| <= 1e-9 of the largest inertia, M's diagonal: K and M are
+/// both in kg m^2): directions along which the equilibrium is not isolated.
+int nullDirections(const an::Equilibrium& e) {
+  const double scale = e.stability.lin.M.diagonal().cwiseAbs().maxCoeff();
+  int n = 0;
+  for (const double k : e.stability.k_eigenvalues) n += std::abs(k) <= 1e-9 * scale;
+  return n;
+}
+
+}  // namespace
+
 std::vector<std::string> searchWarnings(const analysis::EquilibriumSearch& search) {
+  // Equilibria on a continuum (K singular) are found anew by every start: one line for all.
+  std::vector<int> lone;
+  int continuum = 0, flat = 0;
+  for (const int i : search.reached_once) {
+    const an::Equilibrium& e = search.equilibria[static_cast<size_t>(i)];
+    const int zero = nullDirections(e);
+    if (zero == 0) lone.push_back(i);
+    continuum += zero > 0;
+    flat += zero == static_cast<int>(e.stability.k_eigenvalues.size());
+  }
   std::vector<std::string> out;
-  if (!search.stable)
+  if (continuum > 1) {
+    const std::string n = std::to_string(search.equilibria.size());
     out.push_back(
-        "the search hit its cap of rounds while still finding new equilibria: "
-        "some may be missing (raise --starts)");
-  for (const int i : search.reached_once)
+        flat == continuum
+            ? "V_e is the same at every orientation (K vanishes: a sphere, J1 = J2 = J3): every "
+              "orientation is an equilibrium; the " +
+                  n + " rows are a sample of them"
+            : "the equilibria are not isolated: K is singular at " + std::to_string(continuum) +
+                  " of the " + n +
+                  " found, which lie on continua of equilibria (e.g. a spherical central body "
+                  "turning one way and free appendages the other); each start lands on another "
+                  "point of one, so the rows are a sample and the search does not end");
+  } else {
+    if (!search.stable)
+      out.push_back(
+          "the search hit its cap of rounds while still finding new equilibria: "
+          "some may be missing (raise --starts)");
+    lone = search.reached_once;
+  }
+  for (const int i : lone)
     out.push_back("equilibrium " + std::to_string(i + 1) +
                   " was reached by one random start only: others like it may be missing");
   return out;

@@ -189,4 +189,22 @@ TEST_F(EquilibriaTool, AChartOverOneKeyTwiceIsRefused) {
   }
 }
 
+// Issue 32: a sphere (J1 = J2 = J3) printed a warning per equilibrium found (~4000 lines):
+// every orientation is an equilibrium, which one line says.
+TEST_F(EquilibriaTool, ASphereGetsOneLineSayingEveryOrientationIsAnEquilibrium) {
+  const Result r =
+      run(path("rigid.toml") + " --set central_body.j1_kgm2=500 --set central_body.j3_kgm2=500");
+  ASSERT_EQ(r.status, 0) << r.err.substr(0, 1000);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err.substr(0, 1000);
+  EXPECT_NE(r.err.find("every orientation is an equilibrium"), std::string::npos) << r.err;
+  // A continuum that is not a sphere (plates free to turn about the axis of a spherical
+  // body: body and plates turn together) is summarized in one line too.
+  const Result c = run(kData +
+                       "ch4/orientation-a-stable.toml --starts 10 --set central_body.j2_kgm2=500 "
+                       "--set central_body.j3_kgm2=500");
+  ASSERT_EQ(c.status, 0) << c.err.substr(0, 1000);
+  EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err.substr(0, 1000);
+  EXPECT_NE(c.err.find("not isolated"), std::string::npos) << c.err;
+}
+
 }  // namespace
