@@ -9,8 +9,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <signal.h>
 
 #include <cmath>
+#include <csignal>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -68,6 +70,37 @@ dsdsa::io::RunSettings settings(const SpacecraftFile& f, const RunOptions& o) {
   return r;
 }
 
+/// Ctrl-C during a run: while one exists (on Python's main thread, where signals are
+/// delivered), SIGINT sets the library's interrupt flag (IntegratorOptions::interrupt), which the
+/// integrator checks at every evaluation, instead of Python's handler, which would only see it
+/// once the call returned. The previous handler is restored on destruction; an ignored SIGINT
+/// stays ignored.
+class CtrlC {
+ public:
+  CtrlC() {
+    flag_ = 0;
+    const py::module_ threading = py::module_::import("threading");
+    if (!threading.attr("current_thread")().is(threading.attr("main_thread")())) return;
+    ::sigaction(SIGINT, nullptr, &old_);
+    if (old_.sa_handler == SIG_IGN) return;
+    struct sigaction sa {};
+    sa.sa_handler = [](int) { flag_ = 1; };
+    sigemptyset(&sa.sa_mask);
+    installed_ = ::sigaction(SIGINT, &sa, nullptr) == 0;
+  }
+  ~CtrlC() {
+    if (installed_) ::sigaction(SIGINT, &old_, nullptr);
+  }
+  CtrlC(const CtrlC&) = delete;
+  CtrlC& operator=(const CtrlC&) = delete;
+  static const volatile std::sig_atomic_t* flag() { return &flag_; }
+
+ private:
+  static inline volatile std::sig_atomic_t flag_ = 0;
+  struct sigaction old_ {};
+  bool installed_ = false;
+};
+
 py::dict simulate(const std::string& path, const std::vector<std::string>& set,
                   const RunOptions& o) {
   const SpacecraftFile f = load(path, set);
@@ -75,8 +108,13 @@ py::dict simulate(const std::string& path, const std::vector<std::string>& set,
   dsdsa::run::checkRunSettings(r);  // as dsdsa-sim: bad settings are a ValueError
   dsdsa::run::SimResult res;
   {
-    py::gil_scoped_release release;
-    res = dsdsa::run::simulate(f, r);
+    const CtrlC ctrl_c;
+    py::gil_scoped_release release;  // the run touches no Python object
+    res = dsdsa::run::simulate(f, r, {}, CtrlC::flag());
+  }
+  if (res.interrupted) {  // KeyboardInterrupt, as Python's own handler would raise it
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
   }
   py::dict out;
   for (std::size_t c = 0; c < res.columns.size(); ++c) {

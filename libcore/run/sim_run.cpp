@@ -135,22 +135,25 @@ SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
 }
 
 SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io::RunSettings& run,
-                   const std::function<void(double fraction)>& progress) {
+                   const std::function<void(double fraction)>& progress,
+                   const volatile std::sig_atomic_t* interrupt) {
   std::vector<std::vector<double>> rows;
   SimResult r = simulateStreaming(
-      sc, s0, run, {[&](const std::vector<double>& row) { rows.push_back(row); }, progress});
+      sc, s0, run,
+      {[&](const std::vector<double>& row) { rows.push_back(row); }, progress, interrupt});
   r.rows = std::move(rows);
   return r;
 }
 
 SimResult simulate(const io::SpacecraftFile& f, const io::RunSettings& run,
-                   const std::function<void(double fraction)>& progress) {
+                   const std::function<void(double fraction)>& progress,
+                   const volatile std::sig_atomic_t* interrupt) {
   if (!f.spacecraft) {  // a file made by hand, not by the reader
     const model::Spacecraft sc(f.description);
-    return simulate(sc, io::initialState(sc, f), run, progress);
+    return simulate(sc, io::initialState(sc, f), run, progress, interrupt);
   }
   const model::Spacecraft& sc = *f.spacecraft;  // built once, by the reader
-  return simulate(sc, io::initialState(sc, f), run, progress);
+  return simulate(sc, io::initialState(sc, f), run, progress, interrupt);
 }
 
 namespace {

@@ -55,14 +55,16 @@ SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& ini
                             const io::RunSettings& run, const SimStreaming& stream);
 
 /// simulateStreaming keeping every row in SimResult::rows; `progress` (optional) sees the
-/// fraction done.
+/// fraction done; `interrupt` (optional) ends the run once non-zero (SimStreaming::interrupt).
 SimResult simulate(const model::Spacecraft& sc, const model::State& initial,
                    const io::RunSettings& run,
-                   const std::function<void(double fraction)>& progress = {});
+                   const std::function<void(double fraction)>& progress = {},
+                   const volatile std::sig_atomic_t* interrupt = nullptr);
 
 /// The same for a file: builds its spacecraft (once) and initial state.
 SimResult simulate(const io::SpacecraftFile& f, const io::RunSettings& run,
-                   const std::function<void(double fraction)>& progress = {});
+                   const std::function<void(double fraction)>& progress = {},
+                   const volatile std::sig_atomic_t* interrupt = nullptr);
 
 /// Warnings on the output sampling of a finished run: for each mode whose period in true
 /// anomaly at the appendage's final deployed length (dynamics::clampedModalFrequencies, and

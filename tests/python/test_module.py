@@ -119,6 +119,45 @@ class Load(unittest.TestCase):
         self.assertEqual("dsdsa-sim: " + str(e.exception), err.strip())
 
 
+class Interrupt(unittest.TestCase):
+    """Ctrl-C during simulate: KeyboardInterrupt at once, not when the run ends (issue 31)."""
+
+    CHILD = """
+import signal, sys, time
+import dsdsa
+before = signal.getsignal(signal.SIGINT)
+print("ready", flush=True)
+start = time.monotonic()
+try:
+    dsdsa.simulate(sys.argv[1], orbits=5000, step_deg=90)
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("interrupted %.3f" % (time.monotonic() - start), flush=True)
+r = dsdsa.simulate(sys.argv[1], theta_end_deg=2)  # the next run is not interrupted
+print("again", r["metadata"]["stopped"], flush=True)
+print("restored", signal.getsignal(signal.SIGINT) is before, flush=True)
+"""
+
+    def test_ctrl_c_raises_keyboard_interrupt_promptly(self):
+        import signal
+        import time
+        child = subprocess.Popen([sys.executable, "-c", self.CHILD, CASE], stdout=subprocess.PIPE,
+                                 text=True, env=os.environ)
+        try:
+            self.assertEqual(child.stdout.readline().strip(), "ready")
+            time.sleep(0.5)  # inside simulate (the file loads in milliseconds)
+            sent = time.monotonic()
+            child.send_signal(signal.SIGINT)
+            out, _ = child.communicate(timeout=5)
+            elapsed = time.monotonic() - sent
+        finally:
+            child.kill()
+        lines = out.splitlines()
+        self.assertTrue(lines and lines[0].startswith("interrupted"), out)
+        self.assertLess(elapsed, 2.0)
+        self.assertEqual(lines[1:], ["again False", "restored True"])
+
+
 class Paths(unittest.TestCase):
     def test_a_directory_is_an_input_error(self):
         with self.assertRaises(dsdsa.InputError) as e:
