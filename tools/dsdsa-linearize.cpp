@@ -119,14 +119,15 @@ int main(int argc, char** argv) {
       "the coordinates (rad, m) and their rates per rad, inputs the torques on the central body\n"
       "about x0, y0, z0 [N m] (and with --inputs hinge, at the free hinges)."};
   app.add_option("FILE", o.file, "spacecraft file, or - for standard input")->required();
-  app.add_option("--at-minute", o.at_minute, "freeze every prescribed quantity at this time [min]");
+  app.add_option("--at-minute", o.at_minute,
+                 "freeze every prescribed quantity at this time [min] (default 0)");
   app.add_option("--equilibrium", o.equilibrium,
                  "linearize about equilibrium INDEX of dsdsa-equilibria (same --starts, --seed); "
                  "default 0: the one at the file's own orientation");
   app.add_option("--starts", o.starts,
                  "random starts of the search (with --equilibrium; default 200, at most " +
                      std::to_string(dsdsa::run::kMaxStarts) + ")");
-  app.add_option("--seed", o.seed, "seed of the search (with --equilibrium)");
+  app.add_option("--seed", o.seed, "seed of the search (with --equilibrium; default 1)");
   app.add_option("--inputs", o.inputs, "body (default) or hinge (body and free-hinge torques)")
       ->check(CLI::IsMember({"body", "hinge"}));
   app.add_option("--format", o.format, "tsv (default: [A B] rows for numpy/Octave) or json")

@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   namespace run = dsdsa::run;
   CLI::App app{
       "Integrate the attitude, slew, deployment and vibration of a spacecraft file over the\n"
-      "true anomaly (Boost.Odeint) and print a tab-separated table to stdout."};
+      "true anomaly (SUNDIALS CVODE by default, chosen by --method auto; ARKODE and Boost.Odeint\n"
+      "by name) and print a tab-separated table to stdout, its rows as they come."};
   std::string input, out_path, method;
   std::vector<std::string> sets;
   double theta_end = 0, orbits = 0, step = 0, rtol = 0, atol = 0, angle_limit = 0;
@@ -20,18 +21,21 @@ int main(int argc, char** argv) {
   app.add_option("FILE", input, "spacecraft file (TOML, docs/spacecraft-file.md), or - for stdin")
       ->required();
   auto* o_end =
-      app.add_option("--theta-end", theta_end, "integrate DEG of true anomaly from the start");
+      app.add_option("--theta-end", theta_end,
+                     "integrate DEG of true anomaly from the start (default 360; 1e-9 to 3.6e7)");
   auto* o_orb =
       app.add_option("--orbits", orbits, "integrate N orbits (360 deg each)")->excludes(o_end);
-  auto* o_step = app.add_option("--step", step, "output spacing in true anomaly [deg]");
+  auto* o_step = app.add_option("--step", step, "output spacing in true anomaly [deg] (default 1)");
   // A span in time (maneuvers of seconds): rows at equal time steps.
   auto* o_min = app.add_option("--minutes", minutes, "integrate M minutes from the start")
                     ->excludes(o_end)
                     ->excludes(o_orb);
   auto* o_step_min =
       app.add_option("--step-min", step_min, "output spacing in time [min]")->excludes(o_step);
-  auto* o_rtol = app.add_option("--rtol", rtol, "relative tolerance of the integrator");
-  auto* o_atol = app.add_option("--atol", atol, "absolute tolerance of the integrator");
+  auto* o_rtol =
+      app.add_option("--rtol", rtol, "relative tolerance of the integrator (default 1e-10)");
+  auto* o_atol =
+      app.add_option("--atol", atol, "absolute tolerance of the integrator (default 1e-12)");
   auto* o_meth =
       app.add_option(
              "--method", method,

@@ -151,7 +151,8 @@ TEST_P(SimToolBadInput, ExitTwoOneMessageNothingOnStdout) {
 INSTANTIATE_TEST_SUITE_P(
     Kinds, SimToolBadInput,
     ::testing::Values(
-        BadInput{"MissingFile", "no/such/file.toml", "", "no/such/file.toml: cannot open: No such file or directory"},
+        BadInput{"MissingFile", "no/such/file.toml", "",
+                 "no/such/file.toml: cannot open: No such file or directory"},
         BadInput{"SyntaxError", "-", "[orbit]\neccentricity = = 0\n", "-:2:"},
         BadInput{"UnknownKey", "data/ch5/case1.toml --set orbit.eccentricty=0", "",
                  "unknown key 'orbit.eccentricty' (did you mean 'orbit.eccentricity'?)"},
@@ -270,7 +271,6 @@ TEST(SimTool, QuietCollapsesTheNotesOfTenAppendagesIntoOneLine) {
 }
 
 namespace {
-
 // Issue 32: the torque and impulse columns printed -0 (a zero torque negated); a zero is 0 in
 // every table.
 TEST(SimTool, NoCellIsNegativeZero) {
@@ -308,6 +308,19 @@ TEST(SimTool, ANewlineInASetValueIsBadInput) {
   EXPECT_TRUE(r.out.empty());
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("--set"), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 32: the help said dsdsa-sim integrates with Boost.Odeint; the default is SUNDIALS
+// CVODE through --method auto.
+TEST(SimTool, TheHelpNamesTheDefaultIntegrator) {
+  const auto r = runSim("--help");
+  ASSERT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.find("(Boost.Odeint)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SUNDIALS CVODE by default"), std::string::npos) << r.out;
 }
 
 }  // namespace
