@@ -192,8 +192,8 @@ TEST_F(EquilibriaTool, AChartOverOneKeyTwiceIsRefused) {
 // Issue 32: a sphere (J1 = J2 = J3) printed a warning per equilibrium found (~4000 lines):
 // every orientation is an equilibrium, which one line says.
 TEST_F(EquilibriaTool, ASphereGetsOneLineSayingEveryOrientationIsAnEquilibrium) {
-  const Result r =
-      run(path("rigid.toml") + " --set central_body.j1_kgm2=500 --set central_body.j3_kgm2=500");
+  const Result r = run(path("rigid.toml") + " --starts 20 --set central_body.j1_kgm2=500" +
+                       " --set central_body.j3_kgm2=500");
   ASSERT_EQ(r.status, 0) << r.err.substr(0, 1000);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err.substr(0, 1000);
   EXPECT_NE(r.err.find("every orientation is an equilibrium"), std::string::npos) << r.err;
