@@ -1,60 +1,19 @@
 // dsdsa-sim: integrate a spacecraft file over the true anomaly and print the table.
-#include <unistd.h>
-
-#include <cmath>
-#include <iostream>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "io/table.hpp"
-#include "run/interrupt.hpp"
 #include "run/output_file.hpp"
 #include "run/settings.hpp"
-#include "run/sim_run.hpp"
+#include "run/sim_tool.hpp"
 #include "run/tool_cli.hpp"
-
-namespace {
-
-/// Progress on stderr: a bar on a terminal, a line every 10% otherwise.
-class Progress {
- public:
-  explicit Progress(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {}
-  ~Progress() { done(); }
-  void operator()(double f) {
-    if (quiet_) return;
-    const int pct = static_cast<int>(std::floor(f * 100.0 + 1e-9));
-    if (tty_) {
-      if (pct == last_) return;
-      last_ = pct;
-      const int w = 40, fill = pct * w / 100;
-      std::cerr << "\rdsdsa-sim [" << std::string(static_cast<size_t>(fill), '#')
-                << std::string(static_cast<size_t>(w - fill), ' ') << "] " << pct << "%"
-                << std::flush;
-    } else {
-      const int tenth = pct / 10;
-      if (tenth == last_) return;
-      last_ = tenth;
-      std::cerr << "dsdsa-sim: " << tenth * 10 << "%\n";
-    }
-  }
-  void done() {
-    if (!quiet_ && tty_ && last_ >= 0) std::cerr << '\n';
-    last_ = -1;
-  }
-
- private:
-  bool quiet_, tty_;
-  int last_ = -1;
-};
-
-}  // namespace
 
 int main(int argc, char** argv) {
   namespace run = dsdsa::run;
   CLI::App app{
       "Integrate the attitude, slew, deployment and vibration of a spacecraft file over the\n"
-      "true anomaly (Boost.Odeint) and print a tab-separated table to stdout."};
+      "true anomaly (SUNDIALS CVODE Adams or ARKODE erk8 by default, chosen by --method auto;\n"
+      "CVODE BDF and Boost.Odeint by name) and print a tab-separated table to stdout, its rows\n"
+      "as they come."};
   std::string input, out_path, method;
   std::vector<std::string> sets;
   double theta_end = 0, orbits = 0, step = 0, rtol = 0, atol = 0, angle_limit = 0;
@@ -63,22 +22,28 @@ int main(int argc, char** argv) {
   app.add_option("FILE", input, "spacecraft file (TOML, docs/spacecraft-file.md), or - for stdin")
       ->required();
   auto* o_end =
-      app.add_option("--theta-end", theta_end, "integrate DEG of true anomaly from the start");
+      app.add_option("--theta-end", theta_end,
+                     "integrate DEG of true anomaly from the start (default 360; 1e-9 to 3.6e7)");
   auto* o_orb =
       app.add_option("--orbits", orbits, "integrate N orbits (360 deg each)")->excludes(o_end);
-  auto* o_step = app.add_option("--step", step, "output spacing in true anomaly [deg]");
+  auto* o_step = app.add_option("--step", step, "output spacing in true anomaly [deg] (default 1)");
   // A span in time (maneuvers of seconds): rows at equal time steps.
   auto* o_min = app.add_option("--minutes", minutes, "integrate M minutes from the start")
                     ->excludes(o_end)
                     ->excludes(o_orb);
   auto* o_step_min =
       app.add_option("--step-min", step_min, "output spacing in time [min]")->excludes(o_step);
-  auto* o_rtol = app.add_option("--rtol", rtol, "relative tolerance of the integrator");
-  auto* o_atol = app.add_option("--atol", atol, "absolute tolerance of the integrator");
+  auto* o_rtol =
+      app.add_option("--rtol", rtol, "relative tolerance of the integrator (default 1e-10)");
+  auto* o_atol =
+      app.add_option("--atol", atol,
+                     "absolute tolerance of the integrator (default 1e-12), for every kind of "
+                     "coordinate unless the file gives run.atol_angle or run.atol_modal_m");
   auto* o_meth =
       app.add_option(
              "--method", method,
-             "auto (default: picks by stiffness, the choice in '# method_used'), bdf "
+             "auto (default: Adams or erk8 by stiffness and initial vibration, each column as "
+             "accurate as a one-step method; the choice in '# method_used'), bdf "
              "(CVODE), adams (CVODE), erk8 (ARKODE Fehlberg 7(8)), dopri5, rkf78, rosenbrock4")
           ->check(CLI::IsMember(run::methodNames()));
   auto* o_lim = app.add_option("--angle-limit", angle_limit,
@@ -86,8 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("--set", sets, "override a file key before interpretation: key.path=TOML value")
       ->take_all();
   app.add_option("-o,--output", out_path,
-                 "write the table to OUT (whole or not at all: a temporary file beside it, "
-                 "renamed at the end)");
+                 "write the table to OUT (whole or not at all: a new temporary file beside it, "
+                 "renamed at the end; not FILE itself)");
   app.add_flag("-q,--quiet", quiet, "no progress on stderr; the aliasing notes in one line");
   app.footer(
       "Example:\n"
@@ -116,58 +81,10 @@ int main(int argc, char** argv) {
     if (o_meth->count()) r.method = method;
     if (o_lim->count()) r.angle_limit_deg = angle_limit;
     run::checkRunSettings(r);  // before any output
-    if (to_file) run::checkOutputTarget(out_path);
-
-    const dsdsa::model::Spacecraft& sc = *f.spacecraft;  // built once, by the reader
-    const std::vector<std::string> meta = run::simMetadata(f, r, sets, run::jacobiConserved(sc));
-    // Rows are written as they come (docs/dsdsa-sim.md): the header first, the end-of-run
-    // lines after the rows. The first Ctrl-C ends the run after the current step.
-    const run::InterruptScope interrupt_scope(/*graceful=*/true, "dsdsa-sim");
-    Progress progress(quiet);
-    run::SimResult res;
-    auto write = [&](std::ostream& os) {
-      // The header with the first row: a run refused at its start (InputError) prints nothing.
-      std::optional<dsdsa::io::TableWriter> w;
-      auto writer = [&]() -> dsdsa::io::TableWriter& {
-        if (!w) w.emplace(os, meta, run::simColumns(sc));
-        return *w;
-      };
-      run::SimStreaming stream;
-      stream.row = [&](const std::vector<double>& row) {
-        writer().row(row);
-        if (!os)
-          throw run::OutputError(to_file ? "cannot write " + out_path
-                                         : "cannot write the output to stdout");
-      };
-      stream.progress = [&](double frac) { progress(frac); };
-      stream.interrupt = run::interruptFlag();
-      res = run::simulateStreaming(sc, dsdsa::io::initialState(sc, f), r, stream);
-      progress.done();
-      for (const std::string& line : run::simTrailer(res)) writer().comment(line);
-      if (res.interrupted)  // -o: the temporary file is removed, OUT untouched
-        throw run::Interrupted(res.stop_reason + " (SIGINT): " + std::to_string(res.row_count) +
-                               " rows " +
-                               (to_file ? "discarded, " + out_path + " untouched" : "written"));
-    };
     if (to_file) {
-      run::writeOutputFile(out_path, write);
-    } else {
-      write(std::cout);
+      run::checkOutputTarget(out_path);
+      run::checkNotAnInput("-o", out_path, {input});
     }
-    if (quiet) {
-      const std::string summary = run::samplingSummary(sc, r, res);
-      if (!summary.empty()) std::cerr << "dsdsa-sim: note: " << summary << '\n';
-    } else {
-      for (const std::string& note : run::samplingNotes(sc, r, res))
-        std::cerr << "dsdsa-sim: note: " << note << '\n';
-    }
-    if (!res.fast_modes_report.empty())
-      std::cerr << "dsdsa-sim: note: " << res.fast_modes_report << '\n';
-    if (!res.warning.empty()) std::cerr << "dsdsa-sim: warning: " << res.warning << '\n';
-    if (res.stopped) {
-      run::printError("dsdsa-sim", "stopped: " + res.stop_reason);
-      return run::kExitStopped;
-    }
-    return run::kExitOk;
+    return run::runSimTool(f, r, {sets, to_file ? out_path : std::string(), quiet});
   });
 }

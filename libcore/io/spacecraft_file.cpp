@@ -9,9 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <iostream>
-#include <iterator>
 #include <sstream>
 
 #include "analysis/lqr.hpp"
@@ -21,23 +18,20 @@
 #include "io/appendage_reader.hpp"
 #include "io/control_reader.hpp"
 #include "io/initial_reader.hpp"
+#include "io/input_file.hpp"
 #include "io/toml_override.hpp"
 #include "io/toml_section.hpp"
 #include "model/bryant.hpp"
 #include "model/initial_state_check.hpp"
 #include "model/units.hpp"
+#include "number_text.hpp"
 
 namespace dsdsa::io {
 namespace {
 
 using model::kDeg;
-using model::kMin;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return numberText(v); }
 
 /// run.minutes and run.step_min: a span in time, exclusive of the span in true anomaly.
 void readTimeSpan(const Section& s, RunSettings& r) {
@@ -119,7 +113,7 @@ void readOrbit(const Section& top, model::Orbit& o) {
   const Section s = top.sub(*orbit, "orbit");
   s.allow({"eccentricity", "period_min", "true_anomaly_deg"});
   o.eccentricity = s.number("eccentricity");
-  o.period_s = s.number("period_min") * kMin;
+  o.period_s = s.seconds("period_min");
   o.initial_true_anomaly_rad = s.number("true_anomaly_deg", 0.0) * kDeg;
 }
 
@@ -252,18 +246,13 @@ SpacecraftFile parseSpacecraftFile(std::string_view text, const std::string& sou
   return SpacecraftDocument(text, source).interpret(overrides);
 }
 
+std::string readSpacecraftText(const std::string& path) {
+  return InputFile(path, kMaxSpacecraftFileBytes, "a spacecraft file").readAll();
+}
+
 SpacecraftFile loadSpacecraftFile(const std::string& path,
                                   const std::vector<std::string>& overrides) {
-  std::string text;
-  if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    return parseSpacecraftFile(text, "-", overrides);
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path + ": cannot read the file");
-  return parseSpacecraftFile(text, path, overrides);
+  return parseSpacecraftFile(readSpacecraftText(path), path, overrides);
 }
 
 model::State initialState(const model::Spacecraft& sc, const SpacecraftFile& f) {

@@ -26,6 +26,14 @@ inline constexpr double kMaxEccentricity = 0.99;
 inline constexpr double kMaxAngle_rad = 3600.0 * kDeg;
 /// Largest magnitude of an initial torsion twist [rad]: one turn (docs/model.md section 2.5).
 inline constexpr double kMaxTwist_rad = 2.0 * M_PI;
+/// Largest mass of the central body or an appendage [kg] (the largest flown, the ISS, is
+/// 4.2e5 kg): beyond it the mass matrix, products of masses and squared lengths, can overflow.
+inline constexpr double kMaxMass_kg = 1e12;
+/// Largest principal moment of the central body [kg m^2]: kMaxMass_kg at kMaxLength_m.
+inline constexpr double kMaxInertia_kgm2 = 1e22;
+/// Longest time of the input (a maneuver's start and duration, the orbital period) [min]:
+/// about 1900 years, beyond any run (model times are in seconds: 1e308 min overflows).
+inline constexpr double kMaxTime_min = 1e9;
 /// Largest magnitude of an initial rate dq/dtheta [rad/rad or m/rad].
 inline constexpr double kMaxInitialRate = 1e6;
 /// Largest rate of a prescribed slew or rotation [rad/s]: ten turns a second. The equations hold
@@ -39,8 +47,6 @@ inline constexpr double kMaxLengthRate_m_s = 100.0;
 /// Largest designed closed-loop frequency of a pd or computed-torque law [Hz]: beyond the
 /// bandwidth of any attitude actuator, and 1e8 cycles per orbit ran on and on.
 inline constexpr double kMaxControlFrequency_hz = 10.0;
-/// |cos(roll)| below this: the Bryant angles are singular (docs/model.md section 1); the
-/// same band as dynamics::kBryantSingularCos (tests/model/initial_state_test.cpp checks).
-inline constexpr double kBryantSingularCos = 1e-6;
+// kBryantSingularCos, the band of the Bryant-angle singularity: model/bryant.hpp.
 
 }  // namespace dsdsa::model

@@ -2,9 +2,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <iostream>
-#include <iterator>
 #include <ostream>
 #include <sstream>
 
@@ -21,17 +18,6 @@ namespace dsdsa::run {
 namespace an = analysis;
 
 namespace {
-
-/// The file's text, read once (as io::loadSpacecraftFile reads it).
-std::string readText(const std::string& path) {
-  if (path == "-")
-    return {std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file");
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw InputError(path + ": cannot read the file");
-  return text;
-}
 
 std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::SpacecraftFile& f,
                                        const std::vector<an::ChartPoint>& pts, double secs) {
@@ -55,11 +41,18 @@ std::vector<std::string> chartMetadata(const EquilibriaRun& r, const io::Spacecr
 
 }  // namespace
 
+std::pair<an::ChartAxis, an::ChartAxis> parseChartAxes(const std::vector<std::string>& chart) {
+  if (chart.size() != 2) throw InputError("--chart takes two sweeps, KEY1=A:B:N KEY2=C:D:M");
+  an::ChartAxis a = an::parseChartAxis(chart[0]), b = an::parseChartAxis(chart[1]);
+  if (a.key == b.key)
+    throw InputError("--chart " + chart[0] + " " + chart[1] + ": the key " + a.key +
+                     " is swept twice (a chart is over two different keys)");
+  return {std::move(a), std::move(b)};
+}
+
 std::string tomlOverride(const std::string& key, double value) {
   return key + "=" + tomlNumber(value);  // run/sweep.hpp
 }
-
-std::string readSpacecraftText(const std::string& path) { return readText(path); }
 
 /// The frozen description and the initial coordinates of the file with these overrides.
 std::pair<model::SpacecraftDescription, Eigen::VectorXd> chartProblem(
@@ -74,11 +67,10 @@ std::pair<model::SpacecraftDescription, Eigen::VectorXd> chartProblem(
 
 void writeStabilityChart(const EquilibriaRun& r, std::ostream& out) {
   checkEquilibriaRun(r);
-  if (r.chart.size() != 2) throw InputError("--chart takes two sweeps, KEY1=A:B:N KEY2=C:D:M");
-  const an::ChartAxis a = an::parseChartAxis(r.chart[0]), b = an::parseChartAxis(r.chart[1]);
+  const auto [a, b] = parseChartAxes(r.chart);
   // The file is read and parsed once; each grid point interprets a copy of the document
   // with its two values set.
-  const io::SpacecraftDocument doc(readText(r.file), r.file);
+  const io::SpacecraftDocument doc(io::readSpacecraftText(r.file), r.file);
   io::SpacecraftFile f;
   chartProblem(doc, r.sets, r.at_minute, &f);  // the nominal file must load as given
   an::SearchOptions so;

@@ -180,22 +180,25 @@ SimResult simulateStreaming(const model::Spacecraft& sc, const model::State& s0,
 }
 
 SimResult simulate(const model::Spacecraft& sc, const model::State& s0, const io::RunSettings& run,
-                   const std::function<void(double fraction)>& progress) {
+                   const std::function<void(double fraction)>& progress,
+                   const volatile std::sig_atomic_t* interrupt) {
   std::vector<std::vector<double>> rows;
   SimResult r = simulateStreaming(
-      sc, s0, run, {[&](const std::vector<double>& row) { rows.push_back(row); }, progress});
+      sc, s0, run,
+      {[&](const std::vector<double>& row) { rows.push_back(row); }, progress, interrupt});
   r.rows = std::move(rows);
   return r;
 }
 
 SimResult simulate(const io::SpacecraftFile& f, const io::RunSettings& run,
-                   const std::function<void(double fraction)>& progress) {
+                   const std::function<void(double fraction)>& progress,
+                   const volatile std::sig_atomic_t* interrupt) {
   if (!f.spacecraft) {  // a file made by hand, not by the reader
     const model::Spacecraft sc(f.description);
-    return simulate(sc, io::initialState(sc, f), run, progress);
+    return simulate(sc, io::initialState(sc, f), run, progress, interrupt);
   }
   const model::Spacecraft& sc = *f.spacecraft;  // built once, by the reader
-  return simulate(sc, io::initialState(sc, f), run, progress);
+  return simulate(sc, io::initialState(sc, f), run, progress, interrupt);
 }
 
 namespace {
@@ -267,7 +270,7 @@ std::vector<std::string> samplingNotes(const model::Spacecraft& sc, const io::Ru
   for (const AliasedMode& a : aliasedModes(sc, run, res)) {
     // Three significant digits: a readable note, not a table cell.
     std::ostringstream os;
-    os << "the output step " << step.step << " " << step.unit
+    os << "the output step " << io::formatNumber(step.step) << " " << step.unit
        << " is longer than half the period of mode " << a.name << " (appendage " << a.appendage + 1
        << " \"" << io::escapeText(sc.appendages()[a.appendage].name) << "\", "
        << std::setprecision(3) << a.period << " " << step.period << " at l = " << a.length_m
@@ -286,8 +289,8 @@ std::string samplingSummary(const model::Spacecraft& sc, const io::RunSettings& 
   const StepUnit step(run);
   std::ostringstream os;
   os << modes.size() << " modal column" << (modes.size() == 1 ? " is" : "s are")
-     << " aliased by the output step " << step.step << " " << step.unit << "; " << step.option
-     << " " << std::setprecision(3) << shortest / 8.0 << " resolves "
+     << " aliased by the output step " << io::formatNumber(step.step) << " " << step.unit << "; "
+     << step.option << " " << std::setprecision(3) << shortest / 8.0 << " resolves "
      << (modes.size() == 1 ? "it" : "them all");
   return os.str();
 }

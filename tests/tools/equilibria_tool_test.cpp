@@ -144,7 +144,8 @@ TEST_F(EquilibriaTool, BadInputExitsTwoWithNothingOnStdout) {
         path("rigid.toml") + " --set central_body.j9_kgm2=1.0", path("missing.toml"),
         path("rigid.toml") + " --starts 0", path("rigid.toml") + " --at-minute -1",
         path("rigid.toml") + " --chart central_body.j1_kgm2=1:2 central_body.j2_kgm2=1:2:2",
-        path("rigid.toml") + " --bogus"}) {
+        path("rigid.toml") + " --bogus",
+        path("rigid.toml") + " --jobs 100000"}) {  // issue 31: a thread each
     const Result r = run(args);
     EXPECT_EQ(r.status, 2) << args;
     EXPECT_TRUE(r.out.empty()) << args;
@@ -174,6 +175,36 @@ TEST_F(EquilibriaTool, ChartOfOrientationA) {
     stable += j3 > j2;
   }
   EXPECT_EQ(stable, 6);
+}
+
+// Issue 31: the same key twice made a chart whose rows were labelled with the wrong values.
+TEST_F(EquilibriaTool, AChartOverOneKeyTwiceIsRefused) {
+  for (const char* flags : {"", " --periodic"}) {
+    const Result r = run(path("rigid.toml") + flags +
+                         " --chart central_body.j1_kgm2=300:350:2 central_body.j1_kgm2=310:320:2");
+    EXPECT_EQ(r.status, 2) << flags << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("central_body.j1_kgm2"), std::string::npos) << r.err;
+  }
+}
+
+// Issue 32: a sphere (J1 = J2 = J3) printed a warning per equilibrium found (~4000 lines):
+// every orientation is an equilibrium, which one line says.
+TEST_F(EquilibriaTool, ASphereGetsOneLineSayingEveryOrientationIsAnEquilibrium) {
+  const Result r = run(path("rigid.toml") + " --starts 20 --set central_body.j1_kgm2=500" +
+                       " --set central_body.j3_kgm2=500");
+  ASSERT_EQ(r.status, 0) << r.err.substr(0, 1000);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err.substr(0, 1000);
+  EXPECT_NE(r.err.find("every orientation is an equilibrium"), std::string::npos) << r.err;
+  // A continuum that is not a sphere (plates free to turn about the axis of a spherical
+  // body: body and plates turn together) is summarized in one line too.
+  const Result c = run(kData +
+                       "ch4/orientation-a-stable.toml --starts 10 --set central_body.j2_kgm2=500 "
+                       "--set central_body.j3_kgm2=500");
+  ASSERT_EQ(c.status, 0) << c.err.substr(0, 1000);
+  EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err.substr(0, 1000);
+  EXPECT_NE(c.err.find("not isolated"), std::string::npos) << c.err;
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Models far from the thesis' that used to hang dsdsa-sim beyond Ctrl-C (issue 31, item 3): a
-// bending rigidity of 1e20, an orbit of 1e50 min and paddles of 1e-20 kg make the modes 1e13 to
-// 1e53 times the orbital rate; the fast-modes probe asked for ~1e18 samples in a loop that saw no
-// interrupt. It now takes at most 1e5 samples, and each run ends with its modes quasi-static.
+// bending rigidity of 1e20 and paddles of 1e-20 kg make the modes 1e13 and 1e15 times the
+// orbital rate; the fast-modes probe asked for ~1e18 samples in a loop that saw no interrupt.
+// It now takes at most 1e5 samples, and each run ends with its modes quasi-static. An orbit of
+// 1e50 min (1e53 times) is refused at load (model::kMaxTime_min).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,8 +32,14 @@ TEST_P(HostileModel, EndsWithItsModesQuasiStatic) {
 INSTANTIATE_TEST_SUITE_P(
     Sim, HostileModel,
     ::testing::Values("--set appendage[1].d_nm=1e20 --set appendage[2].d_nm=1e20",
-                      "--set orbit.period_min=1e50",
                       "--set appendage[1].mass_kg=1e-20 --set appendage[2].mass_kg=1e-20"));
+
+TEST(HostileModel, AnOrbitOf1e50MinutesIsRefused) {
+  const auto r = runSim("data/ch6/sfu/fig6-21a.toml --quiet --set orbit.period_min=1e50");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("orbit.period_min"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
 
 // A run that leaves the linear modal model (a 4 m first-mode coordinate on the Shuttle's beam
 // deployed to 3 m) is warned once, on stderr and in the table's trailing lines (issue 31, item

@@ -153,7 +153,8 @@ TEST_P(SimToolBadInput, ExitTwoOneMessageNothingOnStdout) {
 INSTANTIATE_TEST_SUITE_P(
     Kinds, SimToolBadInput,
     ::testing::Values(
-        BadInput{"MissingFile", "no/such/file.toml", "", "no/such/file.toml: cannot open the file"},
+        BadInput{"MissingFile", "no/such/file.toml", "",
+                 "no/such/file.toml: cannot open: No such file or directory"},
         BadInput{"SyntaxError", "-", "[orbit]\neccentricity = = 0\n", "-:2:"},
         BadInput{"UnknownKey", "data/ch5/case1.toml --set orbit.eccentricty=0", "",
                  "unknown key 'orbit.eccentricty' (did you mean 'orbit.eccentricity'?)"},
@@ -270,3 +271,59 @@ TEST(SimTool, QuietCollapsesTheNotesOfTenAppendagesIntoOneLine) {
   EXPECT_NE(quiet.err.find("20 modal columns are aliased"), std::string::npos) << quiet.err;
   EXPECT_EQ(dsdsa::testing::parseTable(quiet.out).rows.size(), 3u);
 }
+
+namespace {
+// Issue 32: the torque and impulse columns printed -0 (a zero torque negated); a zero is 0 in
+// every table.
+TEST(SimTool, NoCellIsNegativeZero) {
+  const auto r = runSim("data/beyond/fig6-30a-pd.toml --theta-end 10 -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream in(r.out);
+  int cells = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind('#', 0) == 0) continue;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, '\t'); ++cells) EXPECT_NE(cell, "-0") << line;
+  }
+  EXPECT_GT(cells, 100);
+}
+
+// Issue 31: --theta-end 1e-300 reached CVODE (exit 3); a span below the minimum is bad input,
+// and the shortest allowed span runs, from its start to its end, whatever the step.
+TEST(SimTool, ASpanTooShortToIntegrateIsBadInput) {
+  for (const char* args : {"--theta-end 1e-300", "--minutes 1e-300 --step-min 1"}) {
+    SCOPED_TRACE(args);
+    const auto r = runSim(std::string("data/ch4/orientation-b.toml -q ") + args);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const auto shortest = runSim("data/ch4/orientation-b.toml -q --theta-end 1e-9 --step 1");
+  ASSERT_EQ(shortest.status, 0) << shortest.err;
+  EXPECT_EQ(parseTable(shortest.out).values("theta_deg"), (std::vector<double>{0, 1e-9}));
+}
+
+// Issue 31: a newline in a --set value dropped what followed it, unknown keys included.
+TEST(SimTool, ANewlineInASetValueIsBadInput) {
+  const auto r = runSim("data/ch5/case1.toml --theta-end 1 -q --set 'run.rtol=1e-8\nbogus=1'");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("--set"), std::string::npos) << r.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 32: the help said dsdsa-sim integrates with Boost.Odeint; the default is SUNDIALS
+// CVODE through --method auto.
+TEST(SimTool, TheHelpNamesTheDefaultIntegrator) {
+  const auto r = runSim("--help");
+  ASSERT_EQ(r.status, 0);
+  EXPECT_EQ(r.out.find("(Boost.Odeint)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SUNDIALS CVODE Adams or ARKODE erk8 by default"), std::string::npos)
+      << r.out;
+}
+
+}  // namespace
