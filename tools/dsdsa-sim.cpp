@@ -11,9 +11,9 @@ int main(int argc, char** argv) {
   namespace run = dsdsa::run;
   CLI::App app{
       "Integrate the attitude, slew, deployment and vibration of a spacecraft file over the\n"
-      "true anomaly (SUNDIALS CVODE Adams or ARKODE erk8 by default, chosen by --method auto;\n"
-      "CVODE BDF and Boost.Odeint by name) and print a tab-separated table to stdout, its rows\n"
-      "as they come."};
+      "true anomaly (SUNDIALS CVODE Adams or Odeint rkf78 by default, chosen by --method auto;\n"
+      "CVODE BDF, ARKODE erk8 and the other Odeint methods by name) and print a tab-separated\n"
+      "table to stdout, its rows as they come."};
   std::string input, out_path, method;
   std::vector<std::string> sets;
   double theta_end = 0, orbits = 0, step = 0, rtol = 0, atol = 0, angle_limit = 0;
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   auto* o_meth =
       app.add_option(
              "--method", method,
-             "auto (default: Adams or erk8 by stiffness and initial vibration, each column as "
+             "auto (default: Adams or rkf78 by stiffness and initial vibration, each column as "
              "accurate as a one-step method; the choice in '# method_used'), bdf "
              "(CVODE), adams (CVODE), erk8 (ARKODE Fehlberg 7(8)), dopri5, rkf78, rosenbrock4")
           ->check(CLI::IsMember(run::methodNames()));

@@ -356,6 +356,12 @@ IntegrationResult integrateWith(const model::Spacecraft& sc, const State& initia
   } catch (const EvaluationError& e) {
     res.stopped = true;
     res.stop_reason = std::string(e.what()) + " (last sample " + where(run.last_sample_theta) + ")";
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // CVODE or ARKODE gave up, Odeint's step underflow
+    res.stopped = true;
+    res.stop_reason = std::string("the integrator gave up: ") + e.what() + " (last sample " +
+                      where(run.last_sample_theta) + ")";
   }
   if (quasi) res.fast_modes_report = quasi->report(sc);
   res.quasi_static_coordinates = quasi_coords;

@@ -24,10 +24,12 @@ constexpr double kStiffnessRatio = 100.0;
 /// tolerance.
 constexpr double kQuasiStaticRatio = 300.0;
 /// Initial modal amplitude, in modal tolerances, above which the run is one that starts
-/// vibrating: it gets ARKODE's Fehlberg 7(8), whose global error at rtol is that of a one-step
-/// method. Measured at rtol 1e-10, atol 1e-12 against rkf78 at rtol 1e-12: Figure 6-37(b)
-/// (the array tumbles after its 0.4 m tip deflection) yaw within 3.7e-8 deg with erk8 (2.27M
-/// evaluations), 2.6e-5 deg with Adams at rtol/100 (0.57M), 2.1e-6 deg at rtol/1000.
+/// vibrating: it gets Odeint's Fehlberg 7(8), a one-step method. Measured at rtol 1e-10, atol
+/// 1e-12 against rkf78 at rtol 1e-12: Figure 6-37(b) (the array tumbles after its 0.4 m tip
+/// deflection) yaw within 5.4e-7 deg with rkf78 (0.77M evaluations), 3.7e-8 deg with ARKODE's
+/// erk8 (2.27M), 2.6e-5 deg with Adams at rtol/100 (0.57M), 2.1e-6 deg at rtol/1000. At rtol
+/// 1e-7 with output every 0.04 deg ARKODE's error test failed repeatedly at 182 deg on 6-37(b)
+/// (h = 2.4e-7 rad) where rkf78 went through with 0.48M evaluations.
 constexpr double kFollowedVibration = 1e3;
 /// Adams' tolerance relative to the run's rtol (chooseMethod).
 constexpr double kAdamsRtolFactor = 1e-2;
@@ -119,9 +121,9 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
   c.quasi_static_candidate = stiffness > kQuasiStaticRatio && !jacobi_conserved &&
                              vibration <= kFollowedVibration;
   if (vibration > kFollowedVibration) {
-    c.method = Method::Erk8;
+    c.method = Method::Rkf78;
     why << "; the initial vibration is " << vibration
-        << " times the modal tolerance: followed by a one-step method, ARKODE erk8";
+        << " times the modal tolerance: followed by a one-step method, rkf78";
   } else if (stiff && jacobi_conserved) {
     c.method = Method::Dopri5;
     why << " > " << kStiffnessRatio
@@ -132,7 +134,7 @@ MethodChoice chooseMethod(const model::Spacecraft& sc, const IntegratorOptions& 
     // at rtol. Stiff modes are followed too, cycle by cycle: BDF would damp or dephase their
     // vibration. Measured at rtol 1e-10, atol 1e-12 against rkf78 at rtol 1e-12 on the 61
     // Chapter 6 files: every angle within 1e-6 deg and every modal column within 1e-3 of its
-    // peak but Figure 6-37(b)'s yaw (a run that starts vibrating, erk8 above), with 12.3M
+    // peak but Figure 6-37(b)'s yaw (a run that starts vibrating, rkf78 above), with 12.3M
     // evaluations in all against rkf78's 40.6M at rtol 1e-10 (BDF: yaw 2e-4 deg off, paddle
     // vibration 1.8 times its amplitude off). Chapter 5's eight cases over 360 deg within
     // 3.3e-9 rad (Adams at rtol itself: up to 1.9e-6 rad, Case 5).

@@ -27,7 +27,7 @@ struct MethodChoice {
 /// times the step an 8th-order method needs for the tolerance, about rtol^(1/8) rad, against
 /// a bound (method_choice.cpp, measured). Auto follows every resolved vibration: it never
 /// picks BDF, which damps or dephases a vibration above the tolerance. A run that starts
-/// vibrating (modal amplitude above 1e3 modal tolerances) gets ARKODE's erk8; a stiff run whose
+/// vibrating (modal amplitude above 1e3 modal tolerances) gets Odeint's rkf78; a stiff run whose
 /// Jacobi integral is conserved (circular orbit, nothing prescribed, no generalized force)
 /// Odeint's dopri5; every other run CVODE's Adams methods at rtol / 100, the stiff ones too
 /// (cycle by cycle). Where the modes are stiff, run.fast_modes = "auto" may make them

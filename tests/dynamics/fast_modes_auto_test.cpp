@@ -87,7 +87,7 @@ TEST(DynamicsFastModesAuto, OtherRunsStayResolved) {
 
   const model::Spacecraft retrieving(retrievingShortPaddles());
   model::State vibrating = rest(retrieving);
-  vibrating.q[3] = 2e-3;  // u1_x1 [m]: followed by erk8
+  vibrating.q[3] = 2e-3;  // u1_x1 [m]: followed by rkf78
   EXPECT_FALSE(dynamics::quasiStaticModes(retrieving, opt, vibrating, th.back()));
   EXPECT_TRUE(dynamics::quasiStaticModes(retrieving, opt, rest(retrieving), th.back()));
   opt.fast_modes = dynamics::FastModes::Resolved;

@@ -93,7 +93,7 @@ TEST(DynamicsSundials, BdfFollowsTheLibrationsOfAStiffSpacecraft) {
 
 // Auto never picks BDF: the stiff paddles under a prescribed motion (H not conserved) get
 // CVODE Adams at rtol / 100, which follows their vibration, and are candidates for the
-// quasi-static treatment; a run that starts vibrating gets ARKODE's erk8 (a one-step method),
+// quasi-static treatment; a run that starts vibrating gets Odeint's rkf78 (a one-step method),
 // stiff or not; a stiff run whose Jacobi integral is conserved dopri5; a rigid body Adams.
 // The reason names the numbers.
 TEST(DynamicsSundials, AutoPicksByStiffnessConservationAndVibration) {
@@ -119,7 +119,7 @@ TEST(DynamicsSundials, AutoPicksByStiffnessConservationAndVibration) {
   EXPECT_TRUE(small.quasi_static_candidate);
   vibrating.q[3] = 2000 * opt.atol;
   const dynamics::MethodChoice followed = dynamics::chooseMethod(retrieving, opt, vibrating, 1.0);
-  EXPECT_EQ(followed.method, dynamics::Method::Erk8) << followed.reason;
+  EXPECT_EQ(followed.method, dynamics::Method::Rkf78) << followed.reason;
   EXPECT_FALSE(followed.quasi_static_candidate);
   EXPECT_NE(followed.reason.find("initial vibration"), std::string::npos);
   // The same vibration is below a modal tolerance given on its own.

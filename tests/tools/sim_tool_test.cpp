@@ -41,7 +41,7 @@ TEST(SimTool, HeaderMetadataAndColumnsInOrder) {
   };
   EXPECT_TRUE(has("theta_end_deg=2 step_deg=1 method=auto angle_limit_deg=0"));
   // The beams start vibrating: a one-step method follows them.
-  EXPECT_TRUE(has("method_used: auto -> erk8 (largest clamped modal frequency"));
+  EXPECT_TRUE(has("method_used: auto -> rkf78 (largest clamped modal frequency"));
   // Every tolerance in force, per kind: atol for each unless given on its own.
   EXPECT_TRUE(has("tolerances: rtol=1e-06 atol=1e-12 atol_angle=1e-12 atol_modal_m=1e-12"));
   // Elliptic orbit: the Jacobi integral is not conserved, the column is empty.
@@ -322,7 +322,7 @@ TEST(SimTool, TheHelpNamesTheDefaultIntegrator) {
   const auto r = runSim("--help");
   ASSERT_EQ(r.status, 0);
   EXPECT_EQ(r.out.find("(Boost.Odeint)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("SUNDIALS CVODE Adams or ARKODE erk8 by default"), std::string::npos)
+  EXPECT_NE(r.out.find("SUNDIALS CVODE Adams or Odeint rkf78 by default"), std::string::npos)
       << r.out;
 }
 
